@@ -1,0 +1,35 @@
+"""suspdash: the LQ optimal regulator of a 1-DOF vehicle suspension, in closed form.
+
+>>> import suspdash as sd
+>>> s = sd.Suspension(m=300.0, f_n=1.0, zeta=0.3)
+>>> r = sd.regulate(s, ba=1e5)
+>>> round(float(r.kappa1), 6)
+0.05409
+"""
+
+from .errors import ParameterError
+from .model import Suspension
+from .regulator import RegulatorResult, critical_ba, regulate, riccati_F
+from .response import (
+    HalfSineResponse,
+    ResponseMetrics,
+    default_duration,
+    half_sine_force,
+    half_sine_response,
+    response_metrics,
+)
+
+__all__ = [
+    "HalfSineResponse",
+    "ParameterError",
+    "RegulatorResult",
+    "ResponseMetrics",
+    "Suspension",
+    "critical_ba",
+    "default_duration",
+    "half_sine_force",
+    "half_sine_response",
+    "regulate",
+    "response_metrics",
+    "riccati_F",
+]

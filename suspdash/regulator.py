@@ -1,0 +1,180 @@
+"""Closed-form LQ regulator of the suspension: Riccati solution, gains, poles (2·7)–(3·13).
+
+Every function is vectorised over b/a: pass a 1-D array and each field comes
+back as an array of the same length (a sweep is one call).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import check_array, check_scalar
+from .model import Suspension
+
+__all__ = ["RegulatorResult", "regulate", "critical_ba", "riccati_F"]
+
+
+@dataclass(frozen=True)
+class RegulatorResult:
+    """The optimal regulator for one suspension and one (or a sweep of) b/a.
+
+    Arrays have the shape of ``ba`` (scalars give 0-d values); ``P`` adds two
+    trailing axes (2, 2) and ``poles`` one trailing axis (2,).
+    """
+
+    suspension: Suspension
+    ba: np.ndarray       #: weight ratio b/a [kg²]
+    a: float             #: energy weight R = a [1/(N²·s)]
+    P: np.ndarray        #: Riccati solution [[q, v], [v, w]] (2·6), scales with a
+    q: np.ndarray        #: (2·9)
+    v: np.ndarray        #: (2·7)
+    w: np.ndarray        #: (2·8)
+    R1: np.ndarray       #: (2·10) [-]
+    R2: np.ndarray       #: (2·10) [-]; inf at ζ = 0 with b/a > 0
+    zeta_R2: np.ndarray  #: ζR₂ = R₃ of (2·20), finite at ζ = 0 (2·14) [-]
+    k1: np.ndarray       #: displacement feedback gain (3·2) [N/m]
+    k2: np.ndarray       #: velocity feedback gain (3·2) [N·s/m]
+    kappa1: np.ndarray   #: k₁/(mω²) (3·3) [-]
+    kappa2: np.ndarray   #: k₂/(2ζmω) (3·3) [-]; inf at ζ = 0 with b/a > 0
+    poles: np.ndarray    #: closed-loop poles λ₁, λ₂ (3·6) [rad/s], complex
+    omega_q: np.ndarray  #: ω√R₁ (3·8) [rad/s]
+    f_q: np.ndarray      #: controlled natural frequency (3·8) [Hz]
+    zeta_q: np.ndarray   #: controlled damping ratio (3·9) [-]; > 1 when overdamped
+    f_dq: np.ndarray     #: damped frequency (3·10) [Hz]; 0 when not underdamped
+    F: np.ndarray        #: |P|/(am²ω²)² of (2·13) [-]
+
+    @property
+    def b(self) -> np.ndarray:
+        """Output weight b = (b/a)·a."""
+        return self.ba * self.a
+
+    @property
+    def decay(self) -> np.ndarray:
+        """D = ζωR₂ of (4·2): the real part of −λ for an underdamped pair. [1/s]"""
+        return -0.5 * (self.poles[..., 0] + self.poles[..., 1]).real
+
+
+def _safe_div(num, den):
+    """num/den where den > 0, and 0 where num = den = 0 (the b/a → 0 limits)."""
+    out = np.zeros(np.broadcast(num, den).shape)
+    np.divide(num, den, out=out, where=den > 0)
+    return out
+
+
+def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
+    """Optimal regulator for weight ratio ``ba`` = b/a (closed form, 2·7–3·10).
+
+    Parameters
+    ----------
+    s : Suspension
+        The passive system.
+    ba : float or 1-D array
+        Weight ratio b/a; 0 means no control. [kg²], >= 0
+    a : float
+        Energy weight R = a; P scales with it, gains do not. [1/(N²·s)], > 0
+
+    Returns
+    -------
+    RegulatorResult
+
+    Raises
+    ------
+    ParameterError
+        If ``ba`` or ``a`` is not finite or out of range.
+
+    Notes
+    -----
+    With β = b/(am²) the paper's constants are
+
+    .. math:: R_1 = \\sqrt{1+\\beta}, \\quad
+              R_2 = \\sqrt{R_1^2 + \\frac{R_1-1}{2\\zeta^2}}
+
+    (2·10 as derived; the print misplaces the radical, see docs/errata.md).
+    Differences that cancel are evaluated in rationalised form, e.g.
+    κ₁ = β/(R₁+1) and ζR₂ − ζ = (ζ²β + κ₁/2)/(ζR₂ + ζ), so that small b/a and
+    ζ = 0 (2·14) are exact. Poles of an overdamped loop are computed as
+    λ_fast = −ω(ζR₂ + √((ζR₂)² − R₁)), λ_slow = ω²R₁/λ_fast (no cancellation).
+    """
+    if not isinstance(s, Suspension):
+        raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
+    ba_arr = check_array(ba, "ba", "kg²", lower=0)
+    a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
+    m, om, z = s.m, s.omega, s.zeta
+
+    beta = ba_arr / (m * m)
+    R1 = np.sqrt(1.0 + beta)
+    kappa1 = beta / (1.0 + R1)                                   # R₁ − 1 (3·3)
+    R3 = np.sqrt(z * z * R1 * R1 + 0.5 * kappa1)                 # ζR₂ (2·20)
+    R3_minus_z = _safe_div(z * z * beta + 0.5 * kappa1, R3 + z)  # ζR₂ − ζ
+    R3_minus_zR1 = _safe_div(0.5 * kappa1, R3 + z * R1)          # ζR₂ − ζR₁
+
+    if z > 0:
+        R2 = R3 / z
+        kappa2 = R3_minus_z / z                                  # R₂ − 1 (3·3)
+    else:                                                        # c = 0: κ₂ unbounded
+        R2 = np.where(beta > 0, np.inf, 1.0)
+        kappa2 = np.where(beta > 0, np.inf, 0.0)
+
+    k1 = m * om * om * kappa1                                    # (3·2)
+    k2 = 2.0 * m * om * R3_minus_z                               # (3·2)
+    v = a * m * k1                                               # (2·7)
+    w = a * m * k2                                               # (2·8)
+    q = 2.0 * a * m * m * om**3 * R1 * R3_minus_zR1              # (2·9)
+    P = np.stack([np.stack([q, v], -1), np.stack([v, w], -1)], -2)
+    F = 4.0 * R1 * R3_minus_zR1 * R3_minus_z - kappa1**2         # (2·13)
+
+    # (3·6): λ = ω(−ζR₂ ± √((ζR₂)² − R₁)); the sign of the discriminant picks the regime.
+    disc = 0.5 * (R1 + 1.0) - z * z * R1 * R1                    # R₁ − (ζR₂)² (3·10)
+    root = om * np.sqrt(np.abs(disc))
+    D = om * R3
+    under = disc > 0
+    fast = -(D + np.where(under, 0.0, root))
+    slow = np.where(under, fast, om * om * R1 / np.where(fast < 0, fast, -1.0))
+    lam1 = np.where(under, -D + 1j * root, slow + 0j)
+    lam2 = np.where(under, -D - 1j * root, fast + 0j)
+    poles = np.stack([lam1, lam2], -1)
+
+    sqrtR1 = np.sqrt(R1)
+    return RegulatorResult(
+        suspension=s, ba=ba_arr[()], a=a, P=P, q=q[()], v=v[()], w=w[()],
+        R1=R1[()], R2=np.asarray(R2)[()], zeta_R2=R3[()], k1=k1[()], k2=k2[()],
+        kappa1=kappa1[()], kappa2=np.asarray(kappa2)[()], poles=poles,
+        omega_q=(om * sqrtR1)[()], f_q=(s.f_n * sqrtR1)[()],       # (3·8)
+        zeta_q=(R3 / sqrtR1)[()],                                    # (3·9)
+        f_dq=(s.f_n * np.sqrt(np.maximum(disc, 0.0)))[()],           # (3·10)
+        F=F[()],
+    )
+
+
+def riccati_F(s: Suspension, ba) -> np.ndarray:
+    """F(ζ) = |P|/(am²ω²)² of (2·13); positive for b/a > 0 (2·23). [unitless]
+
+    The print's ``qω − v²`` is ``qw − v²`` (docs/errata.md).
+    """
+    return regulate(s, ba).F
+
+
+def critical_ba(s: Suspension) -> float:
+    """The b/a beyond which the closed-loop poles are real (3·7). [kg²]
+
+    Returns ``inf`` for ζ = 0 (the poles never turn real: ζ_q < 1/√2 (3·12))
+    and ``0.0`` for ζ >= 1 (the passive poles are already real).
+
+    Notes
+    -----
+    (ζR₂)² = R₁ gives R₁* = (1 + √(1+8ζ²))/(4ζ²) and b/a = (R₁*² − 1)m².
+    It is evaluated as κ₁* = R₁* − 1 = 4(1 − ζ²)/(√(1+8ζ²) + 4ζ² − 1) and
+    b/a = κ₁*(κ₁* + 2)m², which is exact near ζ = 1 where (3·7) cancels.
+    """
+    if not isinstance(s, Suspension):
+        raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
+    z = s.zeta
+    if z == 0:
+        return math.inf
+    if z >= 1:
+        return 0.0
+    kappa1 = 4.0 * (1.0 - z * z) / (math.sqrt(1.0 + 8.0 * z * z) + 4.0 * z * z - 1.0)
+    return kappa1 * (kappa1 + 2.0) * s.m**2
