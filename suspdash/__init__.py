@@ -3,8 +3,8 @@
 >>> import suspdash as sd
 >>> s = sd.Suspension(m=300.0, f_n=1.0, zeta=0.3)
 >>> r = sd.regulate(s, ba=1e5)
->>> round(float(r.kappa1), 6)
-0.05409
+>>> round(float(r.kappa1), 6)   # κ₁ = R₁ − 1 (3·3)
+0.452966
 """
 
 from .errors import ParameterError

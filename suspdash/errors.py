@@ -7,7 +7,7 @@ import numbers
 
 import numpy as np
 
-__all__ = ["ParameterError", "check_scalar", "check_array"]
+__all__ = ["ParameterError", "check_array", "check_scalar"]
 
 
 class ParameterError(ValueError):

@@ -14,7 +14,7 @@ import numpy as np
 from .errors import check_array, check_scalar
 from .model import Suspension
 
-__all__ = ["RegulatorResult", "regulate", "critical_ba", "riccati_F"]
+__all__ = ["RegulatorResult", "critical_ba", "regulate", "riccati_F"]
 
 
 @dataclass(frozen=True)
