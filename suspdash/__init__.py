@@ -16,6 +16,7 @@ from .response import (
     default_duration,
     half_sine_force,
     half_sine_response,
+    response_grid,
     response_metrics,
 )
 
@@ -30,6 +31,7 @@ __all__ = [
     "half_sine_force",
     "half_sine_response",
     "regulate",
+    "response_grid",
     "response_metrics",
     "riccati_F",
 ]

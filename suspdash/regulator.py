@@ -123,7 +123,8 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
     v = a * m * k1                                               # (2·7)
     w = a * m * k2                                               # (2·8)
     q = 2.0 * a * m * m * om**3 * R1 * R3_minus_zR1              # (2·9)
-    P = np.stack([np.stack([q, v], -1), np.stack([v, w], -1)], -2)
+    P = np.empty((*beta.shape, 2, 2))
+    P[..., 0, 0], P[..., 0, 1], P[..., 1, 0], P[..., 1, 1] = q, v, v, w
     F = 4.0 * R1 * R3_minus_zR1 * R3_minus_z - kappa1**2         # (2·13)
 
     # (3·6): λ = ω(−ζR₂ ± √((ζR₂)² − R₁)); the sign of the discriminant picks the regime.
@@ -131,11 +132,15 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
     root = om * np.sqrt(np.abs(disc))
     D = om * R3
     under = disc > 0
-    fast = -(D + np.where(under, 0.0, root))
-    slow = np.where(under, fast, om * om * R1 / np.where(fast < 0, fast, -1.0))
-    lam1 = np.where(under, -D + 1j * root, slow + 0j)
-    lam2 = np.where(under, -D - 1j * root, fast + 0j)
-    poles = np.stack([lam1, lam2], -1)
+    poles = np.empty((*beta.shape, 2), dtype=complex)
+    poles[..., 0] = poles[..., 1] = -D
+    poles.imag[..., 0] = np.where(under, root, 0.0)
+    poles.imag[..., 1] = -poles.imag[..., 0]
+    if not np.all(under):                     # real pair: fast = −(D + root), slow = ω_q²/fast
+        over = ~under
+        fast = -(D + root)[over]
+        poles.real[..., 1][over] = fast
+        poles.real[..., 0][over] = om * om * R1[over] / fast
 
     sqrtR1 = np.sqrt(R1)
     return RegulatorResult(

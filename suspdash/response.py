@@ -13,8 +13,9 @@ free closed-loop motion from x(τ): x(t) = Φ(t − τ)·x(τ), with
 
 from __future__ import annotations
 
+import cmath
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -28,6 +29,7 @@ __all__ = [
     "default_duration",
     "half_sine_force",
     "half_sine_response",
+    "response_grid",
     "response_metrics",
 ]
 
@@ -39,6 +41,36 @@ DECAY_E_FOLDS = 6.0
 MAX_PERIODS = 10.0
 #: Settling band: |acceleration| stays within this fraction of its peak.
 SETTLING_FRACTION = 0.02
+#: Growth of the step in the grid clusters after the force's kinks.
+GRID_GROWTH = 1.08
+_GROWTH_POWERS = GRID_GROWTH ** np.arange(1000)   # step k / first step
+_GROWTH_SUMS = np.cumsum(_GROWTH_POWERS)          # offset of point k / first step
+
+
+@dataclass(frozen=True)
+class _Loop:
+    """Scalars of one closed loop and one pulse, and the state at τ (computed once)."""
+
+    D: float       # ζωR₂ (4·2) [1/s]
+    wq2: float     # ω_q² = ω²R₁ (3·4) [1/s²]
+    Om: float      # Ω = π/τ [rad/s]
+    tau: float     # [s]
+    pref: float    # ZΩ/m [N/(kg·s)]
+    k1: float
+    k2: float
+
+    @property
+    def j2(self) -> float:
+        return self.wq2 - self.D * self.D
+
+
+def _make_loop(reg: RegulatorResult, f_in: float, Z: float) -> _Loop:
+    s = reg.suspension
+    D = float(s.omega * reg.zeta_R2)
+    wq2 = float(reg.omega_q) ** 2
+    Om = 2.0 * math.pi * f_in
+    tau = 0.5 / f_in
+    return _Loop(D, wq2, Om, tau, Z * Om / s.m, float(reg.k1), float(reg.k2))
 
 
 @dataclass(frozen=True)
@@ -58,6 +90,7 @@ class HalfSineResponse:
     displacement: np.ndarray  #: x₁ [m]
     velocity: np.ndarray      #: x₂ [m/s]
     acceleration: np.ndarray  #: true sprung-mass acceleration ẋ₂ = (f + u)/m − ω²x₁ − 2ζωx₂ [m/s²]
+    _loop: _Loop = field(repr=False, compare=False, default=None)
 
 
 @dataclass(frozen=True)
@@ -87,9 +120,14 @@ def half_sine_force(t, f_in: float, Z: float = 29.42) -> np.ndarray:
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
     Z = check_scalar(Z, "Z", "N")
     t = check_array(t, "t", "s")
-    tau = 0.5 / f_in
+    return _force(np.atleast_1d(t), 2.0 * math.pi * f_in, 0.5 / f_in, Z)
+
+
+def _force(t: np.ndarray, Om: float, tau: float, Z: float) -> np.ndarray:
+    out = np.zeros(t.size)
     inside = (t >= 0) & (t <= tau)
-    return np.where(inside, Z * np.sin(2.0 * math.pi * f_in * np.where(inside, t, 0.0)), 0.0)
+    out[inside] = Z * np.sin(Om * t[inside])
+    return out
 
 
 def _sinc(x):
@@ -104,6 +142,30 @@ def _expm1_ratio(x):
     return np.where(x == 0, 1.0, -np.expm1(-safe) / safe)
 
 
+def _exp_on_grid(lam: complex, t: np.ndarray) -> np.ndarray:
+    """e^{λt} for sorted t; the uniformly spaced tail by a running product.
+
+    The product's relative error grows like k·ε (2e-13 after 2000 steps); it
+    saves the complex exponential where grids are uniform.
+    """
+    n = t.size
+    if n > 64:
+        h = t[-1] - t[-2]
+        d = np.diff(t)
+        off = np.flatnonzero(np.abs(d - h) > 1e-9 * h)
+        start = int(off[-1]) + 1 if off.size else 0
+        k = n - start
+        if h > 0 and k > 64 and abs(t[-1] - (t[start] + h * (k - 1))) <= 1e-12 * t[-1]:
+            out = np.empty(n, dtype=complex)
+            out[:start] = np.exp(lam * t[:start])
+            tail = out[start:]
+            tail.fill(cmath.exp(lam * h))
+            tail[0] = cmath.exp(lam * t[start])
+            np.cumprod(tail, out=tail)
+            return out
+    return np.exp(lam * t)
+
+
 def _free_basis(t, D: float, j2: float):
     """c(t) = e^{−Dt}cos(Jt) and s(t) = e^{−Dt}sin(Jt)/J, J² = j2, for t >= 0.
 
@@ -112,8 +174,8 @@ def _free_basis(t, D: float, j2: float):
     """
     if j2 > 0:
         J = math.sqrt(j2)
-        e = np.exp(-D * t)
-        return e * np.cos(J * t), e * t * _sinc(J * t)
+        z = _exp_on_grid(complex(-D, J), t)
+        return z.real, z.imag / J
     mu = math.sqrt(-j2)
     slow = (D * D - mu * mu) / (D + mu) if D + mu > 0 else 0.0   # D − μ without cancellation
     es = np.exp(-slow * t)
@@ -129,60 +191,67 @@ def _sine_onset(t, D: float, wq2: float, Om: float):
     j2 = wq2 - D * D
     Delta = wq2 - Om * Om
     E = Delta * Delta + 4.0 * D * D * Om * Om
-    c, s = _free_basis(t, D, j2)
-    sinO, cosO = np.sin(Om * t), np.cos(Om * t)
     if j2 > 0:
         J = math.sqrt(j2)
-        hs, hd = 0.5 * (Om + J) * t, 0.5 * (Om - J) * t
-        sinc_hd = _sinc(hd)
-        sincJ = _sinc(J * t)
+        n = t.size
+        # one call per transcendental: arguments Ωt, (Ω+J)t/2, (Ω−J)t/2, Jt
+        args = np.concatenate([Om * t, 0.5 * (Om + J) * t, 0.5 * (Om - J) * t, J * t])
+        sn, cs = np.sin(args), np.cos(args[n:])
+        sincs = np.divide(sn[2 * n:], args[2 * n:], out=np.ones(2 * n), where=args[2 * n:] != 0)
+        sinO, sin_hs, sin_hd = sn[:n], sn[n:2 * n], sn[2 * n:3 * n]
+        cos_hs, cosJ = cs[:n], cs[2 * n:]
+        sinc_hd, sincJ = sincs[:n], sincs[n:]
         # divided difference of x·sin(xt) between x = J and x = Ω
-        DD = sinO + J * t * np.cos(hs) * sinc_hd
+        DD = sinO + J * t * cos_hs * sinc_hd
         if D == 0.0:   # undamped: E may vanish at resonance; use the limits directly
-            x1 = -t * (np.cos(hs) * sinc_hd - sincJ) / (Om * (J + Om))
-            x2 = np.sin(hs) * t * sinc_hd / (J + Om)
-            return x1, x2, DD / (J + Om)
+            x1 = -t * (cos_hs * sinc_hd - sincJ) / Om
+            x2 = sin_hs * t * sinc_hd
+            return np.stack([x1, x2, DD]) / (J + Om)
         em1 = np.expm1(-D * t)
+        e = np.exp(-D * t)
+        s = e * t * sincJ
         J_minus_Om = (Delta - D * D) / (J + Om)
-        Cdiff = -2.0 * np.sin(hs) * np.sin(hd) - np.cos(J * t) * em1          # cos Ωt − c
-        Sdiff = (np.exp(-D * t) * (J_minus_Om * DD + D * D * t * sincJ)
-                 + Om * sinO * em1)                                            # ω_q² s − Ω sin Ωt
-        S1 = (-J_minus_Om * t * (np.cos(hs) * sinc_hd - sincJ) / Om
-              - t * sincJ * em1)                                               # sin(Ωt)/Ω − s
+        Cdiff = -2.0 * sin_hs * sin_hd - cosJ * em1                           # cos Ωt − c
+        Sdiff = e * (J_minus_Om * DD + D * D * t * sincJ) + Om * sinO * em1     # ω_q² s − Ω sin Ωt
+        S1 = -J_minus_Om * t * (cos_hs * sinc_hd - sincJ) / Om - t * sincJ * em1  # sin(Ωt)/Ω − s
     else:
+        c, s = _free_basis(t, D, j2)
+        sinO, cosO = np.sin(Om * t), np.cos(Om * t)
         Cdiff = cosO - c
         Sdiff = wq2 * s - Om * sinO
         S1 = sinO / Om - s
-    x1 = (-2.0 * D * Cdiff + Delta * S1 + 2.0 * D * D * s) / E
-    x2 = (Delta * Cdiff - D * (Sdiff - Om * Om * S1)) / E
-    acc = (2.0 * D * Om * Om * Cdiff + Delta * Sdiff + 2.0 * D * D * Om * Om * s) / E
-    return x1, x2, acc
+    # x₁, x₂, ẋ₂ = rows of M·(Cdiff, Sdiff, S1, s)/E: the partial fractions of (4·1)
+    M = np.array([[-2.0 * D, 0.0, Delta, 2.0 * D * D],
+                  [Delta, -D, D * Om * Om, 0.0],
+                  [2.0 * D * Om * Om, Delta, 0.0, 2.0 * D * D * Om * Om]]) / E
+    return M @ np.stack([Cdiff, Sdiff, S1, s])
 
 
-def _states(reg: RegulatorResult, f_in: float, Z: float, t: np.ndarray):
-    """x₁, x₂ and the true acceleration ẋ₂ at times t (any order, any sign)."""
-    s = reg.suspension
-    D = float(s.omega * reg.zeta_R2)             # (4·2)
-    wq2 = float(reg.omega_q) ** 2                # ω²R₁ (3·4)
-    Om = 2.0 * math.pi * f_in                    # π/τ
-    tau = 0.5 / f_in
-    pref = Z * Om / s.m
-    during = (t >= 0) & (t <= tau)
-    after = t > tau
-    x1, x2, acc = (pref * v for v in _sine_onset(np.where(during, t, 0.0), D, wq2, Om))
-    # state at τ from the same formulas; then free motion with S = 1 (4·4)
-    y1, y2, _ = (pref * float(v[0]) for v in _sine_onset(np.array([tau]), D, wq2, Om))
-    dt = np.where(after, t - tau, 0.0)
-    c, sf = _free_basis(dt, D, wq2 - D * D)
-    a_tau = -wq2 * y1 - 2.0 * D * y2             # f(τ) = 0
-    x1_free = c * y1 + sf * (D * y1 + y2)
-    x2_free = c * y2 - sf * (wq2 * y1 + D * y2)
-    acc_free = (c - D * sf) * a_tau - wq2 * sf * y2
-    zero = 0.0
-    x1 = np.where(during, x1, np.where(after, x1_free, zero))
-    x2 = np.where(during, x2, np.where(after, x2_free, zero))
-    acc = np.where(during, acc, np.where(after, acc_free, zero))
-    return x1, x2, acc
+def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows x₁, x₂, ẋ₂ at times t (any order, any sign), and the state x(τ)."""
+    out = np.zeros((3, t.size))
+    if t.size > 1 and np.all(t[1:] >= t[:-1]):      # sorted: contiguous pieces
+        i0, i1 = np.searchsorted(t, [0.0, loop.tau], side="left")
+        i1 = int(np.searchsorted(t, loop.tau, side="right"))
+        during, after = slice(int(i0), i1), slice(i1, None)
+        n_after = t.size - i1
+    else:
+        during, after = (t >= 0) & (t <= loop.tau), t > loop.tau
+        n_after = int(np.count_nonzero(after))
+    # the pulse's samples and τ itself in one evaluation of the closed form
+    onset = loop.pref * _sine_onset(np.append(t[during], loop.tau), loop.D, loop.wq2, loop.Om)
+    out[:, during] = onset[:, :-1]
+    y1, y2 = onset[0, -1], onset[1, -1]
+    if n_after:
+        # free motion from x(τ), S = 1 in (4·4): x = Φ(t − τ)x(τ) with
+        # Φ = c·I + s·(A_q + D·I); ẋ₂ = [A_qΦ x(τ)]₂ = (c − Ds)·ẋ₂(τ) − ω_q² s·x₂(τ)
+        c, s = _free_basis(t[after] - loop.tau, loop.D, loop.j2)
+        D, wq2 = loop.D, loop.wq2
+        a_tau = -wq2 * y1 - 2.0 * D * y2             # f(τ) = 0
+        M = np.array([[y1, D * y1 + y2], [y2, -(wq2 * y1 + D * y2)],
+                      [a_tau, -D * a_tau - wq2 * y2]])
+        out[:, after] = M @ np.stack([c, s])
+    return out, np.array([y1, y2])
 
 
 def default_duration(s: Suspension, ba: float, f_in: float) -> float:
@@ -201,6 +270,58 @@ def default_duration(s: Suspension, ba: float, f_in: float) -> float:
     if slowest > 0:
         tail = min(tail, DECAY_E_FOLDS / slowest)
     return 0.5 / f_in + tail
+
+
+def response_grid(sweep: RegulatorResult, f_in: float, n: int = DEFAULT_SAMPLES) -> np.ndarray:
+    """A time grid [s] that resolves the response for every b/a of ``sweep``.
+
+    Used to draw several responses (controlled and passive) on one grid that
+    does not change while b/a moves within the sweep's range.
+
+    Parameters
+    ----------
+    sweep : RegulatorResult
+        A regulator over the b/a values to cover (scalar or 1-D).
+    f_in : float
+        Input frequency. [Hz], > 0
+    n : int
+        Number of samples, >= 101.
+
+    Notes
+    -----
+    The window is [0, τ + max tail], the tail of each b/a as in
+    :func:`default_duration`. Where the fastest closed-loop rate r = max|λ|
+    (or Ω) is too fast for a uniform grid (r·h > 0.25), n/8 points go
+    uniformly over [0, 2τ] and geometric clusters start at the two kinks of
+    the force, t = 0 and t = τ, with a first step 0.05/r growing by 8 % per
+    step up to that spacing, so fast transients (and their peaks) are
+    sampled; the rest of the window is uniform.
+    """
+    f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
+    if isinstance(n, bool) or not isinstance(n, int) or n < 101:
+        raise ParameterError("n", "samples", "an integer >= 101", n)
+    tau = 0.5 / f_in
+    slowest = np.atleast_1d(-np.max(sweep.poles.real, axis=-1))
+    tails = MAX_PERIODS / np.atleast_1d(sweep.f_q)
+    decaying = slowest > 0
+    tails[decaying] = np.minimum(tails[decaying], DECAY_E_FOLDS / slowest[decaying])
+    T = tau + float(np.max(tails))
+    rate = max(float(np.max(np.abs(sweep.poles))), 2.0 * math.pi * f_in)
+    if rate * T / (n - 1) <= 0.25:
+        return np.linspace(0.0, T, n)
+    # a fine uniform grid over the pulse and as long again after it, geometric clusters
+    # after the kinks for transients faster than that, then a uniform tail
+    t_pulse = min(2.0 * tau, T)
+    n_pulse = n // 8
+    h_p = t_pulse / (n_pulse - 1)
+    first = 0.05 / rate
+    cluster = first * _GROWTH_SUMS[: int(np.searchsorted(_GROWTH_POWERS, h_p / first))]
+    head = np.concatenate([np.linspace(0.0, t_pulse, n_pulse), cluster, tau + cluster])
+    head = np.unique(head[head <= t_pulse])
+    n_tail = n - head.size + 1
+    if n_tail < n // 4:
+        raise ParameterError("n", "samples", f"an integer >= {head.size + n // 4}", n)
+    return np.concatenate([head, np.linspace(t_pulse, T, n_tail)[1:]])
 
 
 def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
@@ -242,12 +363,13 @@ def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
     else:
         t = check_array(t, "t", "s")
         t = np.atleast_1d(t)
-    x1, x2, acc = _states(reg, f_in, Z, t)
-    k1, k2 = float(reg.k1), float(reg.k2)
+    loop = _make_loop(reg, f_in, Z)
+    (x1, x2, acc), _ = _states(loop, t)
+    k1, k2 = loop.k1, loop.k2
     return HalfSineResponse(
-        suspension=s, ba=float(reg.ba), f_in=f_in, Z=Z, tau=0.5 / f_in, k1=k1, k2=k2,
-        t=t, force=half_sine_force(t, f_in, Z), control=-(k1 * x1 + k2 * x2),
-        displacement=x1, velocity=x2, acceleration=acc,
+        suspension=s, ba=float(reg.ba), f_in=f_in, Z=Z, tau=loop.tau, k1=k1, k2=k2,
+        t=t, force=_force(t, loop.Om, loop.tau, Z), control=-(k1 * x1 + k2 * x2),
+        displacement=x1, velocity=x2, acceleration=acc, _loop=loop,
     )
 
 
@@ -261,58 +383,82 @@ def _lyapunov_companion(wq2: float, D: float, Q: np.ndarray) -> np.ndarray:
     return np.array([[x, y], [y, z]])
 
 
-def _cost(resp: HalfSineResponse, ba: float, a: float) -> float:
+#: 8-point Gauss–Legendre nodes and weights on [−1, 1].
+_GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(8)
+
+
+def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, np.ndarray]:
+    """Composite 8-point Gauss–Legendre nodes and weights on [0, τ].
+
+    Panels are no wider than 2 over the fastest rate, so the quadrature of the
+    smooth integrand is exact to rounding.
+    """
+    fastest = max(math.sqrt(loop.wq2) + loop.D, loop.Om)
+    panels = max(1, math.ceil(loop.tau * fastest / 2.0))
+    half = 0.5 * loop.tau / panels
+    centres = half * (2.0 * np.arange(panels) + 1.0)
+    return (centres[:, None] + half * _GL_NODES).ravel(), np.tile(half * _GL_WEIGHTS, panels)
+
+
+def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
+          weights: np.ndarray, x_tau: np.ndarray) -> float:
     """J = ∫₀^∞ (b·y₂² + a·u²) dt of (2·4) along the response, b = (b/a)·a.
 
-    [0, τ]: composite 8-point Gauss–Legendre on panels no wider than a
-    fraction of the fastest period; (τ, ∞): x(τ)ᵀ X x(τ) with X from the
-    closed-loop Lyapunov equation (X = P for the optimal loop).
+    [0, τ]: the quadrature of :func:`_cost_nodes` over the states ``x_nodes``;
+    (τ, ∞): x(τ)ᵀ X x(τ) with X from the closed-loop Lyapunov equation
+    (X = P for the optimal loop).
     """
-    s = resp.suspension
-    reg = regulate(s, resp.ba)
+    loop = resp._loop
+    om, z = resp.suspension.omega, resp.suspension.zeta
     b = ba * a
-    om, z = s.omega, s.zeta
-    k = np.array([resp.k1, resp.k2])
     c_row = np.array([-om * om, -2.0 * z * om])
-    D = float(om * reg.zeta_R2)
-    wq2 = float(reg.omega_q) ** 2
-    tau = resp.tau
-    fastest = max(math.sqrt(wq2) + D, 2.0 * math.pi * resp.f_in)
-    panels = max(1, math.ceil(tau * fastest / 2.0))
-    nodes, weights = np.polynomial.legendre.leggauss(8)
-    edges = np.linspace(0.0, tau, panels + 1)
-    half = 0.5 * np.diff(edges)
-    tt = ((edges[:-1] + half)[:, None] + half[:, None] * nodes).ravel()
-    ww = (half[:, None] * weights).ravel()
-    x1, x2, _ = _states(reg, resp.f_in, resp.Z, tt)
-    y2 = c_row[0] * x1 + c_row[1] * x2
-    u = -(k[0] * x1 + k[1] * x2)
-    during = float(np.sum(ww * (b * y2 * y2 + a * u * u)))
-    xt = np.array([v[0] for v in _states(reg, resp.f_in, resp.Z, np.array([tau]))[:2]])
-    if not np.any(xt):
+    k = np.array([loop.k1, loop.k2])
+    y2 = c_row @ x_nodes
+    u = -(k @ x_nodes)
+    during = float(np.dot(weights, b * y2 * y2 + a * u * u))
+    if not np.any(x_tau):
         return during
-    Q = b * np.outer(c_row, c_row) + a * np.outer(k, k)
-    X = _lyapunov_companion(wq2, D, Q)
-    return during + float(xt @ X @ xt)
+    X = _lyapunov_companion(loop.wq2, loop.D, b * np.outer(c_row, c_row) + a * np.outer(k, k))
+    return during + float(x_tau @ X @ x_tau)
 
 
-def _refined_peak(resp: HalfSineResponse, values: np.ndarray, which: str) -> float:
-    """max |values| on the samples, refined between the neighbours of the largest sample."""
-    i = int(np.argmax(np.abs(values)))
-    peak = float(abs(values[i]))
+_UNIT_33 = np.linspace(0.0, 1.0, 33)
+
+
+def _peak_windows(resp: HalfSineResponse) -> np.ndarray:
+    """33 points between the neighbours of the largest sample of |ẋ₂|, |x₁|, |u|, then τ."""
     t = resp.t
-    if t.size < 3:
-        return peak
-    lo, hi = t[max(i - 1, 0)], t[min(i + 1, t.size - 1)]
-    reg = regulate(resp.suspension, resp.ba)
-    for _ in range(2):
-        tt = np.linspace(lo, hi, 65)
-        x1, x2, acc = _states(reg, resp.f_in, resp.Z, tt)
-        vals = {"acc": acc, "x1": x1, "u": -(resp.k1 * x1 + resp.k2 * x2)}[which]
-        j = int(np.argmax(np.abs(vals)))
-        peak = max(peak, float(abs(vals[j])))
-        lo, hi = tt[max(j - 1, 0)], tt[min(j + 1, 64)]
-    return peak
+    windows = []
+    for v in (resp.acceleration, resp.displacement, resp.control):
+        i = int(np.argmax(np.abs(v)))
+        lo, hi = t[max(i - 1, 0)], t[min(i + 1, t.size - 1)]
+        windows.append(lo + (hi - lo) * _UNIT_33)
+    return np.concatenate([*windows, [resp.tau]])
+
+
+def _refined_peaks(resp: HalfSineResponse, dense: np.ndarray) -> list[float]:
+    """max |ẋ₂|, |x₁|, |u| from the samples and the states ``dense`` at :func:`_peak_windows`.
+
+    The largest of: the samples, the force's kink τ (a peak may sit on that
+    corner), the 33 window points, and the vertex of the parabola through the
+    best window point and its two neighbours.
+    """
+    loop = resp._loop
+    x1, x2, acc = dense
+    u = -(loop.k1 * x1 + loop.k2 * x2)
+    peaks = []
+    for j, (v, d) in enumerate(zip((resp.acceleration, resp.displacement, resp.control),
+                                   (acc, x1, u), strict=True)):
+        w = np.abs(d[33 * j: 33 * (j + 1)])
+        best = max(float(np.max(np.abs(v))), float(abs(d[-1])), float(np.max(w)))
+        k = int(np.argmax(w))
+        if 0 < k < 32:
+            y0, y1, y2 = w[k - 1], w[k], w[k + 1]
+            den = y0 - 2.0 * y1 + y2
+            if den < 0:
+                best = max(best, float(y1 - 0.125 * (y2 - y0) ** 2 / den))
+        peaks.append(best)
+    return peaks
 
 
 def response_metrics(resp: HalfSineResponse, ba: float | None = None,
@@ -348,9 +494,19 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     ba = resp.ba if ba is None else check_scalar(ba, "ba", "kg²", lower=0)
     a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
     t, acc = resp.t, resp.acceleration
-    peak = _refined_peak(resp, acc, "acc")
+    # one evaluation of the closed form for the peak refinement and the cost quadrature
+    t_peaks = _peak_windows(resp) if t.size >= 3 else np.empty(0)
+    t_cost, weights = _cost_nodes(resp._loop)
+    dense, x_tau = _states(resp._loop, np.concatenate([t_peaks, t_cost]))
+    if t.size >= 3:
+        peak, stroke, control = _refined_peaks(resp, dense[:, :t_peaks.size])
+    else:
+        peak, stroke, control = (float(np.max(np.abs(v))) for v in
+                                 (acc, resp.displacement, resp.control))
     span = float(t[-1] - t[0]) if t.size > 1 else 0.0
-    rms = math.sqrt(float(np.trapezoid(acc * acc, t)) / span) if span > 0 else float(abs(acc[0]))
+    sq = acc * acc
+    rms = (math.sqrt(0.5 * float(np.dot(np.diff(t), sq[1:] + sq[:-1])) / span) if span > 0
+           else float(abs(acc[0])))
     outside = np.abs(acc) > SETTLING_FRACTION * peak
     if peak == 0 or not outside.any():
         settling = float(t[0])
@@ -366,8 +522,8 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     return ResponseMetrics(
         peak_acceleration=peak,
         rms_acceleration=rms,
-        peak_stroke=_refined_peak(resp, resp.displacement, "x1"),
-        peak_control=_refined_peak(resp, resp.control, "u") if (resp.k1 or resp.k2) else 0.0,
+        peak_stroke=stroke,
+        peak_control=control if (resp.k1 or resp.k2) else 0.0,
         settling_time=settling,
-        cost=_cost(resp, ba, a),
+        cost=_cost(resp, ba, a, dense[:2, t_peaks.size:], weights, x_tau),
     )
