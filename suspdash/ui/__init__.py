@@ -1,0 +1,1 @@
+"""The Dash layer: everything that knows Dash or Plotly lives here."""

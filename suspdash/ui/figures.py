@@ -1,0 +1,311 @@
+"""Results → plain-dict Plotly figures and their Patch updates.
+
+Each figure is a static skeleton (``*_base``) plus a list of (path, value)
+updates computed from the results. The first render applies the updates to
+the skeleton; later renders send the same updates as a ``dash.Patch``, and
+only for the parts whose inputs changed. Nothing here builds a go.Figure.
+Arrays go over the wire as little-endian float32 base64 (``bdata``): seven
+significant digits, far below a pixel; the readouts carry full precision.
+"""
+
+from __future__ import annotations
+
+import base64
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import (
+    HalfSineResponse,
+    RegulatorResult,
+    ResponseMetrics,
+    Suspension,
+    critical_ba,
+    half_sine_force,
+    half_sine_response,
+    regulate,
+    response_grid,
+    response_metrics,
+)
+from .format import fmt
+
+__all__ = ["SWEEP_BA", "Results", "accel_base", "accel_updates", "apply_updates", "compute",
+           "kappa_base", "kappa_updates", "locus_base", "locus_updates", "pack"]
+
+#: b/a sweep of the locus and κ plots [kg²]: the slider's range.
+SWEEP_BA = np.logspace(0.0, 10.0, 400)
+LOG_SWEEP = np.log10(SWEEP_BA)
+
+# Okabe–Ito: distinguishable with every common colour-vision deficiency.
+BLUE, ORANGE, VERMILLION, GREEN, GREY, SKY, PURPLE, BLACK = (
+    "#0072B2", "#E69F00", "#D55E00", "#009E73", "#8c8c8c", "#56B4E9", "#CC79A7", "#000000")
+FONT = {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif", "size": 14}
+
+
+@dataclass(frozen=True)
+class Results:
+    """Everything one dashboard state shows, from the core."""
+
+    params: dict
+    suspension: Suspension
+    sweep: RegulatorResult       # over SWEEP_BA
+    reg: RegulatorResult         # at the current b/a
+    passive: RegulatorResult     # b/a = 0
+    critical_ba: float
+    controlled: HalfSineResponse
+    uncontrolled: HalfSineResponse
+    m_controlled: ResponseMetrics
+    m_uncontrolled: ResponseMetrics
+
+
+def compute(params: dict) -> Results:
+    """Run the core for one set of dashboard parameters (already validated)."""
+    s = Suspension(params["m"], params["f_n"], params["zeta"])
+    ba, f_in, Z = params["ba"], params["f_in"], params["Z"]
+    sweep = regulate(s, SWEEP_BA)
+    t = response_grid(sweep, f_in)
+    ctrl = half_sine_response(s, ba, f_in, Z, t)
+    unc = half_sine_response(s, 0.0, f_in, Z, t)
+    return Results(
+        params=dict(params), suspension=s, sweep=sweep, reg=regulate(s, ba),
+        passive=regulate(s, 0.0), critical_ba=critical_ba(s), controlled=ctrl, uncontrolled=unc,
+        m_controlled=response_metrics(ctrl), m_uncontrolled=response_metrics(unc, ba=ba),
+    )
+
+
+def pack(values) -> dict:
+    """A float array as Plotly's typed-array JSON (float32, base64)."""
+    arr = np.ascontiguousarray(values, dtype="<f4")
+    return {"dtype": "f4", "bdata": base64.b64encode(arr.tobytes()).decode("ascii")}
+
+
+def apply_updates(fig: dict, updates) -> dict:
+    """Apply (path, value) updates to a plain-dict figure in place; return it."""
+    for path, value in updates:
+        node = fig
+        for key in path[:-1]:
+            node = node[key]
+        node[path[-1]] = value
+    return fig
+
+
+def _axis(title: str, **extra) -> dict:
+    return {"title": {"text": title, "standoff": 8}, "showline": True, "linewidth": 1,
+            "linecolor": "#444", "mirror": True, "ticks": "outside", "gridcolor": "#e6e6e6",
+            "zeroline": False, "automargin": True, **extra}
+
+
+def _layout(title: str, **extra) -> dict:
+    return {"font": FONT, "paper_bgcolor": "white", "plot_bgcolor": "white",
+            "margin": {"l": 64, "r": 24, "t": 78, "b": 56}, "hovermode": "closest",
+            "title": {"text": title, "x": 0, "xref": "paper", "y": 0.985, "yref": "container",
+                      "yanchor": "top", "font": {"size": 16}},
+            "legend": {"orientation": "h", "y": 1.0, "yanchor": "bottom", "x": 0,
+                       "bgcolor": "rgba(255,255,255,0.8)", "font": {"size": 13}},
+            **extra}
+
+
+# -- 1. pole locus ---------------------------------------------------------------------------
+
+LOCUS_HOVER = ("b/a = 10^%{marker.color:.2f} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s"
+               "<br>f_q = %{customdata[0]:.4g} Hz<br>ζ_q = %{customdata[1]:.4g}<extra></extra>")
+
+
+def locus_base() -> dict:
+    branch = {"type": "scatter", "mode": "lines+markers", "hovertemplate": LOCUS_HOVER,
+              "line": {"color": "#bbbbbb", "width": 1.5},
+              "marker": {"size": 6, "color": pack(LOG_SWEEP), "coloraxis": "coloraxis"}}
+    return {
+        "data": [
+            {**branch, "name": "λ₁ over b/a", "showlegend": False},
+            {**branch, "name": "λ₂ over b/a", "showlegend": False},
+            {"type": "scatter", "mode": "markers", "name": "passive poles",
+             "marker": {"symbol": "x-thin", "size": 14, "line": {"width": 3, "color": BLACK}},
+             "hovertemplate": "passive pole<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
+            {"type": "scatter", "mode": "markers", "name": "current b/a",
+             "marker": {"symbol": "circle-open", "size": 16,
+                        "line": {"width": 3, "color": VERMILLION}},
+             "hovertemplate": "current b/a<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
+            {"type": "scatter", "mode": "markers", "name": "critical b/a (3·7)",
+             "marker": {"symbol": "diamond", "size": 13, "color": GREEN,
+                        "line": {"width": 1, "color": BLACK}},
+             "hovertemplate": "%{text}<extra></extra>"},
+        ],
+        "layout": _layout(
+            "Pole locus over b/a = 10⁰…10¹⁰ kg² (3·6)",
+            xaxis=_axis("Re λ [rad/s]"),
+            yaxis=_axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1),
+            legend={"orientation": "h", "y": -0.2, "yanchor": "top", "x": 0,
+                    "font": {"size": 13}},
+            margin={"l": 64, "r": 24, "t": 44, "b": 96},
+            coloraxis={"colorscale": "Viridis", "cmin": 0, "cmax": 10,
+                       "colorbar": {"title": {"text": "log₁₀ b/a", "side": "right"},
+                                    "thickness": 14, "len": 0.9,
+                                    "tickvals": list(range(0, 11, 2))}},
+        ),
+    }
+
+
+def _locus_view(res: Results):
+    """Axis ranges around the complex part of the locus (the fast real branch may leave it)."""
+    p = res.sweep.poles
+    cplx = p[np.abs(p.imag) > 0]
+    pts = [res.passive.poles, np.atleast_1d(res.reg.poles[0])]
+    if cplx.size:
+        pts.append(cplx)
+    if math.isfinite(res.critical_ba) and res.critical_ba <= SWEEP_BA[-1]:
+        pts.append(np.atleast_1d(res.reg.omega_q * 0 - _critical_pole(res)))
+    pts = np.concatenate([np.atleast_1d(x) for x in pts])
+    left = float(np.min(pts.real))
+    top = float(np.max(np.abs(pts.imag)))
+    span = max(-left, top, 1e-9)
+    half_height = 1.15 * max(top, 0.3 * span)
+    return [left - 0.12 * span, 0.12 * span], [-half_height, half_height]
+
+
+def _critical_pole(res: Results) -> float:
+    """|λ| of the double pole at the critical b/a: ω√R₁*."""
+    return float(regulate(res.suspension, res.critical_ba).omega_q)
+
+
+def locus_updates(res: Results, curves: bool):
+    """Updates for the locus; ``curves`` when m, f_n or ζ changed (the branches move)."""
+    out = []
+    if curves:
+        sw = res.sweep
+        custom = np.stack([sw.f_q, sw.zeta_q], -1)
+        for i in (0, 1):
+            out += [(("data", i, "x"), pack(sw.poles[:, i].real)),
+                    (("data", i, "y"), pack(sw.poles[:, i].imag)),
+                    (("data", i, "customdata"), custom.tolist())]
+        pp = res.passive.poles
+        out += [(("data", 2, "x"), pp.real.tolist()), (("data", 2, "y"), pp.imag.tolist())]
+        if math.isfinite(res.critical_ba) and 0 < res.critical_ba <= SWEEP_BA[-1]:
+            lam = -_critical_pole(res)
+            out += [(("data", 4, "x"), [lam]), (("data", 4, "y"), [0.0]),
+                    (("data", 4, "text"), [f"critical b/a = {fmt(res.critical_ba)} kg²"
+                                           f"<br>double pole λ = {lam:.4g} rad/s"]),
+                    (("data", 4, "name"), f"critical b/a = {fmt(res.critical_ba)} kg²")]
+        else:
+            why = "never (ζ = 0)" if res.suspension.zeta == 0 else "real from b/a = 0 (ζ ≥ 1)"
+            out += [(("data", 4, "x"), []), (("data", 4, "y"), []),
+                    (("data", 4, "name"), f"critical b/a: {why}")]
+        xr, yr = _locus_view(res)
+        key = [res.params["m"], res.params["f_n"], res.params["zeta"]]
+        out += [(("layout", "xaxis", "range"), xr), (("layout", "yaxis", "range"), yr),
+                (("layout", "uirevision"), str(key))]
+    if res.params["ba"] > 0:
+        cp = res.reg.poles
+        out += [(("data", 3, "x"), cp.real.tolist()), (("data", 3, "y"), cp.imag.tolist()),
+                (("data", 3, "name"), f"current b/a = {fmt(res.params['ba'])} kg²")]
+    else:
+        out += [(("data", 3, "x"), []), (("data", 3, "y"), []),
+                (("data", 3, "name"), "regulator off (b/a = 0)")]
+    return out
+
+
+# -- 2. κ₁, κ₂ against b/a -----------------------------------------------------------------
+
+def kappa_base() -> dict:
+    line = {"type": "scatter", "mode": "lines", "x": pack(SWEEP_BA)}
+    return {
+        "data": [
+            {**line, "name": "κ₁ = k₁/(mω²)", "line": {"color": BLUE, "width": 3},
+             "hovertemplate": "b/a = %{x:.3e} kg²<br>κ₁ = %{y:.4g}<extra></extra>"},
+            {**line, "name": "κ₂ = k₂/(2ζmω)",
+             "line": {"color": ORANGE, "width": 3, "dash": "dash"},
+             "hovertemplate": "b/a = %{x:.3e} kg²<br>κ₂ = %{y:.4g}<extra></extra>"},
+            {"type": "scatter", "mode": "markers", "name": "current b/a", "showlegend": False,
+             "marker": {"size": 12, "color": VERMILLION, "line": {"width": 1, "color": BLACK}},
+             "hovertemplate": "current b/a = %{x:.3e} kg²<br>κ = %{y:.4g}<extra></extra>"},
+        ],
+        "layout": _layout(
+            "Gain multipliers κ₁, κ₂ against b/a (3·3)",
+            xaxis=_axis("b/a [kg²]", type="log", exponentformat="power", dtick=2,
+                        range=[0, 10]),
+            yaxis=_axis("κ [–]", type="log", exponentformat="power"),
+            shapes=[], annotations=[],
+        ),
+    }
+
+
+def _vline(x: float, color: str, dash: str) -> dict:
+    return {"type": "line", "xref": "x", "yref": "paper", "x0": x, "x1": x, "y0": 0, "y1": 1,
+            "line": {"color": color, "width": 2, "dash": dash}}
+
+
+def _vlabel(x: float, text: str, color: str, y: float) -> dict:
+    return {"x": math.log10(x), "xref": "x", "y": y, "yref": "paper", "text": text,
+            "showarrow": False, "xanchor": "left", "xshift": 4,
+            "font": {"color": color, "size": 13}, "bgcolor": "rgba(255,255,255,0.85)"}
+
+
+def kappa_updates(res: Results, curves: bool):
+    out = []
+    ba, crit = res.params["ba"], res.critical_ba
+    if curves:
+        out.append((("data", 0, "y"), pack(res.sweep.kappa1)))
+        k2 = res.sweep.kappa2
+        out.append((("data", 1, "y"), pack(k2) if np.all(np.isfinite(k2)) else []))
+    shapes, notes = [], []
+    marks_x, marks_y = [], []
+    if ba > 0:
+        shapes.append(_vline(ba, VERMILLION, "solid"))
+        notes.append(_vlabel(ba, "current", VERMILLION, 0.04))
+        marks_x += [ba, ba] if math.isfinite(float(res.reg.kappa2)) else [ba]
+        marks_y += [float(res.reg.kappa1)] + (
+            [float(res.reg.kappa2)] if math.isfinite(float(res.reg.kappa2)) else [])
+    if math.isfinite(crit) and SWEEP_BA[0] <= crit <= SWEEP_BA[-1]:
+        shapes.append(_vline(crit, GREEN, "dot"))
+        notes.append(_vlabel(crit, f"critical {fmt(crit)} kg²", GREEN, 0.95))
+    if res.suspension.zeta == 0:
+        notes.append({"x": 0.02, "y": 0.5, "xref": "paper", "yref": "paper", "showarrow": False,
+                      "xanchor": "left", "text": "κ₂ unbounded: c = 2ζmω = 0 at ζ = 0",
+                      "font": {"color": ORANGE, "size": 13}})
+    out += [(("data", 2, "x"), marks_x), (("data", 2, "y"), marks_y),
+            (("layout", "shapes"), shapes), (("layout", "annotations"), notes)]
+    return out
+
+
+# -- 3. acceleration against time -------------------------------------------------------
+
+def accel_base() -> dict:
+    return {
+        "data": [
+            {"type": "scatter", "mode": "lines", "name": "uncontrolled (b/a = 0)",
+             "line": {"color": GREY, "width": 2.5},
+             "hovertemplate": "ẋ₂ = %{y:.4g} m/s²<extra></extra>"},
+            {"type": "scatter", "mode": "lines", "name": "with regulator",
+             "line": {"color": BLUE, "width": 3},
+             "hovertemplate": "ẋ₂ = %{y:.4g} m/s²<extra></extra>"},
+            {"type": "scatter", "mode": "lines", "name": "axle force f", "yaxis": "y2",
+             "line": {"color": ORANGE, "width": 2.5},
+             "hovertemplate": "f = %{y:.4g} N<extra></extra>"},
+        ],
+        "layout": _layout(
+            "Sprung-mass acceleration under the half-sine axle force (4·3)",
+            xaxis=_axis("t [s]", anchor="y2"),
+            yaxis=_axis("ẋ₂ [m/s²]", domain=[0.3, 1.0]),
+            yaxis2=_axis("f [N]", domain=[0.0, 0.2]),
+            hovermode="x unified",
+        ),
+    }
+
+
+def accel_updates(res: Results, passive: bool):
+    """Updates for the waveform plot; ``passive`` when the grid or baseline changed."""
+    ctrl, unc = res.controlled, res.uncontrolled
+    out = [(("data", 1, "y"), pack(ctrl.acceleration)),
+           (("data", 1, "name"), "with regulator" if res.params["ba"] > 0
+            else "with regulator (off: b/a = 0)")]
+    if passive:
+        t = pack(ctrl.t)
+        tau, T = ctrl.tau, float(ctrl.t[-1])
+        tf = np.concatenate([np.linspace(0.0, min(tau, T), 101), [T]])
+        f = half_sine_force(tf, res.params["f_in"], res.params["Z"])
+        out += [(("data", 0, "x"), t), (("data", 0, "y"), pack(unc.acceleration)),
+                (("data", 1, "x"), t),
+                (("data", 2, "x"), pack(tf)), (("data", 2, "y"), pack(f)),
+                (("layout", "xaxis", "range"), [0.0, T])]
+    return out

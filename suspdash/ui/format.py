@@ -1,0 +1,32 @@
+"""Numbers as people read them: 4 significant digits, 1.23×10⁵, ∞."""
+
+from __future__ import annotations
+
+import math
+
+_SUP = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def fmt(x: float, digits: int = 4) -> str:
+    """A readable number: 4 significant digits, powers of ten as 1.23×10⁵, ∞ for inf."""
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "–"
+    if math.isinf(x):
+        return "∞" if x > 0 else "−∞"
+    if x == 0:
+        return "0"
+    exp = math.floor(math.log10(abs(x)))
+    if -3 <= exp < 5:
+        return f"{x:.{max(digits, exp + 1)}g}".replace("-", "−")
+    mant = x / 10**exp
+    if round(abs(mant), digits - 1) >= 10:
+        mant, exp = mant / 10, exp + 1
+    text = f"{mant:.{digits - 1}f}".rstrip("0").rstrip(".")
+    return f"{text}×10{str(exp).translate(_SUP)}".replace("-", "−")
+
+
+def fmt_pole(z: complex) -> str:
+    re, im = fmt(z.real), fmt(abs(z.imag))
+    if z.imag == 0:
+        return re
+    return f"{re} {'+' if z.imag > 0 else '−'} {im}i"

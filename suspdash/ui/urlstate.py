@@ -1,0 +1,136 @@
+"""Query string ⇄ parameters (shareable links), with validation.
+
+``?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42`` holds every parameter. Parsing
+never raises: each rejected value falls back to its default and yields a
+message naming the parameter, the value given and the allowed range.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from urllib.parse import parse_qs, urlencode
+
+__all__ = ["PARAMS", "PRESETS", "Param", "defaults", "encode_query", "format_number",
+           "parse_query", "validate"]
+
+#: Longest query value looked at; anything longer is rejected unread.
+MAX_VALUE_CHARS = 64
+
+
+@dataclass(frozen=True)
+class Param:
+    """One dashboard parameter: its URL key, unit, range and default."""
+
+    name: str        # the core's name
+    key: str         # the URL key
+    label: str
+    unit: str
+    lo: float
+    hi: float
+    default: float
+    zero_ok: bool = False   # b/a = 0 means "no control", outside the slider range
+
+    def allowed(self) -> str:
+        unit = self.unit or "(dimensionless)"
+        text = f"{format_number(self.lo)} to {format_number(self.hi)} {unit}"
+        return ("0 (no control) or " + text) if self.zero_ok else text
+
+
+PARAMS: tuple[Param, ...] = (
+    Param("zeta", "zeta", "ζ", "", 0.0, 2.0, 0.3),
+    Param("m", "m", "m", "kg", 50.0, 2000.0, 300.0),
+    Param("f_n", "fn", "f_n", "Hz", 0.2, 5.0, 1.0),
+    Param("ba", "ba", "b/a", "kg²", 1.0, 1e10, 1e5, zero_ok=True),
+    Param("f_in", "fin", "f_in", "Hz", 0.1, 10.0, 2.0),
+    Param("Z", "Z", "Z", "N", -1e6, 1e6, 29.42),
+)
+BY_NAME = {p.name: p for p in PARAMS}
+
+#: The cases of the paper's Table 4-1 (m = 300 kg, f_n = 1 Hz, ζ = 0.3, Z = 29.42 N).
+PRESETS: dict[str, dict[str, float]] = {
+    f"Fig. {fig}": {"zeta": 0.3, "m": 300.0, "f_n": 1.0, "ba": ba, "f_in": f_in, "Z": 29.42}
+    for fig, ba, f_in in (("4-2", 1e5, 0.5), ("4-3", 1e5, 1.0), ("4-4", 1e5, 3.0),
+                          ("4-5", 0.0, 2.0), ("4-6", 1e4, 2.0), ("4-7", 1e6, 2.0))
+}
+
+
+def defaults() -> dict[str, float]:
+    return {p.name: p.default for p in PARAMS}
+
+
+def format_number(x: float) -> str:
+    """Short faithful text for a URL or a message: 1e5, 0.3, 29.42, 300, -2.5e-4."""
+    if x == 0:
+        return "0"
+    if abs(x) >= 1e5 or abs(x) < 1e-3:
+        mant, exp = f"{x:.12e}".split("e")
+        mant = mant.rstrip("0").rstrip(".")
+        return f"{mant}e{int(exp)}"
+    return f"{x:.12g}"
+
+
+def validate(name: str, value) -> tuple[float | None, str | None]:
+    """(value as float, None) if allowed, else (None, message)."""
+    p = BY_NAME[name]
+    shown = repr(value) if not isinstance(value, str) else f"'{value}'"
+    if len(shown) > MAX_VALUE_CHARS + 2:
+        shown = shown[:MAX_VALUE_CHARS] + "…'"
+    msg = f"{p.label} = {shown} rejected: allowed {p.allowed()}"
+    if value is None or isinstance(value, bool):
+        return None, msg
+    if isinstance(value, str):
+        if len(value) > MAX_VALUE_CHARS:
+            return None, msg
+        try:
+            x = float(value.strip())
+        except ValueError:
+            return None, msg
+    elif isinstance(value, (int, float)):
+        x = float(value)
+    else:
+        return None, msg
+    if not math.isfinite(x):
+        return None, msg
+    if p.zero_ok and x == 0:
+        return 0.0, None
+    if not (p.lo <= x <= p.hi):
+        return None, msg
+    return x, None
+
+
+def parse_query(search: str | None) -> tuple[dict[str, float], list[str]]:
+    """Parameters from a query string, and a message for each rejected one.
+
+    Missing keys take their default silently only when the whole query is
+    empty; otherwise a missing key is reported too. Unknown keys are ignored.
+    """
+    values, messages = defaults(), []
+    query = (search or "").lstrip("?")
+    if len(query) > 4096:
+        return values, [f"the link's query string is too long ({len(query)} characters); "
+                        "all parameters reset to their defaults"]
+    fields = parse_qs(query, keep_blank_values=True)
+    if not fields:
+        return values, messages
+    for p in PARAMS:
+        given = fields.get(p.key)
+        if given is None:
+            messages.append(f"{p.label} missing from the link: using the default "
+                            f"{format_number(p.default)} {p.unit}".rstrip())
+            continue
+        x, msg = validate(p.name, given[-1])
+        if len(given) > 1 and msg is None:
+            messages.append(f"{p.label} given {len(given)} times: using the last, "
+                            f"{format_number(x)} {p.unit}".rstrip())
+        if msg is not None:
+            fallback = f"{format_number(p.default)} {p.unit}".rstrip()
+            messages.append(f"{msg}; using the default {fallback}")
+        else:
+            values[p.name] = x
+    return values, messages
+
+
+def encode_query(values: dict[str, float]) -> str:
+    """``?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42`` in a fixed order."""
+    return "?" + urlencode([(p.key, format_number(values[p.name])) for p in PARAMS], safe="")
