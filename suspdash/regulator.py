@@ -103,6 +103,8 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
     ba_arr = check_array(ba, "ba", "kg²", lower=0)
     a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
     m, om, z = s.m, s.omega, s.zeta
+    if ba_arr.ndim == 0:
+        return _regulate_scalar(s, float(ba_arr), a)
 
     beta = ba_arr / (m * m)
     R1 = np.sqrt(1.0 + beta)
@@ -151,6 +153,42 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
         zeta_q=(R3 / sqrtR1)[()],                                    # (3·9)
         f_dq=(s.f_n * np.sqrt(np.maximum(disc, 0.0)))[()],           # (3·10)
         F=F[()],
+    )
+
+
+def _regulate_scalar(s: Suspension, ba: float, a: float) -> RegulatorResult:
+    """:func:`regulate` for one b/a with Python floats: the same formulas, no array overhead."""
+    m, om, z = s.m, s.omega, s.zeta
+    beta = ba / (m * m)
+    R1 = math.sqrt(1.0 + beta)
+    kappa1 = beta / (1.0 + R1)                                   # R₁ − 1 (3·3)
+    R3 = math.sqrt(z * z * R1 * R1 + 0.5 * kappa1)               # ζR₂ (2·20)
+    R3_minus_z = (z * z * beta + 0.5 * kappa1) / (R3 + z) if R3 + z > 0 else 0.0
+    R3_minus_zR1 = 0.5 * kappa1 / (R3 + z * R1) if R3 + z * R1 > 0 else 0.0
+    if z > 0:
+        R2, kappa2 = R3 / z, R3_minus_z / z
+    else:
+        R2, kappa2 = (math.inf, math.inf) if beta > 0 else (1.0, 0.0)
+    k1 = m * om * om * kappa1                                    # (3·2)
+    k2 = 2.0 * m * om * R3_minus_z                               # (3·2)
+    v, w = a * m * k1, a * m * k2                                # (2·7), (2·8)
+    q = 2.0 * a * m * m * om**3 * R1 * R3_minus_zR1              # (2·9)
+    disc = 0.5 * (R1 + 1.0) - z * z * R1 * R1                    # R₁ − (ζR₂)² (3·10)
+    root = om * math.sqrt(abs(disc))
+    D = om * R3
+    if disc > 0:                                                 # (3·6)
+        poles = np.array([complex(-D, root), complex(-D, -root)])
+    else:
+        fast = -(D + root)
+        poles = np.array([complex(om * om * R1 / fast, 0.0), complex(fast, -0.0)])
+    sqrtR1 = math.sqrt(R1)
+    f = np.float64
+    return RegulatorResult(
+        suspension=s, ba=f(ba), a=a, P=np.array([[q, v], [v, w]]), q=f(q), v=f(v), w=f(w),
+        R1=f(R1), R2=f(R2), zeta_R2=f(R3), k1=f(k1), k2=f(k2), kappa1=f(kappa1),
+        kappa2=f(kappa2), poles=poles, omega_q=f(om * sqrtR1), f_q=f(s.f_n * sqrtR1),
+        zeta_q=f(R3 / sqrtR1), f_dq=f(s.f_n * math.sqrt(max(disc, 0.0))),
+        F=f(4.0 * R1 * R3_minus_zR1 * R3_minus_z - kappa1**2),
     )
 
 

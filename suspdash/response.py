@@ -90,6 +90,7 @@ class HalfSineResponse:
     displacement: np.ndarray  #: x₁ [m]
     velocity: np.ndarray      #: x₂ [m/s]
     acceleration: np.ndarray  #: true sprung-mass acceleration ẋ₂ = (f + u)/m − ω²x₁ − 2ζωx₂ [m/s²]
+    regulator: RegulatorResult = field(repr=False, compare=False, default=None)  #: the loop used
     _loop: _Loop = field(repr=False, compare=False, default=None)
 
 
@@ -195,25 +196,26 @@ def _sine_onset(t, D: float, wq2: float, Om: float):
         J = math.sqrt(j2)
         n = t.size
         # one call per transcendental: arguments Ωt, (Ω+J)t/2, (Ω−J)t/2, Jt
-        args = np.concatenate([Om * t, 0.5 * (Om + J) * t, 0.5 * (Om - J) * t, J * t])
+        args = np.multiply.outer([Om, 0.5 * (Om + J), 0.5 * (Om - J), J], t).ravel()
         sn, cs = np.sin(args), np.cos(args[n:])
         sincs = np.divide(sn[2 * n:], args[2 * n:], out=np.ones(2 * n), where=args[2 * n:] != 0)
-        sinO, sin_hs, sin_hd = sn[:n], sn[n:2 * n], sn[2 * n:3 * n]
+        sinO, sin_hs, sin_hd, sinJ = sn[:n], sn[n:2 * n], sn[2 * n:3 * n], sn[3 * n:]
         cos_hs, cosJ = cs[:n], cs[2 * n:]
         sinc_hd, sincJ = sincs[:n], sincs[n:]
         # divided difference of x·sin(xt) between x = J and x = Ω
-        DD = sinO + J * t * cos_hs * sinc_hd
+        DD = sinO + args[3 * n:] * cos_hs * sinc_hd
         if D == 0.0:   # undamped: E may vanish at resonance; use the limits directly
-            x1 = -t * (cos_hs * sinc_hd - sincJ) / Om
-            x2 = sin_hs * t * sinc_hd
+            x1 = (cos_hs * sinc_hd - sincJ) * t * (-1.0 / Om)
+            x2 = sin_hs * sinc_hd * t
             return np.stack([x1, x2, DD]) / (J + Om)
-        em1 = np.expm1(-D * t)
-        e = np.exp(-D * t)
-        s = e * t * sincJ
+        mdt = -D * t
+        em1, e = np.expm1(mdt), np.exp(mdt)
+        tsJ = sinJ * (1.0 / J)                                      # sin(Jt)/J
+        s = e * tsJ
         J_minus_Om = (Delta - D * D) / (J + Om)
-        Cdiff = -2.0 * sin_hs * sin_hd - cosJ * em1                           # cos Ωt − c
-        Sdiff = e * (J_minus_Om * DD + D * D * t * sincJ) + Om * sinO * em1     # ω_q² s − Ω sin Ωt
-        S1 = -J_minus_Om * t * (cos_hs * sinc_hd - sincJ) / Om - t * sincJ * em1  # sin(Ωt)/Ω − s
+        Cdiff = sin_hs * sin_hd * -2.0 - cosJ * em1                  # cos Ωt − c
+        Sdiff = e * (J_minus_Om * DD + D * D * tsJ) + Om * sinO * em1  # ω_q² s − Ω sin Ωt
+        S1 = (cos_hs * sinc_hd - sincJ) * t * (-J_minus_Om / Om) - tsJ * em1  # sin(Ωt)/Ω − s
     else:
         c, s = _free_basis(t, D, j2)
         sinO, cosO = np.sin(Om * t), np.cos(Om * t)
@@ -312,7 +314,9 @@ def response_grid(sweep: RegulatorResult, f_in: float, n: int = DEFAULT_SAMPLES)
     # a fine uniform grid over the pulse and as long again after it, geometric clusters
     # after the kinks for transients faster than that, then a uniform tail
     t_pulse = min(2.0 * tau, T)
-    n_pulse = n // 8
+    # at least 40 points per period of the fastest oscillation over the pulse, within n/8..n/3
+    n_pulse = int(min(max(n // 8, 40 * t_pulse * float(np.max(np.abs(sweep.poles.imag)))
+                          / (2.0 * math.pi)), n // 3))
     h_p = t_pulse / (n_pulse - 1)
     first = 0.05 / rate
     cluster = first * _GROWTH_SUMS[: int(np.searchsorted(_GROWTH_POWERS, h_p / first))]
@@ -369,7 +373,7 @@ def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
     return HalfSineResponse(
         suspension=s, ba=float(reg.ba), f_in=f_in, Z=Z, tau=loop.tau, k1=k1, k2=k2,
         t=t, force=_force(t, loop.Om, loop.tau, Z), control=-(k1 * x1 + k2 * x2),
-        displacement=x1, velocity=x2, acceleration=acc, _loop=loop,
+        displacement=x1, velocity=x2, acceleration=acc, regulator=reg, _loop=loop,
     )
 
 
@@ -418,47 +422,77 @@ def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
     during = float(np.dot(weights, b * y2 * y2 + a * u * u))
     if not np.any(x_tau):
         return during
+    if loop.D <= 0:              # undamped: the motion after the pulse never decays
+        return math.inf
     X = _lyapunov_companion(loop.wq2, loop.D, b * np.outer(c_row, c_row) + a * np.outer(k, k))
     return during + float(x_tau @ X @ x_tau)
 
 
-_UNIT_33 = np.linspace(0.0, 1.0, 33)
+def _vertex(t0, t1, t2, y0, y1, y2):
+    """(t*, y*) of the parabola through three points if it has a maximum in [t0, t2]."""
+    f01, f12 = (y1 - y0) / (t1 - t0), (y2 - y1) / (t2 - t1)
+    a2 = (f12 - f01) / (t2 - t0)
+    if a2 < 0:
+        ts = 0.5 * (t0 + t1) - 0.5 * f01 / a2
+        if t0 <= ts <= t2:
+            return ts, y0 + f01 * (ts - t0) + a2 * (ts - t0) * (ts - t1)
+    return None
 
 
-def _peak_windows(resp: HalfSineResponse) -> np.ndarray:
-    """33 points between the neighbours of the largest sample of |ẋ₂|, |x₁|, |u|, then τ."""
-    t = resp.t
-    windows = []
-    for v in (resp.acceleration, resp.displacement, resp.control):
-        i = int(np.argmax(np.abs(v)))
-        lo, hi = t[max(i - 1, 0)], t[min(i + 1, t.size - 1)]
-        windows.append(lo + (hi - lo) * _UNIT_33)
-    return np.concatenate([*windows, [resp.tau]])
+def _peak_probes(t: np.ndarray, v: np.ndarray, tau: float, lobes: int = 3) -> np.ndarray:
+    """Three times closely bracketing each local maximum of |v| within 2 % of the largest.
 
-
-def _refined_peaks(resp: HalfSineResponse, dense: np.ndarray) -> list[float]:
-    """max |ẋ₂|, |x₁|, |u| from the samples and the states ``dense`` at :func:`_peak_windows`.
-
-    The largest of: the samples, the force's kink τ (a peak may sit on that
-    corner), the 33 window points, and the vertex of the parabola through the
-    best window point and its two neighbours.
+    The first guess of each is the parabola through the sample and its neighbours; near
+    the kink τ the bracket stays on one side of it. Up to three maxima, 9 times.
     """
-    loop = resp._loop
-    x1, x2, acc = dense
-    u = -(loop.k1 * x1 + loop.k2 * x2)
-    peaks = []
-    for j, (v, d) in enumerate(zip((resp.acceleration, resp.displacement, resp.control),
-                                   (acc, x1, u), strict=True)):
-        w = np.abs(d[33 * j: 33 * (j + 1)])
-        best = max(float(np.max(np.abs(v))), float(abs(d[-1])), float(np.max(w)))
-        k = int(np.argmax(w))
-        if 0 < k < 32:
-            y0, y1, y2 = w[k - 1], w[k], w[k + 1]
-            den = y0 - 2.0 * y1 + y2
-            if den < 0:
-                best = max(best, float(y1 - 0.125 * (y2 - y0) ** 2 / den))
-        peaks.append(best)
-    return peaks
+    w = np.abs(v)
+    if lobes == 1:
+        cand = [int(np.argmax(w))]
+    else:
+        top = float(np.max(w))
+        inner = w[1:-1]
+        cand = np.flatnonzero((inner >= w[:-2]) & (inner >= w[2:]) & (inner >= 0.98 * top)) + 1
+        if cand.size == 0:
+            cand = np.array([int(np.argmax(w))])
+        cand = cand[np.argsort(w[cand])[::-1][:lobes]]
+    out = []
+    for i in cand:
+        if not 0 < i < t.size - 1:
+            out.append(np.full(3, t[i]))
+            continue
+        guess = _vertex(t[i - 1], t[i], t[i + 1], w[i - 1], w[i], w[i + 1])
+        ts = guess[0] if guess else t[i]
+        lo, hi = t[i - 1], t[i + 1]
+        if lo < tau < hi:
+            lo, hi = (lo, tau) if ts <= tau else (tau, hi)
+        delta = 0.05 * min(ts - lo, hi - ts) if lo < ts < hi else 0.0
+        out.append(np.array([ts - delta, ts, ts + delta]))
+    return np.concatenate(out)
+
+
+def _sampled_peak(t: np.ndarray, v: np.ndarray, at_tau: float, tau: float) -> float:
+    """max |v| over the samples, τ, and the parabola through the largest sample and its
+    neighbours: enough for the smooth x₁ and u (ẋ₂ is probed with the closed form)."""
+    w = np.abs(v)
+    i = int(np.argmax(w))
+    best = max(float(w[i]), abs(at_tau))
+    if 0 < i < t.size - 1 and not t[i - 1] < tau < t[i + 1]:
+        vert = _vertex(t[i - 1], t[i], t[i + 1], w[i - 1], w[i], w[i + 1])
+        if vert:
+            best = max(best, float(vert[1]))
+    return best
+
+
+def _peak(v: np.ndarray, probes: np.ndarray, at_probes: np.ndarray, at_tau: float) -> float:
+    """max |v| over the samples, the kink τ and the parabolas through each probe triple."""
+    best = max(float(np.max(np.abs(v))), abs(at_tau), float(np.max(np.abs(at_probes))))
+    y = np.abs(at_probes)
+    for k in range(0, probes.size, 3):
+        if probes[k + 2] - probes[k] > 1e-12 * abs(probes[k + 1]):
+            vert = _vertex(*probes[k:k + 3], *y[k:k + 3])
+            if vert:
+                best = max(best, float(vert[1]))
+    return best
 
 
 def response_metrics(resp: HalfSineResponse, ba: float | None = None,
@@ -482,8 +516,11 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
 
     Notes
     -----
-    Peaks are max |·| of the closed form, located on the samples and refined
-    between the neighbouring samples. RMS is √(∫ẋ₂²dt / (t_end − t₀)) by the
+    Peaks are max |·| over the samples and the value at the force's kink τ
+    (where a peak may sit on a corner), refined by a parabola: for ẋ₂ through
+    three closed-form values tightly around each sampled maximum (within 2 %
+    of the largest for ẋ₂, the largest for x₁ and u). RMS is
+    √(∫ẋ₂²dt / (t_end − t₀)) by the
     trapezoidal rule over the sampled window. Settling time is the first
     time after which |ẋ₂| stays within 2 % of its peak for the rest of the
     window (linear interpolation at the crossing); inf if the last sample is
@@ -494,15 +531,24 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     ba = resp.ba if ba is None else check_scalar(ba, "ba", "kg²", lower=0)
     a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
     t, acc = resp.t, resp.acceleration
-    # one evaluation of the closed form for the peak refinement and the cost quadrature
-    t_peaks = _peak_windows(resp) if t.size >= 3 else np.empty(0)
-    t_cost, weights = _cost_nodes(resp._loop)
-    dense, x_tau = _states(resp._loop, np.concatenate([t_peaks, t_cost]))
-    if t.size >= 3:
-        peak, stroke, control = _refined_peaks(resp, dense[:, :t_peaks.size])
-    else:
-        peak, stroke, control = (float(np.max(np.abs(v))) for v in
-                                 (acc, resp.displacement, resp.control))
+    loop = resp._loop
+    # one evaluation of the closed form: the cost quadrature's nodes and three probes
+    # around each sampled maximum (the true peak lies between samples)
+    t_cost, weights = _cost_nodes(loop)
+    probes = (_peak_probes(t, acc, loop.tau), _peak_probes(t, resp.displacement, loop.tau, 1),
+              _peak_probes(t, resp.control, loop.tau, 1))
+    tt = np.concatenate([t_cost, *probes])
+    order = np.argsort(tt, kind="stable")       # sorted times take the fast path
+    x_sorted, x_tau = _states(loop, tt[order])
+    x = np.empty_like(x_sorted)
+    x[:, order] = x_sorted
+    nc, na, ns = t_cost.size, probes[0].size, probes[1].size
+    x1p, x2p = x[0, nc + na + ns:], x[1, nc + na + ns:]
+    peak = _peak(acc, probes[0], x[2, nc:nc + na],
+                 -loop.wq2 * x_tau[0] - 2.0 * loop.D * x_tau[1])
+    stroke = _peak(resp.displacement, probes[1], x[0, nc + na:nc + na + ns], x_tau[0])
+    control = _peak(resp.control, probes[2], -(loop.k1 * x1p + loop.k2 * x2p),
+                    -(loop.k1 * x_tau[0] + loop.k2 * x_tau[1]))
     span = float(t[-1] - t[0]) if t.size > 1 else 0.0
     sq = acc * acc
     rms = (math.sqrt(0.5 * float(np.dot(np.diff(t), sq[1:] + sq[:-1])) / span) if span > 0
@@ -525,5 +571,5 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
         peak_stroke=stroke,
         peak_control=control if (resp.k1 or resp.k2) else 0.0,
         settling_time=settling,
-        cost=_cost(resp, ba, a, dense[:2, t_peaks.size:], weights, x_tau),
+        cost=_cost(resp, ba, a, x[:2, :nc], weights, x_tau),
     )

@@ -68,8 +68,8 @@ def compute(params: dict) -> Results:
     ctrl = half_sine_response(s, ba, f_in, Z, t)
     unc = half_sine_response(s, 0.0, f_in, Z, t)
     return Results(
-        params=dict(params), suspension=s, sweep=sweep, reg=regulate(s, ba),
-        passive=regulate(s, 0.0), critical_ba=critical_ba(s), controlled=ctrl, uncontrolled=unc,
+        params=dict(params), suspension=s, sweep=sweep, reg=ctrl.regulator,
+        passive=unc.regulator, critical_ba=critical_ba(s), controlled=ctrl, uncontrolled=unc,
         m_controlled=response_metrics(ctrl), m_uncontrolled=response_metrics(unc, ba=ba),
     )
 
