@@ -133,12 +133,13 @@ def locus_base() -> dict:
              "hovertemplate": "%{text}<extra></extra>"},
         ],
         "layout": _layout(
-            "Pole locus over b/a = 10⁰…10¹⁰ kg² (3·6)",
+            "Pole locus, b/a = 10⁰…10¹⁰ kg² (3·6)",
             xaxis=_axis("Re λ [rad/s]"),
             yaxis=_axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1),
             legend={"orientation": "h", "y": -0.2, "yanchor": "top", "x": 0,
                     "font": {"size": 13}},
             margin={"l": 64, "r": 24, "t": 44, "b": 96},
+            annotations=[],
             coloraxis={"colorscale": "Viridis", "cmin": 0, "cmax": 10,
                        "colorbar": {"title": {"text": "log₁₀ b/a", "side": "right"},
                                     "thickness": 14, "len": 0.9,
@@ -148,20 +149,21 @@ def locus_base() -> dict:
 
 
 def _locus_view(res: Results):
-    """Axis ranges around the complex part of the locus (the fast real branch may leave it)."""
+    """Axis ranges: the complex part of the locus, the passive poles, the critical point,
+    and the real branches out to twice that far (the fast real pole may leave the view)."""
     p = res.sweep.poles
     cplx = p[np.abs(p.imag) > 0]
-    pts = [res.passive.poles, np.atleast_1d(res.reg.poles[0])]
+    pts = [res.passive.poles]
     if cplx.size:
         pts.append(cplx)
-    if math.isfinite(res.critical_ba) and res.critical_ba <= SWEEP_BA[-1]:
-        pts.append(np.atleast_1d(res.reg.omega_q * 0 - _critical_pole(res)))
+    if math.isfinite(res.critical_ba) and 0 < res.critical_ba <= SWEEP_BA[-1]:
+        pts.append(np.atleast_1d(complex(-_critical_pole(res), 0.0)))
     pts = np.concatenate([np.atleast_1d(x) for x in pts])
-    left = float(np.min(pts.real))
+    left = 2.0 * float(np.min(pts.real))
     top = float(np.max(np.abs(pts.imag)))
     span = max(-left, top, 1e-9)
     half_height = 1.15 * max(top, 0.3 * span)
-    return [left - 0.12 * span, 0.12 * span], [-half_height, half_height]
+    return [left - 0.05 * span, 0.1 * span], [-half_height, half_height]
 
 
 def _critical_pole(res: Results) -> float:
@@ -195,13 +197,23 @@ def locus_updates(res: Results, curves: bool):
         key = [res.params["m"], res.params["f_n"], res.params["zeta"]]
         out += [(("layout", "xaxis", "range"), xr), (("layout", "yaxis", "range"), yr),
                 (("layout", "uirevision"), str(key))]
+    notes = []
     if res.params["ba"] > 0:
         cp = res.reg.poles
         out += [(("data", 3, "x"), cp.real.tolist()), (("data", 3, "y"), cp.imag.tolist()),
                 (("data", 3, "name"), f"current b/a = {fmt(res.params['ba'])} kg²")]
+        left = _locus_view(res)[0][0]
+        for lam in cp:
+            if lam.real < left:   # the fast real pole beyond the view: say where it is
+                notes.append({"x": 0.0, "xref": "paper", "y": 0.0, "yref": "y",
+                              "ax": 70, "ay": 28, "showarrow": True,
+                              "arrowhead": 2, "arrowcolor": VERMILLION, "xanchor": "left",
+                              "text": f"λ = {fmt(lam.real)} rad/s", "font": {"color": VERMILLION},
+                              "bgcolor": "rgba(255,255,255,0.85)", "standoff": 4})
     else:
         out += [(("data", 3, "x"), []), (("data", 3, "y"), []),
                 (("data", 3, "name"), "regulator off (b/a = 0)")]
+    out.append((("layout", "annotations"), notes))
     return out
 
 
@@ -221,7 +233,7 @@ def kappa_base() -> dict:
              "hovertemplate": "current b/a = %{x:.3e} kg²<br>κ = %{y:.4g}<extra></extra>"},
         ],
         "layout": _layout(
-            "Gain multipliers κ₁, κ₂ against b/a (3·3)",
+            "Gains κ₁, κ₂ against b/a (3·3)",
             xaxis=_axis("b/a [kg²]", type="log", exponentformat="power", dtick=2,
                         range=[0, 10]),
             yaxis=_axis("κ [–]", type="log", exponentformat="power"),
@@ -284,7 +296,7 @@ def accel_base() -> dict:
              "hovertemplate": "f = %{y:.4g} N<extra></extra>"},
         ],
         "layout": _layout(
-            "Sprung-mass acceleration under the half-sine axle force (4·3)",
+            "Acceleration ẋ₂, half-sine force (4·3)",
             xaxis=_axis("t [s]", anchor="y2"),
             yaxis=_axis("ẋ₂ [m/s²]", domain=[0.3, 1.0]),
             yaxis2=_axis("f [N]", domain=[0.0, 0.2]),
