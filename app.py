@@ -8,10 +8,16 @@ from dash import Dash
 
 from suspdash.ui.callbacks import register
 from suspdash.ui.layout import build_layout
+from suspdash.ui.serving import Settings, harden
 
 
-def create_app() -> Dash:
-    """A fresh app: layout and the one callback; assets/ is found next to this file."""
+def create_app(settings: Settings | None = None) -> Dash:
+    """A fresh app: layout, the one callback, headers and optional auth.
+
+    ``settings`` default to the environment (see README "Deploy"); assets/ is
+    found next to this file.
+    """
+    settings = Settings.from_env() if settings is None else settings
     app = Dash(
         __name__,
         title="suspdash: LQ optimal suspension regulator",
@@ -19,9 +25,11 @@ def create_app() -> Dash:
         compress=True,
         health_endpoint="health",
         serve_locally=True,
+        url_base_pathname=settings.url_prefix,
     )
     app.layout = build_layout
     register(app)
+    harden(app, settings)
     return app
 
 
