@@ -49,12 +49,14 @@ def check_array(value, name: str, unit: str, *, lower: float | None = None,
                 strict: bool = False) -> np.ndarray:
     """Return ``value`` as a float array of ndim <= 1, or raise ParameterError."""
     allowed = _describe(lower, strict)
-    if np.ndim(value) == 0:
-        return np.asarray(check_scalar(value, name, unit, lower=lower, strict=strict))
     try:
-        arr = np.asarray(value)
-    except (TypeError, ValueError):
+        scalar = np.ndim(value) == 0
+        if not scalar:
+            arr = np.asarray(value)
+    except (TypeError, ValueError):   # ragged or unconvertible sequences
         raise ParameterError(name, unit, allowed + " or a 1-D array of them", value) from None
+    if scalar:
+        return np.asarray(check_scalar(value, name, unit, lower=lower, strict=strict))
     if arr.ndim != 1 or arr.size == 0 or arr.dtype.kind not in "iuf":
         raise ParameterError(name, unit, allowed + " or a non-empty 1-D array of them", value)
     arr = arr.astype(float)

@@ -57,6 +57,21 @@ class RegulatorResult:
         return -0.5 * (self.poles[..., 0] + self.poles[..., 1]).real
 
 
+def _F(kappa1, R1, R3, z):
+    """F(ζ) of (2·13), 4R₁(ζR₂−ζR₁)(ζR₂−ζ) − κ₁², in a form with no subtraction.
+
+    Substituting ζR₂ − ζR₁ = (κ₁/2)/(R₃ + ζR₁) and ζR₂ − ζ = (ζ²β + κ₁/2)/(R₃ + ζ)
+    and clearing the common κ₁² gives
+    F = κ₁²(R₁+1)(ζ²(R₁+1)/2 + ¼) / ((ζ²R₁ + ½ + ζR₃)(R₃ + ζR₁)(R₃ + ζ)).
+    """
+    zz = z * z
+    num = kappa1 * kappa1 * (R1 + 1.0) * (0.5 * zz * (R1 + 1.0) + 0.25)
+    den = (zz * R1 + 0.5 + z * R3) * (R3 + z * R1) * (R3 + z)
+    if isinstance(den, np.ndarray):
+        return _safe_div(num, den)
+    return num / den if den > 0 else 0.0      # b/a = 0 at ζ = 0: P = 0
+
+
 def _safe_div(num, den):
     """num/den where den > 0, and 0 where num = den = 0 (the b/a → 0 limits)."""
     out = np.zeros(np.broadcast(num, den).shape)
@@ -109,13 +124,14 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
     beta = ba_arr / (m * m)
     R1 = np.sqrt(1.0 + beta)
     kappa1 = beta / (1.0 + R1)                                   # R₁ − 1 (3·3)
-    R3 = np.sqrt(z * z * R1 * R1 + 0.5 * kappa1)                 # ζR₂ (2·20)
+    R3 = np.hypot(z * R1, np.sqrt(0.5 * kappa1))                 # ζR₂ (2·20), no ζ² underflow
     R3_minus_z = _safe_div(z * z * beta + 0.5 * kappa1, R3 + z)  # ζR₂ − ζ
     R3_minus_zR1 = _safe_div(0.5 * kappa1, R3 + z * R1)          # ζR₂ − ζR₁
 
     if z > 0:
-        R2 = R3 / z
-        kappa2 = R3_minus_z / z                                  # R₂ − 1 (3·3)
+        with np.errstate(over="ignore"):                         # tiny ζ: κ₂ → inf, rightly
+            R2 = R3 / z
+            kappa2 = R3_minus_z / z                              # R₂ − 1 (3·3)
     else:                                                        # c = 0: κ₂ unbounded
         R2 = np.where(beta > 0, np.inf, 1.0)
         kappa2 = np.where(beta > 0, np.inf, 0.0)
@@ -127,7 +143,7 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
     q = 2.0 * a * m * m * om**3 * R1 * R3_minus_zR1              # (2·9)
     P = np.empty((*beta.shape, 2, 2))
     P[..., 0, 0], P[..., 0, 1], P[..., 1, 0], P[..., 1, 1] = q, v, v, w
-    F = 4.0 * R1 * R3_minus_zR1 * R3_minus_z - kappa1**2         # (2·13)
+    F = _F(kappa1, R1, R3, z)                                    # (2·13)
 
     # (3·6): λ = ω(−ζR₂ ± √((ζR₂)² − R₁)); the sign of the discriminant picks the regime.
     disc = 0.5 * (R1 + 1.0) - z * z * R1 * R1                    # R₁ − (ζR₂)² (3·10)
@@ -162,7 +178,7 @@ def _regulate_scalar(s: Suspension, ba: float, a: float) -> RegulatorResult:
     beta = ba / (m * m)
     R1 = math.sqrt(1.0 + beta)
     kappa1 = beta / (1.0 + R1)                                   # R₁ − 1 (3·3)
-    R3 = math.sqrt(z * z * R1 * R1 + 0.5 * kappa1)               # ζR₂ (2·20)
+    R3 = math.hypot(z * R1, math.sqrt(0.5 * kappa1))             # ζR₂ (2·20)
     R3_minus_z = (z * z * beta + 0.5 * kappa1) / (R3 + z) if R3 + z > 0 else 0.0
     R3_minus_zR1 = 0.5 * kappa1 / (R3 + z * R1) if R3 + z * R1 > 0 else 0.0
     if z > 0:
@@ -188,7 +204,7 @@ def _regulate_scalar(s: Suspension, ba: float, a: float) -> RegulatorResult:
         R1=f(R1), R2=f(R2), zeta_R2=f(R3), k1=f(k1), k2=f(k2), kappa1=f(kappa1),
         kappa2=f(kappa2), poles=poles, omega_q=f(om * sqrtR1), f_q=f(s.f_n * sqrtR1),
         zeta_q=f(R3 / sqrtR1), f_dq=f(s.f_n * math.sqrt(max(disc, 0.0))),
-        F=f(4.0 * R1 * R3_minus_zR1 * R3_minus_z - kappa1**2),
+        F=f(_F(kappa1, R1, R3, z)),
     )
 
 
@@ -209,8 +225,9 @@ def critical_ba(s: Suspension) -> float:
     Notes
     -----
     (ζR₂)² = R₁ gives R₁* = (1 + √(1+8ζ²))/(4ζ²) and b/a = (R₁*² − 1)m².
-    It is evaluated as κ₁* = R₁* − 1 = 4(1 − ζ²)/(√(1+8ζ²) + 4ζ² − 1) and
-    b/a = κ₁*(κ₁* + 2)m², which is exact near ζ = 1 where (3·7) cancels.
+    It is evaluated as κ₁* = R₁* − 1 = (1 − ζ²)/(ζ²(1 + 2/(√(1+8ζ²) + 1))) and
+    b/a = κ₁*(κ₁* + 2)m², which has no cancellation near ζ = 1 (where (3·7)
+    subtracts nearly equal numbers) nor for small ζ.
     """
     if not isinstance(s, Suspension):
         raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
@@ -219,5 +236,7 @@ def critical_ba(s: Suspension) -> float:
         return math.inf
     if z >= 1:
         return 0.0
-    kappa1 = 4.0 * (1.0 - z * z) / (math.sqrt(1.0 + 8.0 * z * z) + 4.0 * z * z - 1.0)
+    root = math.sqrt(1.0 + 8.0 * z * z)
+    # √(1+8ζ²) − 1 = 8ζ²/(√(1+8ζ²) + 1): no cancellation for small ζ
+    kappa1 = (1.0 - z * z) / (z * z * (2.0 / (root + 1.0) + 1.0))
     return kappa1 * (kappa1 + 2.0) * s.m**2

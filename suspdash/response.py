@@ -98,10 +98,10 @@ class HalfSineResponse:
 class ResponseMetrics:
     """Scalar measures of one response (see :func:`response_metrics`)."""
 
-    peak_acceleration: float  #: max |ẋ₂| [m/s²]
+    peak_acceleration: float  #: max |ẋ₂| in the window, located on the samples and refined [m/s²]
     rms_acceleration: float   #: RMS of ẋ₂ over the sampled window [m/s²]
-    peak_stroke: float        #: max |x₁| [m]
-    peak_control: float       #: max |u| [N]
+    peak_stroke: float        #: max |x₁| in the window, as above [m]
+    peak_control: float       #: max |u| in the window, as above [N]
     settling_time: float      #: 2 % settling time of ẋ₂ [s]; inf if not settled in the window
     cost: float               #: J of (2·4) over [0, ∞) for the given a, b [unitless]
 
@@ -299,6 +299,8 @@ def response_grid(sweep: RegulatorResult, f_in: float, n: int = DEFAULT_SAMPLES)
     step up to that spacing, so fast transients (and their peaks) are
     sampled; the rest of the window is uniform.
     """
+    if not isinstance(sweep, RegulatorResult):
+        raise TypeError(f"sweep must be a RegulatorResult, got {type(sweep).__name__}")
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
     if isinstance(n, bool) or not isinstance(n, int) or n < 101:
         raise ParameterError("n", "samples", "an integer >= 101", n)
@@ -420,7 +422,7 @@ def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
     y2 = c_row @ x_nodes
     u = -(k @ x_nodes)
     during = float(np.dot(weights, b * y2 * y2 + a * u * u))
-    if not np.any(x_tau):
+    if not np.any(x_tau) or (b == 0 and not np.any(k)):   # nothing left, or nothing priced
         return during
     if loop.D <= 0:              # undamped: the motion after the pulse never decays
         return math.inf
@@ -532,6 +534,7 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
     t, acc = resp.t, resp.acceleration
     loop = resp._loop
+    tau_seen = bool(t[0] <= loop.tau <= t[-1]) if t.size else False
     # one evaluation of the closed form: the cost quadrature's nodes and three probes
     # around each sampled maximum (the true peak lies between samples)
     t_cost, weights = _cost_nodes(loop)
@@ -544,11 +547,12 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     x[:, order] = x_sorted
     nc, na, ns = t_cost.size, probes[0].size, probes[1].size
     x1p, x2p = x[0, nc + na + ns:], x[1, nc + na + ns:]
+    seen = 1.0 if tau_seen else 0.0            # the kink counts only inside the window
     peak = _peak(acc, probes[0], x[2, nc:nc + na],
-                 -loop.wq2 * x_tau[0] - 2.0 * loop.D * x_tau[1])
-    stroke = _peak(resp.displacement, probes[1], x[0, nc + na:nc + na + ns], x_tau[0])
+                 seen * (-loop.wq2 * x_tau[0] - 2.0 * loop.D * x_tau[1]))
+    stroke = _peak(resp.displacement, probes[1], x[0, nc + na:nc + na + ns], seen * x_tau[0])
     control = _peak(resp.control, probes[2], -(loop.k1 * x1p + loop.k2 * x2p),
-                    -(loop.k1 * x_tau[0] + loop.k2 * x_tau[1]))
+                    -seen * (loop.k1 * x_tau[0] + loop.k2 * x_tau[1]))
     span = float(t[-1] - t[0]) if t.size > 1 else 0.0
     sq = acc * acc
     rms = (math.sqrt(0.5 * float(np.dot(np.diff(t), sq[1:] + sq[:-1])) / span) if span > 0

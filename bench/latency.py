@@ -1,0 +1,688 @@
+"""Benchmark: the latency of one slider step, on the server and in a real browser.
+
+It starts the production server exactly as deployed (``gunicorn --workers 2 --threads 4
+--no-control-socket -b 127.0.0.1:PORT app:server`` from the repository root, on a free port;
+gunicorn also reads ./gunicorn.conf.py when present) and waits for ``GET /health`` == 200.
+
+(a) Server round trip. Headless Chromium (Debian's /usr/bin/chromium through Playwright)
+    opens the page; the POST body of ``/_dash-update-component`` that the browser sends
+    when ArrowRight is pressed on the b/a slider thumb is recorded, then the one for the
+    ζ slider (which also moves the locus and κ curves). Each body is replayed --requests
+    times (after a warm-up) with ``http.client`` over one keep-alive connection, with the
+    browser's headers, once per Accept-Encoding: ``identity``, ``gzip`` and Chromium's own
+    ``gzip, deflate, br, zstd``. Every request carries a new value of the slider that fired
+    (``value`` and ``drag_value`` edited in the JSON body), so no cache could help. Printed
+    per slider and encoding: median and p95 round trip, the response bytes on the wire
+    (and uncompressed), and the Patch operations per graph. Every reply must be 200 (else
+    exit status 1); a graph sent as a full figure instead of a Patch is reported as MISS.
+
+(b) Browser. Against the same server, in headless Chromium at 1280×720, --steps ArrowRight
+    presses on the b/a thumb, then on the ζ thumb. Before each press the page arms
+    ``plotly_afterplot`` listeners on the three graphs and a MutationObserver on #readouts;
+    the time from the keydown (``performance.now()`` in a capture listener) to the last of
+    those four is one sample. A b/a step patches all three graphs (the locus gets its
+    current-b/a markers), so every step waits for all three redraws. Printed: median and
+    p95, the share of it that is the server round trip from (a), and a breakdown: when the
+    request left and its response arrived (resource timing), when the readouts changed,
+    how long each ``Plotly.react`` call took (the page's Plotly.react is wrapped to time it)
+    and how many points each trace has.
+
+Targets (PASS/MISS printed; missing one does not change the exit status, 0):
+server round trip median ≤ 5 ms, response ≤ 60 kB uncompressed, key press → all graphs
+redrawn ≤ 50 ms median.
+
+gunicorn and Chromium are stopped at the end in every case (also on an error, Ctrl-C or
+SIGTERM). Chromium is never downloaded (no ``playwright install``).
+
+Run::
+
+    cd /work/main && .venv/bin/python bench/latency.py              # about a minute
+    cd /work/main && .venv/bin/python bench/latency.py --quick      # fewer requests and steps
+    cd /work/main && .venv/bin/python bench/latency.py --requests 1000 --steps 100
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import gzip
+import http.client
+import json
+import os
+import platform
+import signal
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+GUNICORN = ROOT / ".venv" / "bin" / "gunicorn"
+CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
+                 "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync", "--no-first-run", "--disable-quic"]
+VIEWPORT = {"width": 1280, "height": 720}
+UPDATE_PATH = "/_dash-update-component"
+GRAPHS = ("graph-locus", "graph-kappa", "graph-accel")
+CHROMIUM_ENCODING = "gzip, deflate, br, zstd"
+ENCODINGS = ("identity", "gzip", CHROMIUM_ENCODING)
+
+# (label, slider id, the range the replayed values are drawn from)
+SLIDERS = (("b/a", "slider-ba", (3.0, 7.0)), ("ζ", "slider-zeta", (0.2, 0.8)))
+
+TARGET_RTT_MS = 5.0
+TARGET_BYTES = 60_000
+TARGET_REDRAW_MS = 50.0
+STEP_TIMEOUT_MS = 10_000
+GOLDEN = 0.6180339887498949   # successive fractional parts never repeat
+
+# -------------------------------------------------------------------------------- in the page
+
+# Wraps Plotly.react once per page, to time each call (synchronous part and until resolved).
+WRAP_JS = """
+() => {
+  if (window.__benchWrapped) return true;
+  if (!window.Plotly || !window.Plotly.react) return false;
+  const react0 = window.Plotly.react;
+  window.Plotly.react = function (gd, ...rest) {
+    const start = performance.now();
+    const holder = gd && gd.closest ? gd.closest('[id^="graph-"]') : null;
+    const rec = {id: holder ? holder.id : '?', start, sync: null, resolved: null};
+    const bench = window.__bench;
+    if (bench) bench.reacts.push(rec);
+    const out = react0.call(this, gd, ...rest);
+    rec.sync = performance.now() - start;
+    Promise.resolve(out).then(() => { rec.resolved = performance.now() - start; });
+    return out;
+  };
+  window.__benchWrapped = true;
+  return true;
+}
+"""
+
+# Arms the listeners for one step; the result is awaited with DONE_JS after the key press.
+ARM_JS = """
+([graphs, timeoutMs]) => {
+  const bench = {t0: null, marks: {}, reacts: []};
+  window.__bench = bench;
+  performance.clearResourceTimings();
+  const pending = new Set([...graphs, 'readouts']);
+  const offs = [];
+  bench.done = new Promise((resolve) => {
+    let timer = null;
+    const finish = () => {
+      offs.forEach((off) => off());
+      clearTimeout(timer);
+      const net = performance.getEntriesByType('resource')
+        .filter((e) => e.name.includes('/_dash-update-component'))
+        .map((e) => ({start: e.startTime, responseEnd: e.responseEnd}));
+      resolve({t0: bench.t0, marks: bench.marks, missing: [...pending], net,
+               reacts: bench.reacts.map((r) => ({...r}))});
+    };
+    const mark = (k) => {
+      if (bench.t0 === null || !pending.has(k)) return;
+      pending.delete(k);
+      bench.marks[k] = performance.now();
+      if (!pending.size) finish();
+    };
+    for (const id of graphs) {
+      const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+      const h = () => mark(id);
+      gd.on('plotly_afterplot', h);
+      offs.push(() => gd.removeListener('plotly_afterplot', h));
+    }
+    const mo = new MutationObserver(() => mark('readouts'));
+    mo.observe(document.getElementById('readouts'),
+               {childList: true, subtree: true, characterData: true});
+    offs.push(() => mo.disconnect());
+    const kd = () => { if (bench.t0 === null) bench.t0 = performance.now(); };
+    window.addEventListener('keydown', kd, {capture: true});
+    offs.push(() => window.removeEventListener('keydown', kd, {capture: true}));
+    timer = setTimeout(finish, timeoutMs);
+  });
+  return true;
+}
+"""
+
+DONE_JS = "() => window.__bench.done"
+
+# Two frames and a macrotask: lets Dash finish the step (URL, store) before the next press.
+SETTLE_JS = """
+() => new Promise((r) => requestAnimationFrame(
+  () => requestAnimationFrame(() => setTimeout(r, 20))))
+"""
+
+# The first render is complete: all three graphs have data and the readouts are filled.
+READY_JS = """
+(graphs) => {
+  const ok = graphs.every((id) => {
+    const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+    return gd && gd._fullData && gd._fullData.some((t) => (t._length || 0) > 0);
+  });
+  const ro = document.getElementById('readouts');
+  return ok && !!ro && ro.textContent.trim().length > 0;
+}
+"""
+
+# What is there (for the message when the page never gets ready).
+STATE_JS = """
+(graphs) => graphs.map((id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  if (!gd) return id + ': no plot';
+  return id + ': ' + (gd._fullData ? gd._fullData.map((t) => t._length || 0).join('/') : '-');
+}).concat(['readouts: ' + ((document.getElementById('readouts') || {}).textContent || '')
+           .trim().length + ' characters', 'Plotly: ' + typeof window.Plotly])
+"""
+
+# Points of every trace and SVG elements of every graph, as drawn.
+POINTS_JS = """
+(graphs) => graphs.map((id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  return {id, nodes: gd.querySelectorAll('*').length,
+          markers: gd.querySelectorAll('path.point').length,
+          traces: gd._fullData.map((t) => ({mode: t.mode, n: t._length || 0}))};
+})
+"""
+
+
+# -------------------------------------------------------------------------------- helpers
+
+class Failure(RuntimeError):
+    """The benchmark cannot measure what it claims (no server, a bad reply, ...)."""
+
+
+def _terminate(signum, frame):
+    raise SystemExit(128 + signum)   # runs every `finally`: gunicorn and Chromium are stopped
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def median(xs) -> float:
+    return statistics.median(xs)
+
+
+def p95(xs) -> float:
+    xs = sorted(xs)
+    if len(xs) == 1:
+        return xs[0]
+    return statistics.quantiles(xs, n=20, method="inclusive")[18]
+
+
+def verdict(ok: bool) -> str:
+    return "PASS" if ok else "MISS"
+
+
+def version(dist: str) -> str:
+    try:
+        return metadata.version(dist)
+    except metadata.PackageNotFoundError:
+        return "not installed"
+
+
+def chromium_version() -> str:
+    try:
+        out = subprocess.run([CHROMIUM, "--version"], capture_output=True, text=True,
+                             timeout=30, check=False).stdout
+    except (OSError, subprocess.TimeoutExpired):
+        return "unknown"
+    return out.strip() or "unknown"
+
+
+def kb(n: float) -> str:
+    return f"{n / 1000:.1f} kB"
+
+
+# -------------------------------------------------------------------------------- the server
+
+class Server:
+    """gunicorn as deployed, in its own process group, with its log in a temporary file."""
+
+    def __init__(self) -> None:
+        self.port = free_port()
+        self.cmd = [str(GUNICORN), "--workers", "2", "--threads", "4", "--no-control-socket",
+                    "-b", f"127.0.0.1:{self.port}", "app:server"]
+        self.log = tempfile.NamedTemporaryFile(prefix="latency-gunicorn-", suffix=".log")
+        self.proc: subprocess.Popen | None = None
+
+    @property
+    def base(self) -> str:
+        return f"http://127.0.0.1:{self.port}"
+
+    def start(self, timeout: float = 60.0) -> None:
+        env = {k: v for k, v in os.environ.items()
+               if k not in ("SUSPDASH_URL_PREFIX", "SUSPDASH_AUTH_USERS", "SUSPDASH_AUTH_FILE",
+                            "SUSPDASH_PORT", "SUSPDASH_BIND_HOST")}
+        self.proc = subprocess.Popen(self.cmd, cwd=ROOT, env=env, stdout=self.log,
+                                     stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                     start_new_session=True)
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise Failure(f"gunicorn exited with status {self.proc.returncode}:\n"
+                              + self.tail())
+            try:
+                with urllib.request.urlopen(self.base + "/health", timeout=2) as r:
+                    if r.status == 200:
+                        return
+            except OSError:
+                pass
+            time.sleep(0.1)
+        raise Failure(f"GET /health did not answer 200 within {timeout:.0f} s:\n" + self.tail())
+
+    def tail(self, n: int = 30) -> str:
+        self.log.flush()
+        text = Path(self.log.name).read_text(errors="replace").splitlines()
+        return "\n".join(text[-n:])
+
+    def stop(self) -> None:
+        """SIGTERM to gunicorn's process group (master and workers), SIGKILL if it lingers."""
+        if self.proc is not None and self.proc.poll() is None:
+            try:
+                os.killpg(self.proc.pid, signal.SIGTERM)
+                self.proc.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait(timeout=5)
+            except ProcessLookupError:
+                pass
+        if self.proc is not None:
+            try:   # workers left behind by a master that died first
+                os.killpg(self.proc.pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+        self.log.close()
+
+
+# ------------------------------------------------------------------------ (a) capture, replay
+
+@dataclass
+class Captured:
+    label: str
+    slider: str
+    path: str
+    headers: dict
+    body: dict
+    changed: list
+
+
+@dataclass
+class Replay:
+    encoding: str
+    rtt_ms: list = field(default_factory=list)
+    wire_bytes: list = field(default_factory=list)
+    raw_bytes: list = field(default_factory=list)
+    content_encoding: set = field(default_factory=set)
+    ops: dict = field(default_factory=dict)       # graph → set of operation counts
+    full_figures: int = 0
+
+
+def open_page(browser, base: str):
+    page = browser.new_page(viewport=VIEWPORT)
+    page.set_default_timeout(30_000)
+    problems: list[str] = []
+    page.on("console", lambda m: problems.append(f"console.{m.type}: {m.text}")
+            if m.type == "error" else None)
+    page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
+    page.on("response", lambda r: problems.append(f"HTTP {r.status} {r.url}")
+            if r.status >= 400 else None)
+    page.goto(base + "/")
+    wait_ready(page, problems)
+    return page
+
+
+def wait_ready(page, problems: list[str], timeout: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not page.evaluate(READY_JS, list(GRAPHS)):
+        if time.monotonic() > deadline:
+            state = page.evaluate(STATE_JS, list(GRAPHS))
+            raise Failure("the page never rendered its three graphs and readouts within "
+                          f"{timeout:.0f} s: {state}; " + ("; ".join(problems[:10])
+                                                           or "no console error"))
+        time.sleep(0.05)
+    page.wait_for_load_state("networkidle")
+    page.evaluate(SETTLE_JS)
+
+
+def capture(page, label: str, slider: str) -> Captured:
+    """The POST the browser sends for one ArrowRight on the slider's thumb."""
+    thumb = page.locator(f"#{slider} [role=slider]")
+    thumb.focus()
+    with page.expect_request(lambda r: UPDATE_PATH in r.url and r.method == "POST") as info:
+        page.keyboard.press("ArrowRight")
+    request = info.value
+    response = request.response()
+    if response is None or response.status != 200:
+        raise Failure(f"the browser's {label} request got "
+                      f"{'no response' if response is None else response.status}")
+    page.wait_for_load_state("networkidle")
+    page.evaluate(SETTLE_JS)
+    body = json.loads(request.post_data)
+    changed = list(body.get("changedPropIds") or [])
+    if not any(p.startswith(slider + ".") for p in changed):
+        raise Failure(f"the {label} request did not name {slider} as changed: {changed}")
+    skip = {"host", "content-length", "connection", "accept-encoding"}
+    headers = {k: v for k, v in request.all_headers().items()
+               if k.lower() not in skip and not k.startswith(":")}
+    path = request.url.split("://", 1)[1]
+    path = path[path.index("/"):]
+    return Captured(label, slider, path, headers, body, changed)
+
+
+def with_value(cap: Captured, value: float) -> bytes:
+    """The captured body with the triggering slider's value and drag_value set to ``value``."""
+    body = copy.deepcopy(cap.body)
+    props = {p.split(".", 1)[1] for p in cap.changed if p.startswith(cap.slider + ".")}
+    n = 0
+    for item in body["inputs"]:
+        if isinstance(item, dict) and item.get("id") == cap.slider \
+                and item.get("property") in props:
+            item["value"] = value
+            n += 1
+    if not n:
+        raise Failure(f"{cap.slider} not found among the inputs of the captured body")
+    return json.dumps(body, separators=(",", ":")).encode()
+
+
+def decode(data: bytes, encoding: str | None) -> bytes:
+    if not encoding or encoding == "identity":
+        return data
+    if encoding == "gzip":
+        return gzip.decompress(data)
+    if encoding == "br":
+        import brotli
+        return brotli.decompress(data)
+    if encoding == "zstd":
+        try:
+            from compression import zstd
+        except ImportError:
+            from backports import zstd
+        return zstd.decompress(data)
+    raise Failure(f"unexpected Content-Encoding {encoding!r}")
+
+
+def check_reply(status: int, raw: bytes, rep: Replay, label: str) -> None:
+    if status != 200:
+        raise Failure(f"{label}: reply {status} (expected 200): {raw[:300]!r}")
+    try:
+        reply = json.loads(raw)["response"]
+    except (ValueError, KeyError, TypeError) as err:
+        raise Failure(f"{label}: the reply is not a Dash callback response: {err}") from None
+    for g in GRAPHS:
+        fig = reply.get(g, {}).get("figure")
+        if fig is None:
+            rep.ops.setdefault(g, set()).add(0)
+        elif isinstance(fig, dict) and "__dash_patch_update" in fig:
+            rep.ops.setdefault(g, set()).add(len(fig.get("operations", [])))
+        else:
+            rep.full_figures += 1
+            rep.ops.setdefault(g, set()).add(-1)
+
+
+def replay(server: Server, cap: Captured, encoding: str, n: int, warmup: int,
+           counter: list) -> Replay:
+    lo, hi = next(r for lab, _, r in SLIDERS if lab == cap.label)
+    rep = Replay(encoding)
+    headers = {k: v for k, v in cap.headers.items()
+               if k.lower() not in ("accept-encoding", "content-type")}
+    headers.update({"Accept-Encoding": encoding, "Content-Type": "application/json"})
+    conn = http.client.HTTPConnection("127.0.0.1", server.port, timeout=30)
+    try:
+        for i in range(warmup + n):
+            counter[0] += 1
+            value = round(lo + (hi - lo) * ((counter[0] * GOLDEN) % 1.0), 9)
+            body = with_value(cap, value)
+            t0 = time.perf_counter()
+            conn.request("POST", cap.path, body=body, headers=headers)
+            resp = conn.getresponse()
+            data = resp.read()
+            t1 = time.perf_counter()
+            enc = resp.getheader("Content-Encoding")
+            raw = decode(data, enc)
+            check_reply(resp.status, raw, rep, f"{cap.label} ({encoding})")
+            if i >= warmup:
+                rep.rtt_ms.append((t1 - t0) * 1000)
+                rep.wire_bytes.append(len(data))
+                rep.raw_bytes.append(len(raw))
+                rep.content_encoding.add(enc or "identity")
+    finally:
+        conn.close()
+    return rep
+
+
+def ops_text(rep: Replay) -> str:
+    parts = []
+    for g in GRAPHS:
+        counts = sorted(rep.ops.get(g, set()))
+        if -1 in counts:
+            parts.append(f"{g[6:]} FULL FIGURE")
+        else:
+            txt = "–".join(str(c) for c in (counts[0], counts[-1])) if len(counts) > 1 \
+                else str(counts[0])
+            parts.append(f"{g[6:]} {txt}")
+    return ", ".join(parts)
+
+
+def total_ops(rep: Replay) -> str:
+    lo = sum(min(rep.ops.get(g, {0})) for g in GRAPHS)
+    hi = sum(max(rep.ops.get(g, {0})) for g in GRAPHS)
+    return str(lo) if lo == hi else f"{lo}–{hi}"
+
+
+# ------------------------------------------------------------------------------ (b) browser
+
+@dataclass
+class Steps:
+    label: str
+    total: list = field(default_factory=list)
+    sent: list = field(default_factory=list)
+    arrived: list = field(default_factory=list)
+    readouts: list = field(default_factory=list)
+    graph_done: dict = field(default_factory=dict)     # graph → ms after keydown
+    react_sync: dict = field(default_factory=dict)     # graph → ms in Plotly.react (sync)
+    react_start: dict = field(default_factory=dict)    # graph → ms after keydown
+    timeouts: list = field(default_factory=list)
+
+
+def browser_steps(page, label: str, slider: str, steps: int, warmup: int) -> Steps:
+    out = Steps(label)
+    if not page.evaluate(WRAP_JS):
+        raise Failure("window.Plotly.react not found in the page")
+    page.locator(f"#{slider} [role=slider]").focus()
+    for i in range(warmup + steps):
+        page.evaluate(ARM_JS, [list(GRAPHS), STEP_TIMEOUT_MS])
+        page.keyboard.press("ArrowRight")
+        r = page.evaluate(DONE_JS)
+        page.evaluate(SETTLE_JS)
+        if i < warmup:
+            continue
+        t0 = r["t0"]
+        if t0 is None or r["missing"]:
+            out.timeouts.append(r["missing"] or ["keydown"])
+            continue
+        marks = r["marks"]
+        out.total.append(max(marks.values()) - t0)
+        out.readouts.append(marks["readouts"] - t0)
+        for g in GRAPHS:
+            out.graph_done.setdefault(g, []).append(marks[g] - t0)
+        if r["net"]:
+            out.sent.append(r["net"][0]["start"] - t0)
+            out.arrived.append(r["net"][-1]["responseEnd"] - t0)
+        for rec in r["reacts"]:
+            if rec["sync"] is None:
+                continue
+            out.react_sync.setdefault(rec["id"], []).append(rec["sync"])
+            out.react_start.setdefault(rec["id"], []).append(rec["start"] - t0)
+    return out
+
+
+# -------------------------------------------------------------------------------- reporting
+
+def print_environment(browser_version: str, plotly_js: str) -> None:
+    try:
+        usable = len(os.sched_getaffinity(0))
+    except AttributeError:
+        usable = os.cpu_count()
+    load = " ".join(f"{x:.2f}" for x in os.getloadavg())
+    print("environment")
+    print(f"  CPUs: {os.cpu_count()} ({usable} usable), load average {load}; "
+          f"{platform.platform()}; Python {platform.python_version()}")
+    print(f"  dash {version('dash')}, plotly {version('plotly')} (plotly.js {plotly_js}), "
+          f"gunicorn {version('gunicorn')}, orjson {version('orjson')}, "
+          f"flask-compress {version('flask-compress')}, playwright {version('playwright')}")
+    print(f"  {chromium_version()} (Playwright reports {browser_version}), headless, "
+          f"{VIEWPORT['width']}×{VIEWPORT['height']}")
+
+
+def print_replays(cap: Captured, reps: list[Replay]) -> None:
+    print(f"  {cap.label} slider: body {len(json.dumps(cap.body))} B captured from Chromium, "
+          f"changed {', '.join(cap.changed)}")
+    print(f"    {'Accept-Encoding':<24} {'median':>8} {'p95':>8}   {'on the wire':<20} "
+          f"{'uncompressed':>12}   Patch operations")
+    for rep in reps:
+        enc = "/".join(sorted(rep.content_encoding))
+        print(f"    {rep.encoding:<24} {median(rep.rtt_ms):6.2f}ms {p95(rep.rtt_ms):6.2f}ms   "
+              f"{kb(median(rep.wire_bytes)) + ' ' + enc:<20} {kb(median(rep.raw_bytes)):>12}   "
+              f"{total_ops(rep)} ({ops_text(rep)})")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
+    ap.add_argument("--requests", type=int, default=None,
+                    help="replays per slider and Accept-Encoding (default 300)")
+    ap.add_argument("--steps", type=int, default=None,
+                    help="key presses per slider in the browser (default 50)")
+    ap.add_argument("--quick", action="store_true",
+                    help="50 requests and 10 steps (unless given), shorter warm-ups")
+    args = ap.parse_args(argv)
+    n_req = args.requests if args.requests is not None else (50 if args.quick else 300)
+    n_steps = args.steps if args.steps is not None else (10 if args.quick else 50)
+    if n_req < 1 or n_steps < 1:
+        ap.error("--requests and --steps must be at least 1")
+    warm_req = 10 if args.quick else 30
+    warm_steps = 2 if args.quick else 5
+
+    if not os.access(CHROMIUM, os.X_OK):
+        print(f"Debian's Chromium is missing at {CHROMIUM} (apt-get install chromium); "
+              "never `playwright install` here", file=sys.stderr)
+        return 1
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, _terminate)
+
+    from playwright.sync_api import sync_playwright
+
+    server = Server()
+    browser = None
+    try:
+        server.start()
+        with sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS,
+                                         headless=True)
+            try:
+                return run(server, browser, n_req, warm_req, n_steps, warm_steps)
+            finally:
+                browser.close()
+    except Failure as err:
+        print(f"\nFAILED: {err}\nlast lines of the gunicorn log:\n{server.tail(15)}",
+              file=sys.stderr)
+        return 1
+    finally:
+        server.stop()
+
+
+def run(server: Server, browser, n_req: int, warm_req: int, n_steps: int,
+        warm_steps: int) -> int:
+    print("suspdash latency benchmark: one slider step (bench/latency.py)")
+    page = open_page(browser, server.base)
+    plotly_js = page.evaluate("() => window.Plotly ? window.Plotly.version : '?'")
+    print_environment(browser.version, plotly_js)
+    conf = " (also reads ./gunicorn.conf.py)" if (ROOT / "gunicorn.conf.py").exists() else ""
+    print(f"  server: {' '.join(['gunicorn', *server.cmd[1:]])}{conf}")
+    print()
+
+    # (a) capture the browser's bodies, then replay them
+    caps = [capture(page, label, sid) for label, sid, _ in SLIDERS]
+    page.close()
+    print(f"(a) server round trip: {n_req} requests per row after {warm_req} warm-up, "
+          "http.client keep-alive, a new slider value each request")
+    counter = [0]
+    results: dict[str, list[Replay]] = {}
+    for cap in caps:
+        reps = [replay(server, cap, enc, n_req, warm_req, counter) for enc in ENCODINGS]
+        results[cap.label] = reps
+        print_replays(cap, reps)
+    worst_rtt = max((median(r.rtt_ms), lab, r.encoding)
+                    for lab, reps in results.items() for r in reps)
+    worst_raw = max((max(r.raw_bytes), lab) for lab, reps in results.items() for r in reps)
+    chromium_rep = {lab: reps[-1] for lab, reps in results.items()}
+    worst_wire = max((max(r.wire_bytes), lab, "/".join(sorted(r.content_encoding)))
+                     for lab, r in chromium_rep.items())
+    fulls = sum(r.full_figures for reps in results.values() for r in reps)
+    print(f"  target: server round trip median ≤ {TARGET_RTT_MS:g} ms: "
+          f"{verdict(worst_rtt[0] <= TARGET_RTT_MS)} (slowest median {worst_rtt[0]:.2f} ms, "
+          f"{worst_rtt[1]}, {worst_rtt[2]})")
+    print(f"  target: response ≤ {TARGET_BYTES // 1000} kB: "
+          f"{verdict(worst_raw[0] <= TARGET_BYTES)} (largest {kb(worst_raw[0])} uncompressed, "
+          f"{worst_raw[1]}; on the wire to Chromium ≤ {kb(worst_wire[0])} {worst_wire[2]})")
+    print(f"  check: every reply 200 and every graph a Patch: "
+          f"{verdict(fulls == 0)} ({fulls} full figures)")
+    print()
+
+    # (b) key press → every graph redrawn
+    print(f"(b) browser: ArrowRight → 3 graphs redrawn (plotly_afterplot) and readouts "
+          f"changed, {n_steps} steps per slider after {warm_steps} warm-up")
+    steps_all = []
+    for label, sid, _ in SLIDERS:
+        page = open_page(browser, server.base)
+        try:
+            steps_all.append((sid, browser_steps(page, label, sid, n_steps, warm_steps)))
+            points = page.evaluate(POINTS_JS, list(GRAPHS))
+        finally:
+            page.close()
+    for _sid, st in steps_all:
+        if not st.total:
+            print(f"  {st.label}: no step completed ({len(st.timeouts)} timed out: "
+                  f"{st.timeouts[:3]})")
+            continue
+        server_ms = median(chromium_rep[st.label].rtt_ms)
+        tot = median(st.total)
+        share = 100 * server_ms / tot
+        print(f"  {st.label}: key press → all redrawn median {tot:.1f} ms, p95 {p95(st.total):.1f}"
+              f" ms  {verdict(tot <= TARGET_REDRAW_MS)} (target ≤ {TARGET_REDRAW_MS:g} ms)"
+              + (f", {len(st.timeouts)} steps timed out" if st.timeouts else ""))
+        print(f"      server round trip {server_ms:.2f} ms = {share:.1f} % of it; "
+              f"browser {tot - server_ms:.1f} ms = {100 - share:.1f} %; "
+              f"ratio browser/server {(tot - server_ms) / server_ms:.0f}×")
+        if st.sent:
+            print(f"      medians after keydown: request sent {median(st.sent):.1f} ms, "
+                  f"response in {median(st.arrived):.1f} ms "
+                  f"(in flight {median(st.arrived) - median(st.sent):.1f} ms), "
+                  f"readouts {median(st.readouts):.1f} ms, last afterplot {tot:.1f} ms")
+        react = ", ".join(
+            f"{g[6:]} starts {median(st.react_start[g]):.1f} ms, takes "
+            f"{median(st.react_sync[g]):.1f} ms" for g in GRAPHS if g in st.react_sync)
+        if react:
+            busy = sum(median(st.react_sync[g]) for g in GRAPHS if g in st.react_sync)
+            print(f"      Plotly.react (synchronous part, median): {react}; "
+                  f"sum {busy:.1f} ms = {100 * busy / tot:.0f} %")
+    print("  points per trace (as drawn): " + "; ".join(
+        f"{p['id'][6:]} [{', '.join(str(t['n']) for t in p['traces'])}] "
+        f"({p['nodes']} SVG elements, {p['markers']} markers)" for p in points))
+    print()
+    print("Missing a target does not change the exit status (0): this is a benchmark, "
+          "not a test.")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
