@@ -27,6 +27,8 @@ def create_app(settings: Settings | None = None) -> Dash:
         serve_locally=True,
         url_base_pathname=settings.url_prefix,
     )
+    # flask-compress streams send_file responses and never closes the file: buffer them
+    app.server.config["COMPRESS_STREAMS"] = False
     app.layout = build_layout
     register(app)
     harden(app, settings)

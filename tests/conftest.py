@@ -10,3 +10,7 @@ settings.register_profile("ci", max_examples=200, deadline=None, derandomize=Tru
 settings.register_profile("dev", max_examples=200, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+# Fixtures of the browser tests (tests/browser.py): one live server and one Chromium per
+# session, a new page per test.
+from tests.browser import browser, browser_context, live_server, page  # noqa: E402, F401

@@ -82,7 +82,11 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store):
     if trigger is not None and trigger.endswith(".drag_value"):
         i = SLIDER_IDS.index(trigger.split(".")[0])
         if drags[i] is None or drags[i] == values[i]:
-            raise PreventUpdate  # a slider syncing drag_value to value, not a drag
+            if store is not None:
+                raise PreventUpdate  # a slider syncing drag_value to value, not a drag
+            # the sliders' mount-time sync can overtake (and cancel) the first render:
+            # then this call is the first render
+            trigger = None
     if trigger is None or trigger == ids.URL + ".search":
         params, messages = parse_query(search)
         set_controls = True

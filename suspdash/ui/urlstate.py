@@ -8,14 +8,18 @@ message naming the parameter, the value given and the allowed range.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from urllib.parse import parse_qs, urlencode
+
+import numpy as np
 
 __all__ = ["PARAMS", "PRESETS", "Param", "defaults", "encode_query", "format_number",
            "parse_query", "validate"]
 
 #: Longest query value looked at; anything longer is rejected unread.
 MAX_VALUE_CHARS = 64
+_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
 
 
 @dataclass(frozen=True)
@@ -60,14 +64,14 @@ def defaults() -> dict[str, float]:
 
 
 def format_number(x: float) -> str:
-    """Short faithful text for a URL or a message: 1e5, 0.3, 29.42, 300, -2.5e-4."""
+    """The shortest text that reads back as the same float: 1e5, 0.3, 29.42, 300, -2.5e-4."""
+    x = float(x)
     if x == 0:
         return "0"
     if abs(x) >= 1e5 or abs(x) < 1e-3:
-        mant, exp = f"{x:.12e}".split("e")
-        mant = mant.rstrip("0").rstrip(".")
+        mant, exp = np.format_float_scientific(x, unique=True, trim="-").split("e")
         return f"{mant}e{int(exp)}"
-    return f"{x:.12g}"
+    return np.format_float_positional(x, unique=True, trim="-")
 
 
 def validate(name: str, value) -> tuple[float | None, str | None]:
@@ -82,10 +86,9 @@ def validate(name: str, value) -> tuple[float | None, str | None]:
     if isinstance(value, str):
         if len(value) > MAX_VALUE_CHARS:
             return None, msg
-        try:
-            x = float(value.strip())
-        except ValueError:
+        if not _NUMBER.fullmatch(value.strip()):   # ASCII decimal only: no 1_00, no １００
             return None, msg
+        x = float(value.strip())
     elif isinstance(value, (int, float)):
         x = float(value)
     else:

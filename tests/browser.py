@@ -1,0 +1,335 @@
+"""Shared fixtures and helpers for the browser tests (Playwright + Debian's Chromium).
+
+One werkzeug server, one Chromium and one browser context per session, a new
+page per test. The page fixture records console errors and warnings, page
+errors and failed HTTP responses; every test ends with
+:func:`assert_console_clean`.
+
+Waits poll a condition in the page (``page.wait_for_function`` with a JS
+function string, or Playwright's ``expect``), never a fixed sleep.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from dataclasses import dataclass, field
+
+import numpy as np
+import pytest
+from werkzeug.serving import WSGIRequestHandler, make_server
+
+CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
+                 "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync", "--no-first-run", "--disable-quic"]
+VIEWPORT = {"width": 1280, "height": 720}
+TIMEOUT_MS = 15_000       # any single wait
+RENDER_TIMEOUT_MS = 10_000  # the first render of a page (~2 s here)
+GRAPHS = ("graph-locus", "graph-kappa", "graph-accel")
+
+
+# ------------------------------------------------------------------------------- fixtures
+
+class _QuietHandler(WSGIRequestHandler):
+    """No access log (errors are still logged, and the page records HTTP errors)."""
+
+    def log_request(self, code="-", size="-"):
+        pass
+
+
+@pytest.fixture(scope="session")
+def live_server():
+    """Base URL of ``app.server`` served by werkzeug in a thread, for the whole session."""
+    from app import app  # the repo root is on sys.path (rootdir, tests/ is a package)
+
+    server = make_server("127.0.0.1", 0, app.server, threaded=True,
+                         request_handler=_QuietHandler)
+    thread = threading.Thread(target=server.serve_forever, name="dash-test-server",
+                              daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_port}"
+    finally:
+        server.shutdown()
+        thread.join(timeout=10)
+        server.server_close()
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """Headless Debian Chromium, shared by the session. Fails (never skips) without it."""
+    if not os.access(CHROMIUM, os.X_OK):
+        pytest.fail(f"browser tests need Debian's Chromium at {CHROMIUM} (apt-get install "
+                    "chromium); it is missing. Never `playwright install` here.",
+                    pytrace=False)
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        chromium = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS,
+                                      headless=True)
+        try:
+            yield chromium
+        finally:
+            chromium.close()
+
+
+@dataclass
+class ConsoleLog:
+    """Console errors/warnings, uncaught page errors and HTTP errors seen by one page."""
+
+    problems: list[str] = field(default_factory=list)
+    callbacks: list[int] = field(default_factory=list)   # HTTP status of each callback
+
+    def on_console(self, msg) -> None:
+        if msg.type in ("error", "warning"):
+            self.problems.append(f"console.{msg.type}: {msg.text} ({msg.location})")
+
+    def on_page_error(self, err) -> None:
+        self.problems.append(f"page error: {err}")
+
+    def on_response(self, response) -> None:
+        if "/_dash-update-component" in response.url:
+            self.callbacks.append(response.status)
+        if response.status >= 400:
+            self.problems.append(f"HTTP {response.status}: {response.request.method} "
+                                 f"{response.url}")
+
+    def on_request_failed(self, request) -> None:
+        self.problems.append(f"request failed: {request.method} {request.url} "
+                             f"({request.failure})")
+
+
+_LOGS: dict[int, ConsoleLog] = {}
+
+# Counts the page's fetches in flight (Dash's callback requests), for :func:`wait_for_idle`.
+_PENDING_JS = """
+(() => {
+  window.__pending = 0;
+  window.__idleFrames = 0;
+  const fetch0 = window.fetch;
+  window.fetch = function (...args) {
+    window.__pending += 1;
+    return fetch0.apply(this, args).finally(() => { window.__pending -= 1; });
+  };
+})();
+"""
+
+
+@pytest.fixture(scope="session")
+def browser_context(browser):
+    """One context for the session: its HTTP cache spares each page Plotly's 4.8 MB.
+
+    Nothing else is shared between pages: the app keeps its state in the URL and in a
+    memory dcc.Store, and sets no cookies.
+    """
+    context = browser.new_context(viewport=VIEWPORT)
+    context.set_default_timeout(TIMEOUT_MS)
+    context.add_init_script(_PENDING_JS)
+    try:
+        yield context
+    finally:
+        context.close()
+
+
+@pytest.fixture
+def page(browser_context):
+    """A new 1280×720 page whose console is recorded (see :func:`assert_console_clean`)."""
+    pg = browser_context.new_page()
+    log = ConsoleLog()
+    pg.on("console", log.on_console)
+    pg.on("pageerror", log.on_page_error)
+    pg.on("response", log.on_response)
+    pg.on("requestfailed", log.on_request_failed)
+    _LOGS[id(pg)] = log
+    try:
+        yield pg
+    finally:
+        _LOGS.pop(id(pg), None)
+        pg.close()
+
+
+def console_log(pg) -> ConsoleLog:
+    return _LOGS[id(pg)]
+
+
+def assert_console_clean(pg) -> None:
+    """No console error or warning, no page error and no HTTP error so far."""
+    problems = console_log(pg).problems
+    assert not problems, "the browser console was not clean:\n" + "\n".join(problems)
+
+
+# --------------------------------------------------------------------------- reading the page
+
+# Fingerprint of the plotted data (names, lengths, sums): cheap to poll, changes with any value.
+_FINGERPRINT_JS = """
+(ids) => ids.map((id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  if (!gd || !gd._fullData) return null;
+  return gd._fullData.map((tr) => {
+    const sig = (a) => {
+      if (!a) return 'none';
+      let s = 0, w = 0;
+      for (let i = 0; i < a.length; i++) { s += a[i]; w += (i + 1) * a[i]; }
+      return a.length + ':' + s + ':' + w;
+    };
+    return tr.name + '|' + sig(tr.x) + '|' + sig(tr.y);
+  }).join(';');
+})
+"""
+
+_TRACES_JS = """
+(id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  return gd._fullData.map((tr) => ({
+    name: tr.name,
+    x: tr.x ? Array.from(tr.x) : [],
+    y: tr.y ? Array.from(tr.y) : [],
+  }));
+}
+"""
+
+# Rendered by the callback: branches, κ curves and both waveforms drawn, readouts filled.
+_RENDERED_JS = """
+() => {
+  const len = (id, i, k) => {
+    const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+    const tr = gd && gd._fullData && gd._fullData[i];
+    return tr && tr[k] ? tr[k].length : 0;
+  };
+  const ro = document.querySelector('#readouts');
+  return len('graph-locus', 0, 'x') > 0 && len('graph-kappa', 0, 'y') > 0
+    && len('graph-accel', 0, 'y') > 0 && len('graph-accel', 1, 'y') > 0
+    && len('graph-accel', 2, 'y') > 0 && !!ro && ro.innerText.includes('k₁');
+}
+"""
+
+
+@dataclass
+class Trace:
+    name: str
+    x: np.ndarray
+    y: np.ndarray
+
+
+def open_app(pg, base: str, query: str = "") -> None:
+    """Load the page and wait until the first callback has drawn everything."""
+    pg.goto(base + "/" + query)
+    wait_for_first_render(pg)
+
+
+def wait_for_first_render(pg) -> None:
+    """Until all plots and the readouts are filled; a clear failure if they never are."""
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+    try:
+        pg.wait_for_function(_RENDERED_JS, timeout=RENDER_TIMEOUT_MS)
+    except PlaywrightTimeout:
+        statuses = console_log(pg).callbacks
+        pytest.fail(f"the dashboard at {pg.url} never rendered within "
+                    f"{RENDER_TIMEOUT_MS / 1000:g} s: plots and readouts stayed empty "
+                    f"(HTTP status of the callback responses: {statuses}; a 204 means a "
+                    "PreventUpdate answered the call that superseded the first render)",
+                    pytrace=False)
+
+
+def traces(pg, graph: str) -> list[Trace]:
+    """The decoded data of each trace of a graph (``gd._fullData``, float32 → float64)."""
+    return [Trace(t["name"], np.asarray(t["x"], dtype=float), np.asarray(t["y"], dtype=float))
+            for t in pg.evaluate(_TRACES_JS, graph)]
+
+
+def fingerprint(pg, graphs=GRAPHS) -> list:
+    return pg.evaluate(_FINGERPRINT_JS, list(graphs))
+
+
+def wait_for_search(pg, expected: str) -> None:
+    """Until ``window.location.search`` is exactly ``expected``."""
+    pg.wait_for_function("(q) => window.location.search === q", arg=expected)
+
+
+def wait_for_search_change(pg, before: str) -> str:
+    pg.wait_for_function("(q) => window.location.search !== q", arg=before)
+    return search(pg)
+
+
+def wait_for_plots_change(pg, before: list, graphs=GRAPHS) -> None:
+    """Until every one of ``graphs`` plots other data than in fingerprint ``before``."""
+    pg.wait_for_function(
+        "([ids, before]) => { const now = (" + _FINGERPRINT_JS + ")(ids);"
+        " return now.every((f, i) => f !== null && f !== before[i]); }",
+        arg=[list(graphs), before])
+
+
+def wait_for_text_change(pg, selector: str, before: str) -> None:
+    pg.wait_for_function("([sel, t]) => document.querySelector(sel).innerText !== t",
+                         arg=[selector, before])
+
+
+def wait_for_idle(pg, frames: int = 3) -> None:
+    """Until no callback request has been in flight for ``frames`` animation frames."""
+    pg.evaluate("window.__idleFrames = 0")
+    pg.wait_for_function(
+        "(n) => { window.__idleFrames = window.__pending === 0 ? window.__idleFrames + 1 : 0;"
+        " return window.__idleFrames >= n; }", arg=frames)
+
+
+def search(pg) -> str:
+    return pg.evaluate("window.location.search")
+
+
+def text(pg, selector: str) -> str:
+    return pg.evaluate("(s) => document.querySelector(s).innerText", selector)
+
+
+def readout_cells(pg) -> dict[str, list[str]]:
+    """Row label → the row's cells, for both readout tables."""
+    return pg.evaluate("""() => {
+      const out = {};
+      document.querySelectorAll('#readouts tr').forEach((tr) => {
+        const th = tr.querySelector('th[scope=row]');
+        if (th) out[th.innerText.trim()] = Array.from(tr.querySelectorAll('td'))
+          .map((td) => td.innerText.trim());
+      });
+      return out;
+    }""")
+
+
+def slider_thumb(pg, slider_id: str):
+    return pg.locator(f"#{slider_id} [role=slider]")
+
+
+def slider_value(pg, slider_id: str) -> float:
+    return float(slider_thumb(pg, slider_id).get_attribute("aria-valuenow"))
+
+
+# ------------------------------------------------------------------------------- comparing
+
+def assert_close(plotted, expected, what: str, rtol: float = 1e-6) -> None:
+    """Equal to ``rtol`` relative to the largest |expected| (data travel as float32)."""
+    plotted, expected = np.asarray(plotted, float), np.asarray(expected, float)
+    assert plotted.shape == expected.shape, f"{what}: {plotted.shape} != {expected.shape}"
+    scale = float(np.max(np.abs(expected))) if expected.size else 0.0
+    err = float(np.max(np.abs(plotted - expected))) if expected.size else 0.0
+    assert err <= rtol * scale, f"{what}: max error {err:.3g} > {rtol:g} × {scale:.6g}"
+
+
+def assert_close_at_x(trace: Trace, f, what: str, rtol: float = 1e-6) -> None:
+    """``trace.y`` against ``f(trace.x)``: rtol of the max |f|, plus slope × float32 step of x.
+
+    The plotted x are float32 roundings of the times the app evaluated, so
+    f(x) may differ from the app's value by up to |f'|·ulp(x).
+    """
+    x = trace.x
+    expected = np.asarray(f(x), float)
+    assert trace.y.shape == expected.shape, f"{what}: {trace.y.shape} != {expected.shape}"
+    scale = float(np.max(np.abs(expected)))
+    with np.errstate(divide="ignore", invalid="ignore"):   # x repeated after rounding
+        slope = np.abs(np.gradient(expected, x)) if x.size > 1 else np.zeros_like(x)
+    slope = np.nan_to_num(slope, nan=0.0, posinf=0.0)
+    ulp = np.spacing(np.abs(x).astype(np.float32)).astype(float)
+    tol = rtol * scale + slope * ulp
+    bad = np.abs(trace.y - expected) > tol
+    assert not bad.any(), (
+        f"{what}: {int(bad.sum())} points off, first at x = {x[bad][0]:.9g}: "
+        f"{trace.y[bad][0]:.9g} plotted, {expected[bad][0]:.9g} expected")

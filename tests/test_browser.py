@@ -1,0 +1,395 @@
+"""The dashboard in a real headless Chromium: what is plotted is what the core computes.
+
+Every test opens its own page on the session's server, drives it as a
+person would (links, keyboard, mouse, buttons, Back) and compares the
+decoded plot data (``gd._fullData``) and the readouts with ``suspdash``
+called directly. Each ends by asserting the browser console stayed clean.
+"""
+
+from __future__ import annotations
+
+import gc
+import math
+import time
+import warnings
+from urllib.parse import parse_qs
+
+import numpy as np
+import pytest
+from playwright.sync_api import expect
+
+import suspdash as sd
+from suspdash.ui.format import fmt
+from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_query
+from tests.browser import (
+    GRAPHS,
+    assert_close,
+    assert_close_at_x,
+    assert_console_clean,
+    fingerprint,
+    open_app,
+    readout_cells,
+    search,
+    slider_thumb,
+    slider_value,
+    text,
+    traces,
+    wait_for_first_render,
+    wait_for_idle,
+    wait_for_plots_change,
+    wait_for_search,
+    wait_for_search_change,
+    wait_for_text_change,
+)
+
+pytestmark = [pytest.mark.browser]
+
+SWEEP_BA = np.logspace(0.0, 10.0, 400)   # the locus and κ sweep: the b/a slider's range
+LINK = "?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10"
+LINK_PARAMS = {"zeta": 0.5, "m": 400.0, "f_n": 1.5, "ba": 1e6, "f_in": 3.0, "Z": 10.0}
+TITLE = "suspdash: LQ optimal suspension regulator"
+
+
+# ------------------------------------------------------------------- the core, called directly
+
+def suspension(p: dict) -> sd.Suspension:
+    return sd.Suspension(p["m"], p["f_n"], p["zeta"])
+
+
+def url_params(query: str) -> dict:
+    """The parameters a query string holds (it must be complete and valid)."""
+    values, messages = parse_query(query)
+    assert not messages, f"the app wrote an invalid link {query!r}: {messages}"
+    return values
+
+
+def check_locus(pg, p: dict) -> None:
+    s = suspension(p)
+    sweep = sd.regulate(s, SWEEP_BA)
+    tr = traces(pg, "graph-locus")
+    for i in (0, 1):
+        assert_close(tr[i].x, sweep.poles[:, i].real, f"locus branch {i + 1}, Re λ")
+        assert_close(tr[i].y, sweep.poles[:, i].imag, f"locus branch {i + 1}, Im λ")
+    eig = np.linalg.eigvals(s.A)
+    passive = tr[2].x + 1j * tr[2].y
+    assert_close(np.sort_complex(passive).view(float), np.sort_complex(eig).view(float),
+                 "passive poles (eigenvalues of A)")
+    if p["ba"] > 0:
+        poles = sd.regulate(s, p["ba"]).poles
+        current = tr[3].x + 1j * tr[3].y
+        assert_close(np.sort_complex(current).view(float), np.sort_complex(poles).view(float),
+                     "current-b/a poles")
+    else:
+        assert tr[3].x.size == 0, "regulator off, yet a current-b/a pole is drawn"
+
+
+def check_kappa(pg, p: dict) -> None:
+    s = suspension(p)
+    sweep = sd.regulate(s, SWEEP_BA)
+    tr = traces(pg, "graph-kappa")
+    assert_close(tr[0].x, SWEEP_BA, "κ₁ b/a axis")
+    assert_close(tr[0].y, sweep.kappa1, "κ₁ over b/a")
+    if p["zeta"] > 0:
+        assert_close(tr[1].x, SWEEP_BA, "κ₂ b/a axis")
+        assert_close(tr[1].y, sweep.kappa2, "κ₂ over b/a")
+    if p["ba"] > 0:
+        reg = sd.regulate(s, p["ba"])
+        assert_close(tr[2].x, [p["ba"], p["ba"]], "κ markers, b/a")
+        assert_close(tr[2].y, [reg.kappa1, reg.kappa2], "κ markers, κ₁ and κ₂")
+    else:
+        assert tr[2].x.size == 0, "regulator off, yet κ markers are drawn"
+
+
+def check_accel(pg, p: dict) -> None:
+    s = suspension(p)
+    ba, f_in, Z = p["ba"], p["f_in"], p["Z"]
+    unc, ctrl, force = traces(pg, "graph-accel")
+    grid = sd.response_grid(sd.regulate(s, SWEEP_BA), f_in)
+    assert_close(ctrl.x, grid, "time grid of the controlled trace")
+    assert_close(unc.x, grid, "time grid of the uncontrolled trace")
+    assert_close_at_x(ctrl, lambda t: sd.half_sine_response(s, ba, f_in, Z, t).acceleration,
+                      f"controlled acceleration (b/a = {ba:g})")
+    assert_close_at_x(unc, lambda t: sd.half_sine_response(s, 0.0, f_in, Z, t).acceleration,
+                      "uncontrolled acceleration (b/a = 0)")
+    assert_close_at_x(force, lambda t: sd.half_sine_force(t, f_in, Z), "axle force")
+    if ba == 0:
+        np.testing.assert_array_equal(ctrl.y, unc.y, "b/a = 0: controlled ≠ uncontrolled")
+
+
+def check_readouts(pg, p: dict) -> None:
+    s = suspension(p)
+    reg = sd.regulate(s, p["ba"])
+    crit = sd.critical_ba(s)
+    t = sd.response_grid(sd.regulate(s, SWEEP_BA), p["f_in"])
+    mc = sd.response_metrics(sd.half_sine_response(s, p["ba"], p["f_in"], p["Z"], t))
+    mu = sd.response_metrics(sd.half_sine_response(s, 0.0, p["f_in"], p["Z"], t), ba=p["ba"])
+    rows = {label.split(" ")[0]: cells for label, cells in readout_cells(pg).items()}
+    expected = {
+        "b/a": fmt(p["ba"]) if p["ba"] > 0 else "0 (regulator off)",
+        "k₁": fmt(float(reg.k1)), "k₂": fmt(float(reg.k2)),
+        "κ₁": fmt(float(reg.kappa1)), "κ₂": fmt(float(reg.kappa2)),
+        "f_q": fmt(float(reg.f_q)), "ζ_q": fmt(float(reg.zeta_q)), "f_dq": fmt(float(reg.f_dq)),
+    }
+    if math.isfinite(crit) and crit > 0:
+        expected["critical"] = fmt(crit)
+    for key, value in expected.items():
+        assert rows[key][0] == value, f"readout {key}: {rows[key][0]!r}, core gives {value!r}"
+    cells = readout_cells(pg)
+    assert cells["peak |ẋ₂|"][:2] == [fmt(mc.peak_acceleration), fmt(mu.peak_acceleration)]
+    assert cells["stroke, peak |x₁|"][:2] == [fmt(1e3 * mc.peak_stroke),
+                                              fmt(1e3 * mu.peak_stroke)]
+
+
+def check_all(pg, p: dict) -> None:
+    """Every plot and the readouts agree with the core for parameters ``p``."""
+    check_locus(pg, p)
+    check_kappa(pg, p)
+    check_accel(pg, p)
+    check_readouts(pg, p)
+
+
+def press(pg, slider_id: str, key: str = "ArrowRight") -> str:
+    """Focus a slider's thumb, press a key, wait for the URL to follow; the new query."""
+    before_query, before_plots = search(pg), fingerprint(pg)
+    thumb = slider_thumb(pg, slider_id)
+    thumb.focus()
+    pg.keyboard.press(key)
+    query = wait_for_search_change(pg, before_query)
+    wait_for_plots_change(pg, before_plots, graphs=("graph-accel",))
+    return query
+
+
+def open_defaults(pg, base: str) -> None:
+    open_app(pg, base)
+    wait_for_search(pg, encode_query(defaults()))   # the first load completes the link
+
+
+# --------------------------------------------------------------------------------- a. a link
+
+def test_link_plots_the_core(page, live_server):
+    open_app(page, live_server, LINK)
+    assert search(page) == LINK   # a complete valid link is left alone
+    check_all(page, LINK_PARAMS)
+    assert text(page, "#message") == ""
+    assert_console_clean(page)
+
+
+def test_first_render_survives_the_sliders_drag_value_sync(page, live_server):
+    """On load every slider copies value into drag_value, which fires the callback again
+    (it answers PreventUpdate) while the first render may still be on its way; Dash drops
+    a superseded response. Hold the first response until the second request is out, as a
+    slow network or a busy server does, and the page must still render."""
+    held, released = [], []
+
+    def hold(route):
+        (route.continue_() if released else held.append(route))
+
+    page.route("**/_dash-update-component*", hold)
+    page.goto(live_server + "/" + LINK)
+    deadline = time.monotonic() + 10
+    while len(held) < 2 and time.monotonic() < deadline:
+        page.wait_for_timeout(20)   # poll: the sliders mount and sync on their own
+    assert held, "the page sent no callback request"
+    released.append(True)
+    for route in held:
+        route.continue_()
+    wait_for_first_render(page)
+    wait_for_search(page, LINK)
+    check_all(page, LINK_PARAMS)
+    assert_console_clean(page)
+
+
+def test_compressed_static_assets_close_their_files():
+    """What Chromium asks for: /assets/* compressed (zstd). The served file must be closed."""
+    from app import app
+
+    client = app.server.test_client()
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", ResourceWarning)
+        for asset in ("style.css", "dcc_functions.js"):
+            response = client.get(f"/assets/{asset}",
+                                  headers={"Accept-Encoding": "gzip, deflate, br, zstd"})
+            assert response.status_code == 200
+            response.get_data()
+            response.close()
+            del response
+        gc.collect()
+    leaks = [str(w.message) for w in caught if issubclass(w.category, ResourceWarning)]
+    assert not leaks, leaks
+
+
+# ------------------------------------------------------------------------------ b. keyboard
+
+def test_ba_slider_keyboard_moves_the_current_point(page, live_server):
+    open_defaults(page, live_server)
+    locus0, kappa0, accel0 = (traces(page, g) for g in GRAPHS)
+    before, readouts0 = fingerprint(page), text(page, "#readouts")
+    query = press(page, "slider-ba")
+    wait_for_plots_change(page, before)              # every graph moved
+    wait_for_text_change(page, "#readouts", readouts0)
+    p = url_params(query)
+    assert p["ba"] == pytest.approx(10**5.01, rel=1e-12)
+    assert {k: v for k, v in p.items() if k != "ba"} == {
+        k: v for k, v in defaults().items() if k != "ba"}
+    assert slider_value(page, "slider-ba") == pytest.approx(5.01)
+    check_all(page, p)
+    locus, kappa, accel = (traces(page, g) for g in GRAPHS)
+    for i in (0, 1, 2):   # branches and passive poles stay
+        np.testing.assert_array_equal(locus[i].x, locus0[i].x)
+    for i in (0, 1):      # κ curves stay
+        np.testing.assert_array_equal(kappa[i].y, kappa0[i].y)
+    np.testing.assert_array_equal(accel[0].y, accel0[0].y)   # the passive response stays
+    assert not np.array_equal(accel[1].y, accel0[1].y)
+    assert text(page, "#ba-value") == f"= {fmt(p['ba'])} kg²"
+    assert_console_clean(page)
+
+
+def test_zeta_slider_keyboard_moves_the_locus(page, live_server):
+    open_defaults(page, live_server)
+    locus0 = traces(page, "graph-locus")
+    before, readouts0 = fingerprint(page), text(page, "#readouts")
+    query = press(page, "slider-zeta")
+    wait_for_plots_change(page, before)
+    wait_for_text_change(page, "#readouts", readouts0)
+    assert parse_qs(query.lstrip("?"))["zeta"] == ["0.31"]
+    p = url_params(query)
+    assert slider_value(page, "slider-zeta") == pytest.approx(0.31)
+    check_all(page, {**defaults(), "zeta": 0.31})
+    locus = traces(page, "graph-locus")
+    assert not np.array_equal(locus[0].x, locus0[0].x), "the locus branches did not move"
+    assert p == {**defaults(), "zeta": 0.31}
+    assert_console_clean(page)
+
+
+# ---------------------------------------------------------------------------- c. mouse drag
+
+def test_m_slider_mouse_drag(page, live_server):
+    open_defaults(page, live_server)
+    before, query0 = fingerprint(page), search(page)
+    history0 = page.evaluate("history.length")
+    box = slider_thumb(page, "slider-m").bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for dx in range(10, 90, 10):
+        page.mouse.move(x + dx, y)
+    wait_for_plots_change(page, before, ("graph-kappa",))   # the plots follow the drag...
+    assert search(page) == query0                           # ...but the link waits
+    page.mouse.up()
+    query = wait_for_search_change(page, query0)
+    wait_for_plots_change(page, before)
+    wait_for_idle(page)
+    p = url_params(query)
+    assert p["m"] > 400, f"an 80-px drag to the right moved m only to {p['m']}"
+    assert {k: v for k, v in p.items() if k != "m"} == {
+        k: v for k, v in defaults().items() if k != "m"}
+    assert slider_value(page, "slider-m") == p["m"]
+    assert page.evaluate("history.length") == history0 + 1   # one entry for the whole drag
+    check_all(page, p)
+    assert_console_clean(page)
+
+
+# ------------------------------------------------------------------------------- d. presets
+
+def test_preset_buttons(page, live_server):
+    """Each button, in turn (every click changes something), sets its Table 4-1 case."""
+    open_app(page, live_server, LINK)
+    toggle = page.locator("#toggle-control input[type=checkbox]")
+    for name in [*PRESETS, "Defaults"]:
+        before = fingerprint(page, ("graph-accel",))
+        p = PRESETS.get(name, defaults())
+        page.get_by_role("button", name=name, exact=True).click()
+        wait_for_search(page, encode_query(p))
+        wait_for_plots_change(page, before, ("graph-accel",))
+        check_all(page, p)
+        if p["ba"] == 0:   # Fig. 4-5: the passive system
+            expect(toggle).not_to_be_checked()
+            unc, ctrl, _ = traces(page, "graph-accel")
+            np.testing.assert_array_equal(ctrl.y, unc.y, f"{name}: controlled ≠ uncontrolled")
+        else:              # including Fig. 4-6 right after 4-5: the regulator is back on
+            expect(toggle).to_be_checked()
+            assert slider_value(page, "slider-ba") == pytest.approx(math.log10(p["ba"]))
+        assert text(page, "#message") == "", name
+    assert_console_clean(page)
+
+
+# ---------------------------------------------------------------------------------- e. Back
+
+@pytest.mark.parametrize("slider_id", ["slider-zeta", "slider-ba"])
+def test_back_button_restores_the_previous_state(page, live_server, slider_id):
+    open_defaults(page, live_server)
+    first = press(page, slider_id)
+    wait_for_idle(page)
+    state1 = (slider_thumb(page, slider_id).get_attribute("aria-valuenow"),
+              {g: traces(page, g) for g in GRAPHS}, text(page, "#readouts"))
+    second = press(page, slider_id)
+    assert second != first
+    wait_for_idle(page)
+    before_back = fingerprint(page, ("graph-accel",))
+    history = page.evaluate("history.length")
+    page.go_back()
+    wait_for_search(page, first)
+    wait_for_plots_change(page, before_back, ("graph-accel",))
+    wait_for_idle(page)
+    assert page.evaluate("history.length") == history   # Back wrote no new entry
+    assert slider_thumb(page, slider_id).get_attribute("aria-valuenow") == state1[0]
+    for g in GRAPHS:
+        for now, then in zip(traces(page, g), state1[1][g], strict=True):
+            np.testing.assert_array_equal(now.x, then.x, f"{g} {now.name}: x after Back")
+            np.testing.assert_array_equal(now.y, then.y, f"{g} {now.name}: y after Back")
+    assert text(page, "#readouts") == state1[2]
+    assert search(page) == first
+    assert_console_clean(page)
+
+
+# ------------------------------------------------------------------------- f. invalid links
+
+def rejected_lines(pg) -> list[str]:
+    expect(pg.locator("#message")).to_be_visible()
+    return [li.inner_text() for li in pg.locator("#message li").all()]
+
+
+def test_invalid_link_names_every_rejected_value(page, live_server):
+    open_app(page, live_server, "?zeta=abc&m=-4&fn=nan&ba=1e99&fin=&Z=1e999")
+    lines = rejected_lines(page)
+    expected = [("ζ", "'abc'", "0 to 2"), ("m", "'-4'", "50 to 2000 kg"),
+                ("f_n", "'nan'", "0.2 to 5 Hz"), ("b/a", "'1e99'", "1 to 1e10 kg²"),
+                ("f_in", "''", "0.1 to 10 Hz"), ("Z", "'1e999'", "-1e6 to 1e6 N")]
+    assert len(lines) == len(expected), lines
+    for (label, given, allowed), line in zip(expected, lines, strict=True):
+        assert line.startswith(f"{label} = {given} rejected"), line
+        assert allowed in line, f"{line!r} does not give the range {allowed!r}"
+        assert "default" in line, line
+    wait_for_search(page, encode_query(defaults()))
+    check_all(page, defaults())
+    assert_console_clean(page)
+
+
+def test_link_with_text_and_missing_keys(page, live_server):
+    open_app(page, live_server, "?zeta=0.5&m=heavy&ba=1e6")
+    lines = rejected_lines(page)
+    assert any(li.startswith("m = 'heavy' rejected") and "50 to 2000 kg" in li for li in lines)
+    for label in ("f_n", "f_in", "Z"):
+        assert any(li.startswith(f"{label} missing") for li in lines), (label, lines)
+    assert not any(li.startswith(("ζ", "b/a")) for li in lines), lines
+    p = {**defaults(), "zeta": 0.5, "ba": 1e6}
+    wait_for_search(page, encode_query(p))
+    check_all(page, p)
+    assert_console_clean(page)
+
+
+# -------------------------------------------------------------------- g. title, narrow screen
+
+def test_title_and_phone_width(page, live_server):
+    page.set_viewport_size({"width": 390, "height": 844})
+    open_app(page, live_server)
+    expect(page).to_have_title(TITLE)
+    width = page.evaluate("document.documentElement.scrollWidth")
+    assert width <= 390 + 1, f"the page is {width} px wide at a 390-px viewport"
+    for g in GRAPHS:
+        graph = page.locator(f"#{g} .js-plotly-plot")
+        graph.scroll_into_view_if_needed()
+        expect(graph).to_be_visible()
+        box = graph.bounding_box()
+        assert box["width"] > 200 and box["x"] >= 0 and box["x"] + box["width"] <= 391, (g, box)
+    assert_console_clean(page)

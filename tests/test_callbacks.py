@@ -1,0 +1,298 @@
+"""The one callback, called directly (no browser, no Dash server).
+
+``update(trigger, search, values, drags, Z, toggle, store)`` returns, in order:
+the URL's search, the five slider values, Z, the regulator toggle, the three
+figures, the readouts, the message, the b/a label and the view store.
+"""
+
+from __future__ import annotations
+
+import base64
+import itertools
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import plotly.graph_objects as go
+import pytest
+from dash import Patch, no_update
+from dash._utils import stringify_id
+from dash.exceptions import PreventUpdate
+from plotly.io.json import to_json_plotly
+
+import suspdash as sd
+from suspdash.ui import ids
+from suspdash.ui.callbacks import _trigger, read_controls, update
+from suspdash.ui.figures import SWEEP_BA
+from suspdash.ui.format import fmt
+from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_query
+
+URL, SLIDERS, Z_OUT, TOGGLE, FIGS, READOUTS, MESSAGE, BA_LABEL, STORE = (
+    0, slice(1, 6), 6, 7, slice(8, 11), 11, 12, 13, 14)
+LAYOUT_VALUES = [0.3, 300.0, 1.0, 5.0, 2.0]   # the sliders as the layout creates them
+NO_DRAG = [None] * 5
+DEFAULT_QUERY = encode_query(defaults())
+
+
+def first_render(search: str = DEFAULT_QUERY, trigger: str | None = "url.search"):
+    return update(trigger, search, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"], None)
+
+
+def slider_values(p: dict) -> list[float]:
+    return [p["zeta"], p["m"], p["f_n"], math.log10(p["ba"]) if p["ba"] > 0 else 5.0, p["f_in"]]
+
+
+def operations(patch: Patch) -> dict[tuple, object]:
+    """location → assigned value of every operation of a Patch."""
+    return {tuple(op["location"]): op["params"].get("value")
+            for op in patch.to_plotly_json()["operations"]}
+
+
+def message_lines(message) -> list[str]:
+    if not message:
+        return []
+    _strong, ul = message
+    return [li.children for li in ul.children]
+
+
+def decode(array: dict) -> np.ndarray:
+    return np.frombuffer(base64.b64decode(array["bdata"]), dtype=array["dtype"])
+
+
+def nonfinite(obj, path: str = "out"):
+    """Paths to every NaN or ±inf in an output, typed arrays (bdata) decoded."""
+    if hasattr(obj, "to_plotly_json"):        # components, Patch, no_update
+        obj = obj.to_plotly_json()
+    if isinstance(obj, dict):
+        if {"dtype", "bdata"} <= obj.keys():
+            bad = ~np.isfinite(decode(obj))
+            return [f"{path}[{i}]" for i in np.flatnonzero(bad)[:3]]
+        return [p for k, v in obj.items() for p in nonfinite(v, f"{path}.{k}")]
+    if isinstance(obj, (list, tuple)):
+        return [p for i, v in enumerate(obj) for p in nonfinite(v, f"{path}[{i}]")]
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return [path]
+    return []
+
+
+def assert_all_finite(out) -> None:
+    text = to_json_plotly(list(out))
+    assert "NaN" not in text and "Infinity" not in text
+    bad = nonfinite(list(out))   # to_json_plotly turns NaN into null: look at the values too
+    assert not bad, f"non-finite values at {bad[:10]}"
+
+
+# ------------------------------------------------------------------------------ first render
+
+@pytest.mark.parametrize("trigger", [None, "url.search"])
+def test_first_render_returns_full_figures(trigger):
+    out = first_render("", trigger)
+    assert out[URL] == DEFAULT_QUERY          # an empty link is completed
+    assert list(out[SLIDERS]) == LAYOUT_VALUES
+    assert out[Z_OUT] == 29.42 and out[TOGGLE] == ["on"]
+    for fig in out[FIGS]:
+        assert isinstance(fig, dict) and {"data", "layout"} <= fig.keys()
+        go.Figure(fig)                        # plotly accepts it (validation: tests only)
+    _locus, kappa, accel = out[FIGS]
+    s = sd.Suspension(300.0, 1.0, 0.3)
+    np.testing.assert_allclose(decode(kappa["data"][0]["y"]),
+                               sd.regulate(s, SWEEP_BA).kappa1, rtol=1e-6)
+    assert len(decode(accel["data"][1]["y"])) == len(decode(accel["data"][1]["x"])) > 100
+    assert out[MESSAGE] == []
+    assert out[BA_LABEL] == "= 1×10⁵ kg²"
+
+
+def test_first_render_of_a_complete_link_writes_no_url():
+    out = first_render("?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10")
+    assert out[URL] is no_update
+    assert list(out[SLIDERS]) == [0.5, 400.0, 1.5, 6.0, 3.0] and out[Z_OUT] == 10.0
+
+
+def test_store_keys():
+    store = first_render()[STORE]
+    assert store == {"curves": [300.0, 1.0, 0.3], "grid": [300.0, 1.0, 0.3, 2.0, 29.42]}
+
+
+def test_a_sync_before_anything_is_rendered_renders_everything():
+    """The sliders copy value into drag_value when they mount. If that call supersedes the
+    first render in the browser (store still None), it must render, not PreventUpdate."""
+    out = update("slider-m.drag_value", DEFAULT_QUERY, LAYOUT_VALUES, LAYOUT_VALUES, 29.42,
+                 ["on"], None)
+    assert all(isinstance(fig, dict) for fig in out[FIGS])
+    assert out[READOUTS]
+
+
+# ----------------------------------------------------------------------------- slider changes
+
+def test_slider_change_patches_and_writes_the_url():
+    store = first_render()[STORE]
+    values = [0.3, 300.0, 1.0, 6.0, 2.0]
+    out = update("slider-ba.value", DEFAULT_QUERY, values, NO_DRAG, 29.42, ["on"], store)
+    assert out[URL] == encode_query({**defaults(), "ba": 1e6})
+    assert all(v is no_update for v in out[SLIDERS]) and out[Z_OUT] is no_update
+    assert out[TOGGLE] == ["on"]
+    assert all(isinstance(fig, Patch) for fig in out[FIGS])
+    locus = operations(out[FIGS][0])
+    assert ("data", 0, "x") not in locus      # b/a alone moves the marker, not the branches
+    poles = sd.regulate(sd.Suspension(300.0, 1.0, 0.3), 1e6).poles
+    assert locus[("data", 3, "x")] == pytest.approx(poles.real.tolist(), rel=1e-12)
+    accel = operations(out[FIGS][2])
+    assert ("data", 0, "y") not in accel      # the passive response stays
+    assert out[BA_LABEL] == "= 1×10⁶ kg²"
+
+
+def test_drag_value_change_patches_without_writing_the_url():
+    store = first_render()[STORE]
+    drags = [0.3, 500.0, 1.0, 5.0, 2.0]
+    out = update("slider-m.drag_value", DEFAULT_QUERY, LAYOUT_VALUES, drags, 29.42, ["on"],
+                 store)
+    assert out[URL] is no_update
+    assert all(isinstance(fig, Patch) for fig in out[FIGS])
+    kappa = operations(out[FIGS][1])
+    expected = sd.regulate(sd.Suspension(500.0, 1.0, 0.3), SWEEP_BA).kappa1
+    np.testing.assert_allclose(decode(kappa[("data", 0, "y")]), expected, rtol=1e-6)
+    assert out[STORE]["curves"] == [500.0, 1.0, 0.3]
+
+
+@pytest.mark.parametrize("drag", [300.0, None])
+def test_drag_value_equal_to_value_is_no_update(drag):
+    store = first_render()[STORE]
+    drags = [None, drag, None, None, None]
+    with pytest.raises(PreventUpdate):
+        update("slider-m.drag_value", DEFAULT_QUERY, LAYOUT_VALUES, drags, 29.42, ["on"], store)
+
+
+def test_read_controls_takes_the_dragged_slider_and_the_toggle():
+    values, drags = [0.3, 300.0, 1.0, 6.0, 2.0], [0.3, 800.0, 1.0, 7.0, 2.0]
+    p, msgs = read_controls("slider-m.drag_value", DEFAULT_QUERY, values, drags, 29.42, ["on"])
+    assert p == {**defaults(), "m": 800.0, "ba": 1e6} and msgs == []
+    p, _ = read_controls("slider-zeta.value", DEFAULT_QUERY, values, NO_DRAG, 29.42, [])
+    assert p["ba"] == 0.0                      # regulator off
+    p, _ = read_controls("slider-ba.value", DEFAULT_QUERY, values, NO_DRAG, 29.42, [])
+    assert p["ba"] == 1e6                      # moving b/a turns it back on
+
+
+# ---------------------------------------------------------------------------- Back / Forward
+
+def test_url_trigger_sets_the_controls_and_writes_no_url():
+    store = first_render()[STORE]
+    p = {"zeta": 0.7, "m": 1200.0, "f_n": 2.5, "ba": 1e8, "f_in": 4.0, "Z": -5.0}
+    out = update("url.search", encode_query(p), LAYOUT_VALUES, NO_DRAG, 29.42, ["on"], store)
+    assert out[URL] is no_update
+    assert list(out[SLIDERS]) == pytest.approx(slider_values(p), rel=1e-12)
+    assert out[Z_OUT] == -5.0 and out[TOGGLE] == ["on"]
+    assert all(isinstance(fig, Patch) for fig in out[FIGS])
+    assert out[STORE] == {"curves": [1200.0, 2.5, 0.7], "grid": [1200.0, 2.5, 0.7, 4.0, -5.0]}
+
+
+def test_url_trigger_with_regulator_off_unticks_the_toggle():
+    store = first_render()[STORE]
+    out = update("url.search", encode_query({**defaults(), "ba": 0.0}), LAYOUT_VALUES, NO_DRAG,
+                 29.42, ["on"], store)
+    assert out[TOGGLE] == [] and out[BA_LABEL] == "= 0 kg² (regulator off)"
+
+
+# ------------------------------------------------------------------------------------- Z
+
+@pytest.mark.parametrize("Z", [None, "abc", "", 2e6, -1e7, float("nan"), float("inf")])
+def test_invalid_Z_is_named_and_the_url_keeps_its_Z(Z):
+    query = encode_query({**defaults(), "Z": 10.0})
+    store = first_render(query)[STORE]
+    out = update("input-Z.value", query, LAYOUT_VALUES, NO_DRAG, Z, ["on"], store)
+    lines = message_lines(out[MESSAGE])
+    assert len(lines) == 1, lines
+    assert lines[0].startswith("Z = "), lines
+    assert "-1e6 to 1e6 N" in lines[0], lines      # the range and the unit
+    assert "keeping the previous value" in lines[0]
+    assert out[URL] is no_update                   # the link still says Z = 10
+    assert out[STORE]["grid"][-1] == 10.0
+
+
+def test_valid_Z_is_written_to_the_url():
+    store = first_render()[STORE]
+    out = update("input-Z.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, -100, ["on"], store)
+    assert out[URL] == encode_query({**defaults(), "Z": -100.0}) and out[MESSAGE] == []
+
+
+# ---------------------------------------------------------------------------------- presets
+
+def preset_trigger(name: str) -> str:
+    return stringify_id({"type": ids.PRESET, "index": name}) + ".n_clicks"
+
+
+def test_preset_trigger_string():
+    assert preset_trigger("Fig. 4-2") == '{"index":"Fig. 4-2","type":"preset"}.n_clicks'
+
+    ctx = SimpleNamespace(triggered=[{"prop_id": preset_trigger("Fig. 4-2"), "value": 1}],
+                          inputs={})
+    assert _trigger(ctx) == '{"index":"Fig. 4-2","type":"preset"}.n_clicks'
+
+
+def test_trigger_prefers_a_slider_commit_and_skips_mount_syncs():
+    commit = SimpleNamespace(
+        triggered=[{"prop_id": "slider-m.drag_value", "value": 500},
+                   {"prop_id": "slider-m.value", "value": 500}],
+        inputs={"slider-m.value": 500})
+    assert _trigger(commit) == "slider-m.value"
+    mount = SimpleNamespace(
+        triggered=[{"prop_id": "slider-zeta.drag_value", "value": 0.3},
+                   {"prop_id": "slider-m.drag_value", "value": 700}],
+        inputs={"slider-zeta.value": 0.3, "slider-m.value": 300})
+    assert _trigger(mount) == "slider-m.drag_value"
+    assert _trigger(SimpleNamespace(triggered=[{"prop_id": ".", "value": None}],
+                                    inputs={})) is None
+
+
+@pytest.mark.parametrize("name", [*PRESETS, "defaults"])
+def test_preset_sets_controls_and_url(name):
+    store = first_render("?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10")[STORE]
+    p = PRESETS.get(name, defaults())
+    out = update(preset_trigger(name), "?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10",
+                 [0.5, 400.0, 1.5, 6.0, 3.0], NO_DRAG, 10.0, ["on"], store)
+    assert out[URL] == encode_query(p)
+    assert list(out[SLIDERS]) == pytest.approx(slider_values(p), rel=1e-12)
+    assert out[Z_OUT] == p["Z"]
+    assert out[TOGGLE] == (["on"] if p["ba"] > 0 else [])
+    assert out[BA_LABEL] == ("= 0 kg² (regulator off)" if p["ba"] == 0 else f"= {fmt(p['ba'])} kg²")
+
+
+def test_fig_4_5_plots_the_passive_response_twice():
+    store = first_render()[STORE]
+    out = update(preset_trigger("Fig. 4-5"), DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 29.42,
+                 ["on"], store)
+    accel = operations(out[FIGS][2])
+    locus = operations(out[FIGS][0])
+    t = sd.response_grid(sd.regulate(sd.Suspension(300.0, 1.0, 0.3), SWEEP_BA), 2.0)
+    passive = sd.half_sine_response(sd.Suspension(300.0, 1.0, 0.3), 0.0, 2.0, 29.42, t)
+    np.testing.assert_allclose(decode(accel[("data", 1, "y")]), passive.acceleration,
+                               rtol=1e-6, atol=1e-6 * np.max(np.abs(passive.acceleration)))
+    assert locus[("data", 3, "x")] == []           # no current-b/a marker
+
+
+# ------------------------------------------------------------------------- no NaN, no inf
+
+CORNERS = list(itertools.product((0.0, 2.0), (50.0, 2000.0), (0.2, 5.0), (0.0, 1.0, 1e10),
+                                 (0.1, 10.0), (-1e6, 1e6)))
+
+
+@pytest.mark.parametrize(("zeta", "m", "f_n", "ba", "f_in", "Z"), CORNERS)
+def test_outputs_are_finite_at_the_slider_extremes(zeta, m, f_n, ba, f_in, Z):
+    p = {"zeta": zeta, "m": m, "f_n": f_n, "ba": ba, "f_in": f_in, "Z": Z}
+    query = encode_query(p)
+    assert parse_query(query) == (p, [])
+    full = first_render(query)
+    assert_all_finite(full)
+    # and as a Patch, arriving from the defaults (Back to this link)
+    patch = update("url.search", query, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
+                   first_render()[STORE])
+    assert_all_finite(patch)
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.01, 1.0, 2.0])
+def test_outputs_are_finite_when_zeta_moves(zeta):
+    store = first_render()[STORE]
+    values = [zeta, 300.0, 1.0, 5.0, 2.0]
+    out = update("slider-zeta.value", DEFAULT_QUERY, values, NO_DRAG, 29.42, ["on"], store)
+    assert_all_finite(out)
+    assert_all_finite(update("slider-zeta.drag_value", DEFAULT_QUERY, LAYOUT_VALUES, values,
+                             29.42, ["on"], store))
