@@ -2,7 +2,10 @@
 
 It starts the production server exactly as deployed (``gunicorn --workers 2 --threads 4
 --no-control-socket -b 127.0.0.1:PORT app:server`` from the repository root, on a free port;
-gunicorn also reads ./gunicorn.conf.py when present) and waits for ``GET /health`` == 200.
+gunicorn also reads ./gunicorn.conf.py when present; SUSPDASH_URL_PREFIX and the
+SUSPDASH_AUTH_* variables are left out of its environment) and waits for ``GET /health``
+== 200. The environment is printed first: CPUs, load average, the versions of dash, plotly
+(and plotly.js), gunicorn, orjson, flask-compress, playwright and Chromium.
 
 (a) Server round trip. Headless Chromium (Debian's /usr/bin/chromium through Playwright)
     opens the page; the POST body of ``/_dash-update-component`` that the browser sends
@@ -28,15 +31,18 @@ gunicorn also reads ./gunicorn.conf.py when present) and waits for ``GET /health
     and how many points each trace has.
 
 Targets (PASS/MISS printed; missing one does not change the exit status, 0):
-server round trip median ≤ 5 ms, response ≤ 60 kB uncompressed, key press → all graphs
-redrawn ≤ 50 ms median.
+server round trip median ≤ 5 ms (judged with Chromium's Accept-Encoding, and over every
+encoding), response ≤ 60 kB uncompressed (the bytes on the wire are printed beside it),
+key press → all graphs redrawn ≤ 50 ms median. The machine is shared: read the load
+average printed with the figures.
 
 gunicorn and Chromium are stopped at the end in every case (also on an error, Ctrl-C or
-SIGTERM). Chromium is never downloaded (no ``playwright install``).
+SIGTERM; gunicorn also gets SIGTERM if this script is killed outright). Chromium is never
+downloaded (no ``playwright install``).
 
 Run::
 
-    cd /work/main && .venv/bin/python bench/latency.py              # about a minute
+    cd /work/main && .venv/bin/python bench/latency.py              # about 35 s
     cd /work/main && .venv/bin/python bench/latency.py --quick      # fewer requests and steps
     cd /work/main && .venv/bin/python bench/latency.py --requests 1000 --steps 100
 """
@@ -202,6 +208,15 @@ def _terminate(signum, frame):
     raise SystemExit(128 + signum)   # runs every `finally`: gunicorn and Chromium are stopped
 
 
+def _die_with_parent() -> None:
+    """In the child before exec (Linux): SIGTERM when this script dies, even by SIGKILL."""
+    try:
+        import ctypes
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)   # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -240,7 +255,7 @@ def chromium_version() -> str:
 
 
 def kb(n: float) -> str:
-    return f"{n / 1000:.1f} kB"
+    return f"{n / 1000:.1f} kB"   # kB = 1000 B
 
 
 # -------------------------------------------------------------------------------- the server
@@ -265,7 +280,7 @@ class Server:
                             "SUSPDASH_PORT", "SUSPDASH_BIND_HOST")}
         self.proc = subprocess.Popen(self.cmd, cwd=ROOT, env=env, stdout=self.log,
                                      stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                     start_new_session=True)
+                                     start_new_session=True, preexec_fn=_die_with_parent)
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:
@@ -286,19 +301,24 @@ class Server:
         return "\n".join(text[-n:])
 
     def stop(self) -> None:
-        """SIGTERM to gunicorn's process group (master and workers), SIGKILL if it lingers."""
-        if self.proc is not None and self.proc.poll() is None:
+        """SIGTERM to gunicorn's process group (master and workers), SIGKILL if it lingers.
+
+        The group is the one this script created (start_new_session): its id is the
+        master's pid, and a group id is not reused while any of its members lives.
+        """
+        proc = self.proc
+        if proc is not None:
+            died_first = proc.poll() is not None
             try:
-                os.killpg(self.proc.pid, signal.SIGTERM)
-                self.proc.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                os.killpg(self.proc.pid, signal.SIGKILL)
-                self.proc.wait(timeout=5)
-            except ProcessLookupError:
-                pass
-        if self.proc is not None:
-            try:   # workers left behind by a master that died first
-                os.killpg(self.proc.pid, signal.SIGKILL)
+                if died_first:
+                    os.killpg(proc.pid, signal.SIGKILL)   # workers of a master that died
+                else:
+                    os.killpg(proc.pid, signal.SIGTERM)
+                    try:
+                        proc.wait(timeout=15)
+                    except subprocess.TimeoutExpired:
+                        os.killpg(proc.pid, signal.SIGKILL)
+                        proc.wait(timeout=5)
             except (ProcessLookupError, PermissionError):
                 pass
         self.log.close()
@@ -325,6 +345,7 @@ class Replay:
     content_encoding: set = field(default_factory=set)
     ops: dict = field(default_factory=dict)       # graph → set of operation counts
     full_figures: int = 0
+    largest: bytes = b""                          # the largest reply, uncompressed
 
 
 def open_page(browser, base: str):
@@ -442,11 +463,19 @@ def replay(server: Server, cap: Captured, encoding: str, n: int, warmup: int,
             counter[0] += 1
             value = round(lo + (hi - lo) * ((counter[0] * GOLDEN) % 1.0), 9)
             body = with_value(cap, value)
-            t0 = time.perf_counter()
-            conn.request("POST", cap.path, body=body, headers=headers)
-            resp = conn.getresponse()
-            data = resp.read()
-            t1 = time.perf_counter()
+            for attempt in (1, 2):   # once more on a new connection if the server closed it
+                try:
+                    t0 = time.perf_counter()
+                    conn.request("POST", cap.path, body=body, headers=headers)
+                    resp = conn.getresponse()
+                    data = resp.read()
+                    t1 = time.perf_counter()
+                    break
+                except (ConnectionError, http.client.HTTPException):
+                    conn.close()
+                    if attempt == 2:
+                        raise
+                    conn = http.client.HTTPConnection("127.0.0.1", server.port, timeout=30)
             enc = resp.getheader("Content-Encoding")
             raw = decode(data, enc)
             check_reply(resp.status, raw, rep, f"{cap.label} ({encoding})")
@@ -455,6 +484,8 @@ def replay(server: Server, cap: Captured, encoding: str, n: int, warmup: int,
                 rep.wire_bytes.append(len(data))
                 rep.raw_bytes.append(len(raw))
                 rep.content_encoding.add(enc or "identity")
+                if len(raw) > len(rep.largest):
+                    rep.largest = raw
     finally:
         conn.close()
     return rep
@@ -471,6 +502,24 @@ def ops_text(rep: Replay) -> str:
                 else str(counts[0])
             parts.append(f"{g[6:]} {txt}")
     return ", ".join(parts)
+
+
+def where_bytes(raw: bytes) -> str:
+    """Bytes per output of a reply (JSON as sent) and its largest Patch operations."""
+    reply = json.loads(raw)["response"]
+    size = {k: len(json.dumps(v, separators=(",", ":"), ensure_ascii=False).encode())
+            for k, v in reply.items()}
+    ops = []
+    for g in GRAPHS:
+        fig = reply.get(g, {}).get("figure") or {}
+        for op in fig.get("operations", []):
+            loc = ".".join(str(x) for x in op.get("location", []))
+            ops.append((len(json.dumps(op, separators=(",", ":")).encode()), f"{g[6:]} {loc}"))
+    ops.sort(reverse=True)
+    outputs = ", ".join(f"{k.replace('graph-', '')} {kb(v)}"
+                        for k, v in sorted(size.items(), key=lambda kv: -kv[1])[:5])
+    top = ", ".join(f"{name} {kb(n)}" for n, name in ops[:5])
+    return f"by output: {outputs}; largest operations: {top}"
 
 
 def total_ops(rep: Replay) -> str:
@@ -554,6 +603,8 @@ def print_replays(cap: Captured, reps: list[Replay]) -> None:
         print(f"    {rep.encoding:<24} {median(rep.rtt_ms):6.2f}ms {p95(rep.rtt_ms):6.2f}ms   "
               f"{kb(median(rep.wire_bytes)) + ' ' + enc:<20} {kb(median(rep.raw_bytes)):>12}   "
               f"{total_ops(rep)} ({ops_text(rep)})")
+    largest = max((r.largest for r in reps), key=len)
+    print(f"    largest reply ({kb(len(largest))}) {where_bytes(largest)}")
 
 
 def main(argv=None) -> int:
@@ -628,8 +679,11 @@ def run(server: Server, browser, n_req: int, warm_req: int, n_steps: int,
     worst_wire = max((max(r.wire_bytes), lab, "/".join(sorted(r.content_encoding)))
                      for lab, r in chromium_rep.items())
     fulls = sum(r.full_figures for reps in results.values() for r in reps)
+    worst_chromium = max((median(r.rtt_ms), lab) for lab, r in chromium_rep.items())
     print(f"  target: server round trip median ≤ {TARGET_RTT_MS:g} ms: "
-          f"{verdict(worst_rtt[0] <= TARGET_RTT_MS)} (slowest median {worst_rtt[0]:.2f} ms, "
+          f"{verdict(worst_chromium[0] <= TARGET_RTT_MS)} as Chromium asks (slowest median "
+          f"{worst_chromium[0]:.2f} ms, {worst_chromium[1]}); every encoding: "
+          f"{verdict(worst_rtt[0] <= TARGET_RTT_MS)} (slowest {worst_rtt[0]:.2f} ms, "
           f"{worst_rtt[1]}, {worst_rtt[2]})")
     print(f"  target: response ≤ {TARGET_BYTES // 1000} kB: "
           f"{verdict(worst_raw[0] <= TARGET_BYTES)} (largest {kb(worst_raw[0])} uncompressed, "

@@ -6,6 +6,7 @@ server at start-up with a message naming the variable (never a silent default).
 
 from __future__ import annotations
 
+import functools
 import hmac
 import os
 import secrets
@@ -82,6 +83,12 @@ def _parse_users(text: str, source: str) -> dict:
     return users
 
 
+@functools.lru_cache(maxsize=64)
+def _check_hash(stored: str, password: str) -> bool:
+    """A pure function memoised: scrypt costs ~65 ms and runs on every request."""
+    return check_password_hash(stored, password)
+
+
 def load_users(settings: Settings):
     """An auth function for dash-auth that accepts plain or werkzeug-hashed passwords."""
     table = dict(settings.users)
@@ -91,7 +98,7 @@ def load_users(settings: Settings):
         if stored is None or password is None:
             return False
         if stored.startswith(("scrypt:", "pbkdf2:")):
-            return check_password_hash(stored, password)
+            return _check_hash(stored, password)
         return hmac.compare_digest(stored.encode(), password.encode())
 
     return check
@@ -119,7 +126,18 @@ def harden(app, settings: Settings) -> None:
 
     if settings.users:
         import dash_auth
+        from flask import request
+
+        health = f"{settings.url_prefix}health"
+
+        # Answer the health check before dash-auth runs. Its own public_routes would
+        # also open Dash's layout and let a callback through whose input claims a
+        # public pathname, so it gets none.
+        @server.before_request
+        def _health_is_public():
+            if request.path == health:
+                return app.serve_health()
+            return None
 
         dash_auth.BasicAuth(app, auth_func=load_users(settings),
-                            public_routes=[f"{settings.url_prefix}health"],
                             secret_key=settings.secret_key)

@@ -1,0 +1,254 @@
+"""The production server in a real browser: gunicorn with gunicorn.conf.py, Basic auth on.
+
+gunicorn runs as a subprocess on a free 127.0.0.1 port with SUSPDASH_AUTH_USERS set,
+as a team would run it (the Docker image runs the same command). Plain HTTP checks the
+authentication; then Chromium, logged in through ``http_credentials``, uses every
+control (each slider by keyboard, the Z input, the regulator checkbox, each preset
+button) under the app's Content-Security-Policy, and no CSP violation, console error
+or failed request may happen.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import secrets
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from base64 import b64encode
+from pathlib import Path
+
+import pytest
+
+from suspdash.ui.urlstate import PRESETS, defaults, encode_query
+
+pytestmark = pytest.mark.browser
+
+ROOT = Path(__file__).resolve().parents[1]
+USER = "team"
+PASSWORD = secrets.token_urlsafe(16)
+SLIDERS = ("slider-zeta", "slider-m", "slider-fn", "slider-ba", "slider-fin")
+TIMEOUT_MS = 15_000
+
+# Registered before any script of the page runs: every CSP violation is kept in window.__csp.
+_CSP_LISTENER = """
+window.__csp = [];
+document.addEventListener('securitypolicyviolation', (e) => {
+  window.__csp.push(e.violatedDirective + ' blocked ' + (e.blockedURI || 'inline')
+                    + ' at ' + e.sourceFile + ':' + e.lineNumber + ' ' + (e.sample || ''));
+});
+"""
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _get(url: str, auth: tuple[str, str] | None = None):
+    """(status, headers) of a GET, no proxy, optional Basic auth."""
+    req = urllib.request.Request(url)
+    if auth:
+        req.add_header("Authorization",
+                       "Basic " + b64encode(f"{auth[0]}:{auth[1]}".encode()).decode())
+    opener = urllib.request.build_opener(urllib.request.ProxyHandler({}))
+    try:
+        with opener.open(req, timeout=10) as r:
+            r.read()
+            return r.status, r.headers
+    except urllib.error.HTTPError as e:
+        e.read()
+        e.close()
+        return e.code, e.headers
+
+
+@pytest.fixture(scope="module")
+def prod_server(tmp_path_factory):
+    """Base URL of `gunicorn -c gunicorn.conf.py app:server` with Basic auth on."""
+    port = _free_port()
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith("SUSPDASH_") and k not in ("DASH_DEBUG", "GUNICORN_CMD_ARGS")}
+    env.update(SUSPDASH_BIND_HOST="127.0.0.1", SUSPDASH_PORT=str(port),
+               SUSPDASH_WORKERS="2", SUSPDASH_THREADS="4", SUSPDASH_LOG_LEVEL="warning",
+               SUSPDASH_AUTH_USERS=f"{USER}:{PASSWORD},other:{secrets.token_urlsafe(16)}",
+               SUSPDASH_SECRET_KEY=secrets.token_hex(32))
+    log = tmp_path_factory.mktemp("gunicorn") / "gunicorn.log"
+    base = f"http://127.0.0.1:{port}"
+    with open(log, "wb") as out:
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "gunicorn", "-c", "gunicorn.conf.py", "app:server"],
+            cwd=ROOT, env=env, stdout=out, stderr=subprocess.STDOUT)
+    try:
+        deadline = time.monotonic() + 60
+        while True:
+            if proc.poll() is not None:
+                pytest.fail(f"gunicorn exited with {proc.returncode} at start-up:\n"
+                            + log.read_text(errors="replace"), pytrace=False)
+            try:
+                if _get(base + "/health")[0] == 200:
+                    break
+            except OSError:
+                pass
+            if time.monotonic() > deadline:
+                pytest.fail("gunicorn did not answer /health within 60 s:\n"
+                            + log.read_text(errors="replace"), pytrace=False)
+            time.sleep(0.2)
+        yield base
+    finally:
+        proc.terminate()   # SIGTERM: gunicorn's graceful stop
+        try:
+            code = proc.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            code = proc.wait()
+    text = log.read_text(errors="replace")
+    assert code == 0, f"gunicorn exited with {code} on SIGTERM:\n{text}"
+    assert "Traceback" not in text, text
+
+
+def test_basic_auth_over_plain_http(prod_server):
+    status, headers = _get(prod_server + "/")
+    assert status == 401, status
+    assert "basic" in (headers.get("WWW-Authenticate") or "").lower()
+    assert _get(prod_server + "/", (USER, PASSWORD + "x"))[0] == 401
+    assert _get(prod_server + "/", ("nobody", PASSWORD))[0] == 401
+    assert _get(prod_server + "/health")[0] == 200   # public, for the health check
+    status, headers = _get(prod_server + "/", (USER, PASSWORD))
+    assert status == 200
+    assert "script-src 'self' 'sha256-" in headers["Content-Security-Policy"]
+
+
+def _post(url: str, body: dict) -> int:
+    req = urllib.request.Request(url, data=json.dumps(body).encode(),
+                                 headers={"Content-Type": "application/json"})
+    opener = urllib.request.build_opener(urllib.request.ProxyHandler({}))
+    try:
+        with opener.open(req, timeout=10) as r:
+            r.read()
+            return r.status
+    except urllib.error.HTTPError as e:
+        e.read()
+        e.close()
+        return e.code
+
+
+def test_only_health_is_public(prod_server):
+    """Nothing but the health endpoint answers without credentials: not Dash's layout or
+    callback map, and no callback, whatever its body claims (dash-auth lets a callback
+    through whose inputs hold a pathname matching a public route)."""
+    for path in ("/_dash-layout", "/_dash-dependencies", "/assets/style.css"):
+        assert _get(prod_server + path)[0] == 401, path
+    inputs = [{"id": "url", "property": "search", "value": ""}]
+    body = {"output": "..url.search..", "outputs": [{"id": "url", "property": "search"}],
+            "inputs": inputs, "changedPropIds": [], "state": []}
+    assert _post(prod_server + "/_dash-update-component", body) == 401
+    inputs[0] = {"id": "url", "property": "pathname", "value": "/health"}
+    assert _post(prod_server + "/_dash-update-component", body) == 401, \
+        "a callback forged with pathname=/health ran without credentials"
+
+
+def test_browser_without_credentials_is_refused(browser, prod_server):
+    """Headless Chromium cannot ask for a password: the page does not open."""
+    from playwright.sync_api import Error
+
+    context = browser.new_context()
+    try:
+        page = context.new_page()
+        try:
+            status = page.goto(prod_server + "/").status
+        except Error as err:   # Chromium gives up on the 401 it cannot answer
+            assert "ERR_INVALID_AUTH_CREDENTIALS" in str(err), err
+        else:
+            assert status == 401, status
+        assert page.locator("#readouts").count() == 0
+    finally:
+        context.close()
+
+
+def test_every_control_under_csp_and_auth(browser, prod_server):
+    context = browser.new_context(viewport={"width": 1280, "height": 720},
+                                  http_credentials={"username": USER, "password": PASSWORD})
+    context.set_default_timeout(TIMEOUT_MS)
+    context.add_init_script(_CSP_LISTENER)
+    problems: list[str] = []
+    page = context.new_page()
+    page.on("console", lambda m: m.type in ("error", "warning")
+            and problems.append(f"console.{m.type}: {m.text} {m.location}"))
+    page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
+    page.on("requestfailed", lambda r: problems.append(f"request failed: {r.url} {r.failure}"))
+    page.on("response", lambda r: r.status >= 400
+            and problems.append(f"HTTP {r.status}: {r.request.method} {r.url}"))
+    from playwright.sync_api import expect
+
+    readouts = page.locator("#readouts")
+
+    def act(what: str, action, url_pattern=None) -> None:
+        """Do ``action``, then wait until the link and the readouts both followed it."""
+        url, text = page.url, readouts.inner_text()
+        action()
+        if url_pattern is not None:
+            expect(page, what).to_have_url(url_pattern)
+        else:
+            expect(page, what).not_to_have_url(url)
+        expect(readouts, what).not_to_have_text(text)
+
+    try:
+        response = page.goto(prod_server + "/")
+        assert response.status == 200
+        assert "script-src 'self' 'sha256-" in response.headers["content-security-policy"]
+        expect(readouts, "the first render (plots and readouts) never arrived").to_contain_text(
+            "k₁")
+        expect(page).to_have_url(re.compile(re.escape(encode_query(defaults())) + "$"))
+
+        for sid in SLIDERS:
+            thumb = page.locator(f"#{sid} [role=slider]")
+            before = float(thumb.get_attribute("aria-valuenow"))
+
+            def press(thumb=thumb):
+                thumb.focus()
+                page.keyboard.press("ArrowRight")
+
+            act(sid, press)
+            assert float(thumb.get_attribute("aria-valuenow")) > before, sid
+
+        z = page.locator("#input-Z")
+
+        def set_z():
+            z.fill("12.5")
+            z.press("Enter")
+
+        act("Z input", set_z, re.compile(r"[?&]Z=12\.5(&|$)"))
+
+        toggle = page.locator("#toggle-control input[type=checkbox]")
+        act("regulator off", toggle.click, re.compile(r"[?&]ba=0(&|$)"))
+        expect(toggle).not_to_be_checked()
+        act("regulator on", toggle.click, re.compile(r"[?&]ba=(?!0(&|$))"))
+        expect(toggle).to_be_checked()
+
+        for name in [*PRESETS, "Defaults"]:
+            query = encode_query(PRESETS.get(name, defaults()))
+            act(name, page.get_by_role("button", name=name, exact=True).click,
+                re.compile(re.escape(query) + "$"))
+
+        page.wait_for_timeout(300)   # let any late report arrive
+        violations = page.evaluate("() => window.__csp")
+        assert violations == [], "CSP violations:\n" + "\n".join(violations)
+        assert problems == [], "the browser console was not clean:\n" + "\n".join(problems)
+
+        # The listener does catch a violation: an inline script without a listed hash.
+        page.evaluate("""() => { const s = document.createElement('script');
+                                 s.textContent = 'window.__ran = true';
+                                 document.head.appendChild(s); }""")
+        deadline = time.monotonic() + 5
+        while not page.evaluate("() => window.__csp.length") and time.monotonic() < deadline:
+            page.wait_for_timeout(50)
+        assert page.evaluate("() => window.__csp.length") >= 1, "the CSP listener saw nothing"
+        assert page.evaluate("() => window.__ran === undefined"), "an inline script ran"
+    finally:
+        context.close()
