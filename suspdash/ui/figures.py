@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from plotly.colors import sample_colorscale
 
 from .. import (
     HalfSineResponse,
@@ -108,18 +109,49 @@ def _layout(title: str, **extra) -> dict:
 
 # -- 1. pole locus ---------------------------------------------------------------------------
 
-LOCUS_HOVER = ("b/a = 10^%{marker.color:.2f} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s"
-               "<br>f_q = %{customdata[0]:.4g} Hz<br>ζ_q = %{customdata[1]:.4g}<extra></extra>")
+LOCUS_HOVER = ("b/a = 10^%{customdata[0]:.2f} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s"
+               "<br>f_q = %{customdata[1]:.4g} Hz<br>ζ_q = %{customdata[2]:.4g}<extra></extra>")
+LOCUS_LINE_HOVER = LOCUS_HOVER
+
+
+#: Every MARK_EVERY-th sweep point carries a coloured marker: 800 individually coloured
+#: SVG markers cost Plotly ~30 ms per redraw, 80 cost ~5 ms; the lines carry every point.
+MARK_EVERY = 10
+MARKED = np.arange(0, SWEEP_BA.size, MARK_EVERY)
+#: Viridis (perceptually uniform, colour-blind safe) by log₁₀ b/a, fixed colours per marker.
+COLORSCALE = "Viridis"
+MARK_COLORS = sample_colorscale(COLORSCALE, list(np.tile(LOG_SWEEP[MARKED], 2) / 10.0))
+
+
+def _color_key() -> dict:
+    """The marker colour key as one annotation under the plot (a Plotly colour bar costs
+    ~6 ms on every redraw): a coloured square per even decade of b/a."""
+    decades = range(0, 11, 2)
+    colors = sample_colorscale(COLORSCALE, [k / 10.0 for k in decades])
+    sup = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
+    chips = " ".join(f"<span style='color:{c}'>■</span>10{str(k).translate(sup)}"
+                     for k, c in zip(decades, colors, strict=True))
+    return {"x": 0.0, "xref": "paper", "xanchor": "left", "y": -0.45, "yref": "paper",
+            "yanchor": "top", "showarrow": False, "align": "left",
+            "text": f"markers: b/a = {chips} kg²", "font": {"size": 12}}
+
+
+COLOR_KEY = _color_key()
+
+
+def pack2(values) -> dict:
+    """A 2-D float array (rows × columns) as typed-array JSON, e.g. customdata."""
+    arr = np.ascontiguousarray(values, dtype="<f4")
+    return {**pack(arr.ravel()), "shape": f"{arr.shape[0]}, {arr.shape[1]}"}
 
 
 def locus_base() -> dict:
-    branch = {"type": "scatter", "mode": "lines+markers", "hovertemplate": LOCUS_HOVER,
-              "line": {"color": "#bbbbbb", "width": 1.5},
-              "marker": {"size": 6, "color": pack(LOG_SWEEP), "coloraxis": "coloraxis"}}
+    branch = {"type": "scatter", "mode": "lines", "hovertemplate": LOCUS_LINE_HOVER,
+              "line": {"color": "#9a9a9a", "width": 2.5}, "showlegend": False}
     return {
         "data": [
-            {**branch, "name": "λ₁ over b/a", "showlegend": False},
-            {**branch, "name": "λ₂ over b/a", "showlegend": False},
+            {**branch, "name": "λ₁ over b/a"},
+            {**branch, "name": "λ₂ over b/a"},
             {"type": "scatter", "mode": "markers", "name": "passive poles",
              "marker": {"symbol": "x-thin", "size": 14, "line": {"width": 3, "color": BLACK}},
              "hovertemplate": "passive pole<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
@@ -131,6 +163,10 @@ def locus_base() -> dict:
              "marker": {"symbol": "diamond", "size": 13, "color": GREEN,
                         "line": {"width": 1, "color": BLACK}},
              "hovertemplate": "%{text}<extra></extra>"},
+            {"type": "scatter", "mode": "markers", "name": "b/a = 10⁰, 10^0.25, …",
+             "showlegend": False, "hovertemplate": LOCUS_HOVER,
+             "marker": {"size": 8, "color": MARK_COLORS,
+                        "line": {"width": 0.5, "color": "white"}}},
         ],
         "layout": _layout(
             "Pole locus, b/a = 10⁰…10¹⁰ kg² (3·6)",
@@ -138,12 +174,8 @@ def locus_base() -> dict:
             yaxis=_axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1),
             legend={"orientation": "h", "y": -0.2, "yanchor": "top", "x": 0,
                     "font": {"size": 13}},
-            margin={"l": 64, "r": 24, "t": 44, "b": 96},
-            annotations=[],
-            coloraxis={"colorscale": "Viridis", "cmin": 0, "cmax": 10,
-                       "colorbar": {"title": {"text": "log₁₀ b/a", "side": "right"},
-                                    "thickness": 14, "len": 0.9,
-                                    "tickvals": list(range(0, 11, 2))}},
+            margin={"l": 64, "r": 24, "t": 44, "b": 116},
+            annotations=[COLOR_KEY],
         ),
     }
 
@@ -176,11 +208,15 @@ def locus_updates(res: Results, curves: bool):
     out = []
     if curves:
         sw = res.sweep
-        custom = np.stack([sw.f_q, sw.zeta_q], -1)
+        custom = np.stack([LOG_SWEEP, sw.f_q, sw.zeta_q], -1)      # b/a, f_q, ζ_q per point
         for i in (0, 1):
             out += [(("data", i, "x"), pack(sw.poles[:, i].real)),
                     (("data", i, "y"), pack(sw.poles[:, i].imag)),
-                    (("data", i, "customdata"), custom.tolist())]
+                    (("data", i, "customdata"), pack2(custom))]
+        marked = sw.poles[MARKED]
+        out += [(("data", 5, "x"), pack(np.concatenate([marked[:, 0].real, marked[:, 1].real]))),
+                (("data", 5, "y"), pack(np.concatenate([marked[:, 0].imag, marked[:, 1].imag]))),
+                (("data", 5, "customdata"), pack2(np.concatenate([custom[MARKED]] * 2)))]
         pp = res.passive.poles
         out += [(("data", 2, "x"), pp.real.tolist()), (("data", 2, "y"), pp.imag.tolist())]
         if math.isfinite(res.critical_ba) and 0 < res.critical_ba <= SWEEP_BA[-1]:
@@ -197,7 +233,7 @@ def locus_updates(res: Results, curves: bool):
         key = [res.params["m"], res.params["f_n"], res.params["zeta"]]
         out += [(("layout", "xaxis", "range"), xr), (("layout", "yaxis", "range"), yr),
                 (("layout", "uirevision"), str(key))]
-    notes = []
+    notes = [COLOR_KEY]
     if res.params["ba"] > 0:
         cp = res.reg.poles
         out += [(("data", 3, "x"), cp.real.tolist()), (("data", 3, "y"), cp.imag.tolist()),
