@@ -19,6 +19,7 @@ import pytest
 from playwright.sync_api import expect
 
 import suspdash as sd
+from suspdash.ui.figures import display_index
 from suspdash.ui.format import fmt
 from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_query
 from tests.browser import (
@@ -105,6 +106,7 @@ def check_accel(pg, p: dict) -> None:
     ba, f_in, Z = p["ba"], p["f_in"], p["Z"]
     unc, ctrl, force = traces(pg, "graph-accel")
     grid = sd.response_grid(sd.regulate(s, SWEEP_BA), f_in)
+    grid = grid[display_index(grid, 0.5 / f_in)]
     assert_close(ctrl.x, grid, "time grid of the controlled trace")
     assert_close(unc.x, grid, "time grid of the uncontrolled trace")
     assert_close_at_x(ctrl, lambda t: sd.half_sine_response(s, ba, f_in, Z, t).acceleration,

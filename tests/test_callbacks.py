@@ -23,7 +23,7 @@ from plotly.io.json import to_json_plotly
 import suspdash as sd
 from suspdash.ui import ids
 from suspdash.ui.callbacks import _trigger, read_controls, update
-from suspdash.ui.figures import SWEEP_BA
+from suspdash.ui.figures import SWEEP_BA, display_index
 from suspdash.ui.format import fmt
 from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_query
 
@@ -263,6 +263,7 @@ def test_fig_4_5_plots_the_passive_response_twice():
     accel = operations(out[FIGS][2])
     locus = operations(out[FIGS][0])
     t = sd.response_grid(sd.regulate(sd.Suspension(300.0, 1.0, 0.3), SWEEP_BA), 2.0)
+    t = t[display_index(t, 0.25)]
     passive = sd.half_sine_response(sd.Suspension(300.0, 1.0, 0.3), 0.0, 2.0, 29.42, t)
     np.testing.assert_allclose(decode(accel[("data", 1, "y")]), passive.acceleration,
                                rtol=1e-6, atol=1e-6 * np.max(np.abs(passive.acceleration)))

@@ -341,18 +341,30 @@ def accel_base() -> dict:
     }
 
 
+def display_index(t: np.ndarray, tau: float) -> np.ndarray:
+    """Samples drawn: all of the pulse and its aftermath (t <= 2τ, where the grid clusters),
+    every other one of the uniform tail. Depends on the grid only, so a b/a change resends
+    one y array; about half the bytes for the eye's same curve."""
+    head = int(np.searchsorted(t, 2.0 * tau, side="right"))
+    tail = np.arange(head, t.size, 2)
+    if tail.size and tail[-1] != t.size - 1:
+        tail = np.append(tail, t.size - 1)
+    return np.concatenate([np.arange(head), tail])
+
+
 def accel_updates(res: Results, passive: bool):
     """Updates for the waveform plot; ``passive`` when the grid or baseline changed."""
     ctrl, unc = res.controlled, res.uncontrolled
-    out = [(("data", 1, "y"), pack(ctrl.acceleration)),
+    shown = display_index(ctrl.t, ctrl.tau)
+    out = [(("data", 1, "y"), pack(ctrl.acceleration[shown])),
            (("data", 1, "name"), "with regulator" if res.params["ba"] > 0
             else "with regulator (off: b/a = 0)")]
     if passive:
-        t = pack(ctrl.t)
+        t = pack(ctrl.t[shown])
         tau, T = ctrl.tau, float(ctrl.t[-1])
         tf = np.concatenate([np.linspace(0.0, min(tau, T), 101), [T]])
         f = half_sine_force(tf, res.params["f_in"], res.params["Z"])
-        out += [(("data", 0, "x"), t), (("data", 0, "y"), pack(unc.acceleration)),
+        out += [(("data", 0, "x"), t), (("data", 0, "y"), pack(unc.acceleration[shown])),
                 (("data", 1, "x"), t),
                 (("data", 2, "x"), pack(tf)), (("data", 2, "y"), pack(f)),
                 (("layout", "xaxis", "range"), [0.0, T])]
