@@ -417,17 +417,20 @@ def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
     loop = resp._loop
     om, z = resp.suspension.omega, resp.suspension.zeta
     b = ba * a
-    c_row = np.array([-om * om, -2.0 * z * om])
-    k = np.array([loop.k1, loop.k2])
-    y2 = c_row @ x_nodes
-    u = -(k @ x_nodes)
+    c0, c1 = -om * om, -2.0 * z * om               # C's second row (2·2)
+    k1, k2 = loop.k1, loop.k2
+    y2 = c0 * x_nodes[0] + c1 * x_nodes[1]
+    u = k1 * x_nodes[0] + k2 * x_nodes[1]           # −u; squared below
     during = float(np.dot(weights, b * y2 * y2 + a * u * u))
-    if not np.any(x_tau) or (b == 0 and not np.any(k)):   # nothing left, or nothing priced
+    x1, x2 = float(x_tau[0]), float(x_tau[1])
+    if (x1 == 0 and x2 == 0) or (b == 0 and k1 == 0 and k2 == 0):  # nothing left or priced
         return during
     if loop.D <= 0:              # undamped: the motion after the pulse never decays
         return math.inf
-    X = _lyapunov_companion(loop.wq2, loop.D, b * np.outer(c_row, c_row) + a * np.outer(k, k))
-    return during + float(x_tau @ X @ x_tau)
+    Q = np.array([[b * c0 * c0 + a * k1 * k1, b * c0 * c1 + a * k1 * k2],
+                  [b * c0 * c1 + a * k1 * k2, b * c1 * c1 + a * k2 * k2]])
+    X = _lyapunov_companion(loop.wq2, loop.D, Q)
+    return during + float(X[0, 0] * x1 * x1 + 2.0 * X[0, 1] * x1 * x2 + X[1, 1] * x2 * x2)
 
 
 def _vertex(t0, t1, t2, y0, y1, y2):
@@ -441,13 +444,13 @@ def _vertex(t0, t1, t2, y0, y1, y2):
     return None
 
 
-def _peak_probes(t: np.ndarray, v: np.ndarray, tau: float, lobes: int = 3) -> np.ndarray:
+def _peak_probes(t: np.ndarray, w: np.ndarray, tau: float, lobes: int = 3) -> np.ndarray:
     """Three times closely bracketing each local maximum of |v| within 2 % of the largest.
 
     The first guess of each is the parabola through the sample and its neighbours; near
     the kink τ the bracket stays on one side of it. Up to three maxima, 9 times.
+    ``w`` is |v| on the samples.
     """
-    w = np.abs(v)
     if lobes == 1:
         cand = [int(np.argmax(w))]
     else:
@@ -472,22 +475,10 @@ def _peak_probes(t: np.ndarray, v: np.ndarray, tau: float, lobes: int = 3) -> np
     return np.concatenate(out)
 
 
-def _sampled_peak(t: np.ndarray, v: np.ndarray, at_tau: float, tau: float) -> float:
-    """max |v| over the samples, τ, and the parabola through the largest sample and its
-    neighbours: enough for the smooth x₁ and u (ẋ₂ is probed with the closed form)."""
-    w = np.abs(v)
-    i = int(np.argmax(w))
-    best = max(float(w[i]), abs(at_tau))
-    if 0 < i < t.size - 1 and not t[i - 1] < tau < t[i + 1]:
-        vert = _vertex(t[i - 1], t[i], t[i + 1], w[i - 1], w[i], w[i + 1])
-        if vert:
-            best = max(best, float(vert[1]))
-    return best
-
-
-def _peak(v: np.ndarray, probes: np.ndarray, at_probes: np.ndarray, at_tau: float) -> float:
-    """max |v| over the samples, the kink τ and the parabolas through each probe triple."""
-    best = max(float(np.max(np.abs(v))), abs(at_tau), float(np.max(np.abs(at_probes))))
+def _peak(top: float, probes: np.ndarray, at_probes: np.ndarray, at_tau: float) -> float:
+    """max of the samples' largest |v| (``top``), |v(τ)| and the parabolas through each
+    probe triple."""
+    best = max(top, abs(at_tau), float(np.max(np.abs(at_probes))))
     y = np.abs(at_probes)
     for k in range(0, probes.size, 3):
         if probes[k + 2] - probes[k] > 1e-12 * abs(probes[k + 1]):
@@ -538,8 +529,9 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     # one evaluation of the closed form: the cost quadrature's nodes and three probes
     # around each sampled maximum (the true peak lies between samples)
     t_cost, weights = _cost_nodes(loop)
-    probes = (_peak_probes(t, acc, loop.tau), _peak_probes(t, resp.displacement, loop.tau, 1),
-              _peak_probes(t, resp.control, loop.tau, 1))
+    w_acc, w_x1, w_u = np.abs(acc), np.abs(resp.displacement), np.abs(resp.control)
+    probes = (_peak_probes(t, w_acc, loop.tau), _peak_probes(t, w_x1, loop.tau, 1),
+              _peak_probes(t, w_u, loop.tau, 1))
     tt = np.concatenate([t_cost, *probes])
     order = np.argsort(tt, kind="stable")       # sorted times take the fast path
     x_sorted, x_tau = _states(loop, tt[order])
@@ -548,16 +540,16 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     nc, na, ns = t_cost.size, probes[0].size, probes[1].size
     x1p, x2p = x[0, nc + na + ns:], x[1, nc + na + ns:]
     seen = 1.0 if tau_seen else 0.0            # the kink counts only inside the window
-    peak = _peak(acc, probes[0], x[2, nc:nc + na],
+    peak = _peak(float(w_acc.max()), probes[0], x[2, nc:nc + na],
                  seen * (-loop.wq2 * x_tau[0] - 2.0 * loop.D * x_tau[1]))
-    stroke = _peak(resp.displacement, probes[1], x[0, nc + na:nc + na + ns], seen * x_tau[0])
-    control = _peak(resp.control, probes[2], -(loop.k1 * x1p + loop.k2 * x2p),
+    stroke = _peak(float(w_x1.max()), probes[1], x[0, nc + na:nc + na + ns], seen * x_tau[0])
+    control = _peak(float(w_u.max()), probes[2], -(loop.k1 * x1p + loop.k2 * x2p),
                     -seen * (loop.k1 * x_tau[0] + loop.k2 * x_tau[1]))
     span = float(t[-1] - t[0]) if t.size > 1 else 0.0
     sq = acc * acc
     rms = (math.sqrt(0.5 * float(np.dot(np.diff(t), sq[1:] + sq[:-1])) / span) if span > 0
            else float(abs(acc[0])))
-    outside = np.abs(acc) > SETTLING_FRACTION * peak
+    outside = w_acc > SETTLING_FRACTION * peak
     if peak == 0 or not outside.any():
         settling = float(t[0])
     else:
