@@ -25,7 +25,7 @@ from .figures import (
     locus_updates,
 )
 from .readouts import fmt, readouts
-from .urlstate import PARAMS, PRESETS, defaults, encode_query, parse_query, validate
+from .urlstate import PRESETS, defaults, encode_query, parse_query, validate
 
 SLIDER_ORDER = ("zeta", "m", "f_n", "ba", "f_in")
 SLIDER_IDS = tuple(ids.SLIDERS[name] for name in SLIDER_ORDER)
@@ -115,16 +115,7 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store):
     for base, updates in ((locus_base, locus_updates(res, curves)),
                           (kappa_base, kappa_updates(res, curves)),
                           (accel_base, accel_updates(res, grid))):
-        if first:
-            figs.append(apply_updates(base(), updates))
-        else:
-            patch = Patch()
-            for path, value in updates:
-                node = patch
-                for key in path[:-1]:
-                    node = node[key]
-                node[path[-1]] = value
-            figs.append(patch)
+        figs.append(apply_updates(base(), updates) if first else apply_updates(Patch(), updates))
 
     query = encode_query(params)
     url_out = query if (write_url and query != (search or "")) else no_update
@@ -194,4 +185,4 @@ def _trigger(ctx) -> str | None:
     return fired[0]
 
 
-__all__ = ["PARAMS", "register", "update"]
+__all__ = ["read_controls", "register", "update"]

@@ -81,8 +81,8 @@ def pack(values) -> dict:
     return {"dtype": "f4", "bdata": base64.b64encode(arr.tobytes()).decode("ascii")}
 
 
-def apply_updates(fig: dict, updates) -> dict:
-    """Apply (path, value) updates to a plain-dict figure in place; return it."""
+def apply_updates(fig, updates):
+    """Apply (path, value) updates to a plain-dict figure or a dash.Patch; return it."""
     for path, value in updates:
         node = fig
         for key in path[:-1]:
