@@ -169,7 +169,7 @@ def locus_base() -> dict:
                         "line": {"width": 0.5, "color": "white"}}},
         ],
         "layout": _layout(
-            "Pole locus, b/a = 10⁰…10¹⁰ kg² (3·6)",
+            "Pole locus over b/a (3·6)",
             xaxis=_axis("Re λ [rad/s]"),
             yaxis=_axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1),
             legend={"orientation": "h", "y": -0.2, "yanchor": "top", "x": 0,
@@ -332,7 +332,7 @@ def accel_base() -> dict:
              "hovertemplate": "f = %{y:.4g} N<extra></extra>"},
         ],
         "layout": _layout(
-            "Acceleration ẋ₂, half-sine force (4·3)",
+            "Acceleration ẋ₂ under the pulse (4·3)",
             xaxis=_axis("t [s]", anchor="y2"),
             yaxis=_axis("ẋ₂ [m/s²]", domain=[0.3, 1.0]),
             yaxis2=_axis("f [N]", domain=[0.0, 0.2]),
