@@ -309,38 +309,12 @@ export CHECK_URL="http://127.0.0.1:$PORT" CHECK_USER=ci CHECK_PASSWORD=$PASSWORD
 export CHECK_COUNTS=$WORK/http_counts
 set +e
 "$PY" - <<'PYEOF'
-import http.client, json, math, os, re, sys, urllib.error, urllib.request
-from base64 import b64encode
+import http.client, json, math, os, re, sys
 
 sys.path.insert(0, os.getcwd())
+sys.path.insert(0, os.path.join(os.getcwd(), "scripts"))
+from checklib import PW, URL, USER, auth_header, fetch, ok, write_counts
 from suspdash import Suspension, regulate
-
-URL, USER, PW = os.environ["CHECK_URL"], os.environ["CHECK_USER"], os.environ["CHECK_PASSWORD"]
-OPENER = urllib.request.build_opener(urllib.request.ProxyHandler({}))
-fails = checks = 0
-
-
-def ok(cond, what):
-    global fails, checks
-    print(f"[container-check] {'ok  ' if cond else 'FAIL'} - {what}", flush=True)
-    checks += 1
-    fails += not cond
-    return cond
-
-
-def fetch(path, auth=(USER, PW), body=None, headers=None):
-    req = urllib.request.Request(URL + path, data=body, headers=dict(headers or {}))
-    if auth:
-        req.add_header("Authorization", "Basic " + b64encode(f"{auth[0]}:{auth[1]}".encode()).decode())
-    if body is not None:
-        req.add_header("Content-Type", "application/json")
-    try:
-        with OPENER.open(req, timeout=20) as r:
-            return r.status, r.headers, r.read()
-    except urllib.error.HTTPError as e:
-        return e.code, e.headers, e.read()
-    except (urllib.error.URLError, OSError) as e:
-        return f"no response ({e})", {}, b""
 
 
 # --- auth and health
@@ -387,7 +361,7 @@ def post_large(path, size):
     host, port = URL.split("//")[1].split(":")
     conn = http.client.HTTPConnection(host, int(port), timeout=20)
     conn.putrequest("POST", path)
-    conn.putheader("Authorization", "Basic " + b64encode(f"{USER}:{PW}".encode()).decode())
+    conn.putheader("Authorization", auth_header(USER, PW))
     conn.putheader("Content-Type", "application/json")
     conn.putheader("Content-Length", str(size))
     conn.endheaders()
@@ -520,9 +494,7 @@ ok(s == 401, f"the callback without credentials: {s}")
 body["inputs"][0] = {"id": "url", "property": "pathname", "value": "/health"}
 s, _, _ = fetch("/_dash-update-component", auth=None, body=json.dumps(body).encode())
 ok(s == 401, f"the callback without credentials, an input forged as pathname=/health: {s}")
-with open(os.environ["CHECK_COUNTS"], "w") as f:
-    f.write(f"{checks} {fails}\n")
-sys.exit(1 if fails else 0)
+sys.exit(write_counts())
 PYEOF
 py_rc=$?
 set -e
@@ -589,32 +561,15 @@ podman_q run --detach --name "$CTR2" --network host \
 export CHECK_URL="http://127.0.0.1:$PORT2"
 set +e
 "$PY" - <<'PYEOF'
-import json, os, re, sys, time, urllib.error, urllib.request
-from base64 import b64encode
+import os, sys, time
 
-URL, USER, PW = os.environ["CHECK_URL"], os.environ["CHECK_USER"], os.environ["CHECK_PASSWORD"]
-OPENER = urllib.request.build_opener(urllib.request.ProxyHandler({}))
-fails = checks = 0
-
-
-def ok(cond, what):
-    global fails, checks
-    print(f"[container-check] {'ok  ' if cond else 'FAIL'} - {what}", flush=True)
-    checks += 1
-    fails += not cond
+sys.path.insert(0, os.path.join(os.getcwd(), "scripts"))
+from checklib import PW, USER, fetch, ok, write_counts
 
 
 def get(path, auth=None):
-    req = urllib.request.Request(URL + path)
-    if auth:
-        req.add_header("Authorization", "Basic " + b64encode(f"{auth[0]}:{auth[1]}".encode()).decode())
-    try:
-        with OPENER.open(req, timeout=20) as r:
-            return r.status, r.read().decode(errors="replace")
-    except urllib.error.HTTPError as e:
-        return e.code, e.read().decode(errors="replace")
-    except OSError as e:
-        return f"no response ({e})", ""
+    s, _, body = fetch(path, auth=auth)
+    return s, body.decode(errors="replace")
 
 
 deadline = time.monotonic() + 60
@@ -629,9 +584,7 @@ ok(s == 200 and '"url_base_pathname":"\\u002fsuspdash\\u002f"' in html,
 ok(get("/suspdash/_dash-layout", (USER, PW))[0] == 200, "GET /suspdash/_dash-layout: 200")
 ok(get("/", (USER, PW))[0] == 404 and get("/health", (USER, PW))[0] == 404,
    "nothing is served outside the prefix: / and /health are 404")
-with open(os.environ["CHECK_COUNTS"], "w") as f:
-    f.write(f"{checks} {fails}\n")
-sys.exit(1 if fails else 0)
+sys.exit(write_counts())
 PYEOF
 py_rc=$?
 set -e
