@@ -206,6 +206,7 @@ def _critical_pole(res: Results) -> float:
 def locus_updates(res: Results, curves: bool):
     """Updates for the locus; ``curves`` when m, f_n or ζ changed (the branches move)."""
     out = []
+    xr, yr = _locus_view(res)     # also tells which current pole is off view
     if curves:
         sw = res.sweep
         custom = np.stack([LOG_SWEEP, sw.f_q, sw.zeta_q], -1)      # b/a, f_q, ζ_q per point
@@ -229,7 +230,6 @@ def locus_updates(res: Results, curves: bool):
             why = "never (ζ = 0)" if res.suspension.zeta == 0 else "real from b/a = 0 (ζ ≥ 1)"
             out += [(("data", 4, "x"), []), (("data", 4, "y"), []),
                     (("data", 4, "name"), f"critical b/a: {why}")]
-        xr, yr = _locus_view(res)
         key = [res.params["m"], res.params["f_n"], res.params["zeta"]]
         out += [(("layout", "xaxis", "range"), xr), (("layout", "yaxis", "range"), yr),
                 (("layout", "uirevision"), str(key))]
@@ -238,7 +238,7 @@ def locus_updates(res: Results, curves: bool):
         cp = res.reg.poles
         out += [(("data", 3, "x"), cp.real.tolist()), (("data", 3, "y"), cp.imag.tolist()),
                 (("data", 3, "name"), f"current b/a = {fmt(res.params['ba'])} kg²")]
-        left = _locus_view(res)[0][0]
+        left = xr[0]
         for lam in cp:
             if lam.real < left:   # the fast real pole beyond the view: say where it is
                 notes.append({"x": 0.0, "xref": "paper", "y": 0.0, "yref": "y",
