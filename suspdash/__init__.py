@@ -9,7 +9,14 @@
 
 from .errors import ParameterError
 from .model import Suspension
-from .regulator import RegulatorResult, critical_ba, regulate, riccati_F
+from .regulator import (
+    RegulatorResult,
+    ZetaSweep,
+    critical_ba,
+    regulate,
+    regulate_zeta,
+    riccati_F,
+)
 from .response import (
     HalfSineResponse,
     ResponseMetrics,
@@ -26,11 +33,13 @@ __all__ = [
     "RegulatorResult",
     "ResponseMetrics",
     "Suspension",
+    "ZetaSweep",
     "critical_ba",
     "default_duration",
     "half_sine_force",
     "half_sine_response",
     "regulate",
+    "regulate_zeta",
     "response_grid",
     "response_metrics",
     "riccati_F",

@@ -1,7 +1,9 @@
 """Closed-form LQ regulator of the suspension: Riccati solution, gains, poles (2·7)–(3·13).
 
 Every function is vectorised over b/a: pass a 1-D array and each field comes
-back as an array of the same length (a sweep is one call).
+back as an array of the same length (a sweep is one call). :func:`regulate_zeta`
+is the same closed form vectorised over the passive damping ratio ζ at one b/a
+(the sweep of Fig. 3-7).
 """
 
 from __future__ import annotations
@@ -14,7 +16,8 @@ import numpy as np
 from .errors import check_array, check_scalar
 from .model import Suspension
 
-__all__ = ["RegulatorResult", "critical_ba", "regulate", "riccati_F"]
+__all__ = ["RegulatorResult", "ZetaSweep", "critical_ba", "regulate", "regulate_zeta",
+           "riccati_F"]
 
 
 @dataclass(frozen=True)
@@ -55,6 +58,46 @@ class RegulatorResult:
     def decay(self) -> np.ndarray:
         """D = ζωR₂ of (4·2): the real part of −λ for an underdamped pair. [1/s]"""
         return -0.5 * (self.poles[..., 0] + self.poles[..., 1]).real
+
+
+@dataclass(frozen=True)
+class ZetaSweep:
+    """The optimal regulator at one b/a for a sweep of the passive damping ratio ζ.
+
+    The fields of :class:`RegulatorResult`, with ``m`` and ``f_n`` in place of
+    one ``suspension`` and ``zeta`` as the swept variable: every array has the
+    shape of ``zeta`` (``P`` adds two trailing axes (2, 2), ``poles`` one (2,)).
+    κ₁, R₁, k₁, v, ω_q and f_q do not depend on ζ (3·3), (3·8); they are
+    repeated per element so that every field indexes alike.
+    """
+
+    m: float             #: sprung mass [kg]
+    f_n: float           #: natural frequency of the passive system [Hz]
+    ba: float            #: weight ratio b/a [kg²]
+    a: float             #: energy weight R = a [1/(N²·s)]
+    zeta: np.ndarray     #: passive damping ratios swept [-]
+    P: np.ndarray        #: Riccati solution [[q, v], [v, w]] (2·6), scales with a
+    q: np.ndarray        #: (2·9)
+    v: np.ndarray        #: (2·7)
+    w: np.ndarray        #: (2·8)
+    R1: np.ndarray       #: (2·10) [-]
+    R2: np.ndarray       #: (2·10) [-]; inf where ζ = 0 and b/a > 0
+    zeta_R2: np.ndarray  #: ζR₂ = R₃ of (2·20), finite at ζ = 0 (2·14) [-]
+    k1: np.ndarray       #: displacement feedback gain (3·2) [N/m]
+    k2: np.ndarray       #: velocity feedback gain (3·2) [N·s/m]
+    kappa1: np.ndarray   #: k₁/(mω²) (3·3) [-]
+    kappa2: np.ndarray   #: k₂/(2ζmω) (3·3) [-]; inf where ζ = 0 and b/a > 0
+    poles: np.ndarray    #: closed-loop poles λ₁, λ₂ (3·6) [rad/s], complex
+    omega_q: np.ndarray  #: ω√R₁ (3·8) [rad/s]
+    f_q: np.ndarray      #: controlled natural frequency (3·8) [Hz]
+    zeta_q: np.ndarray   #: controlled damping ratio (3·9) [-]; > 1 when overdamped
+    f_dq: np.ndarray     #: damped frequency (3·10) [Hz]; 0 when not underdamped
+    F: np.ndarray        #: |P|/(am²ω²)² of (2·13) [-]
+
+    @property
+    def omega(self) -> float:
+        """Natural circular frequency of the passive system ω = 2π f_n. [rad/s]"""
+        return 2.0 * math.pi * self.f_n
 
 
 def _F(kappa1, R1, R3, z):
@@ -121,20 +164,32 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
     if ba_arr.ndim == 0:
         return _regulate_scalar(s, float(ba_arr), a)
 
-    beta = ba_arr / (m * m)
+    fields = _closed_form(m, om, s.f_n, np.float64(z), ba_arr / (m * m), a)
+    return RegulatorResult(suspension=s, ba=ba_arr[()], a=a, **fields)
+
+
+def _closed_form(m: float, om: float, f_n: float, z, beta, a: float) -> dict:
+    """The vectorised body of :func:`regulate` and :func:`regulate_zeta`.
+
+    ``z`` (ζ) and ``beta`` (β = b/(am²)) broadcast against each other (one of
+    them a scalar, the other a 1-D array): the fields of
+    :class:`RegulatorResult` but ``suspension``, ``ba`` and ``a``, as arrays of
+    the broadcast shape (0-d values for a 0-d shape).
+    """
+    z, beta = np.broadcast_arrays(np.asarray(z, dtype=float), np.asarray(beta, dtype=float))
     R1 = np.sqrt(1.0 + beta)
     kappa1 = beta / (1.0 + R1)                                   # R₁ − 1 (3·3)
     R3 = np.hypot(z * R1, np.sqrt(0.5 * kappa1))                 # ζR₂ (2·20), no ζ² underflow
     R3_minus_z = _safe_div(z * z * beta + 0.5 * kappa1, R3 + z)  # ζR₂ − ζ
     R3_minus_zR1 = _safe_div(0.5 * kappa1, R3 + z * R1)          # ζR₂ − ζR₁
 
-    if z > 0:
-        with np.errstate(over="ignore"):                         # tiny ζ: κ₂ → inf, rightly
-            R2 = R3 / z
-            kappa2 = R3_minus_z / z                              # R₂ − 1 (3·3)
-    else:                                                        # c = 0: κ₂ unbounded
-        R2 = np.where(beta > 0, np.inf, 1.0)
-        kappa2 = np.where(beta > 0, np.inf, 0.0)
+    # ζ = 0 (c = 0): κ₂ and R₂ unbounded once b/a > 0; elsewhere R₂ = ζR₂/ζ, κ₂ = R₂ − 1 (3·3)
+    R2 = np.where(beta > 0, np.inf, 1.0)
+    kappa2 = np.where(beta > 0, np.inf, 0.0)
+    damped = z > 0
+    with np.errstate(over="ignore"):                             # tiny ζ: κ₂ → inf, rightly
+        np.divide(R3, z, out=R2, where=damped)
+        np.divide(R3_minus_z, z, out=kappa2, where=damped)
 
     k1 = m * om * om * kappa1                                    # (3·2)
     k2 = 2.0 * m * om * R3_minus_z                               # (3·2)
@@ -161,15 +216,69 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
         poles.real[..., 0][over] = om * om * R1[over] / fast
 
     sqrtR1 = np.sqrt(R1)
-    return RegulatorResult(
-        suspension=s, ba=ba_arr[()], a=a, P=P, q=q[()], v=v[()], w=w[()],
-        R1=R1[()], R2=np.asarray(R2)[()], zeta_R2=R3[()], k1=k1[()], k2=k2[()],
-        kappa1=kappa1[()], kappa2=np.asarray(kappa2)[()], poles=poles,
-        omega_q=(om * sqrtR1)[()], f_q=(s.f_n * sqrtR1)[()],       # (3·8)
+    return dict(
+        P=P, q=q[()], v=v[()], w=w[()], R1=R1[()], R2=R2[()], zeta_R2=R3[()], k1=k1[()],
+        k2=k2[()], kappa1=kappa1[()], kappa2=kappa2[()], poles=poles,
+        omega_q=(om * sqrtR1)[()], f_q=(f_n * sqrtR1)[()],         # (3·8)
         zeta_q=(R3 / sqrtR1)[()],                                    # (3·9)
-        f_dq=(s.f_n * np.sqrt(np.maximum(disc, 0.0)))[()],           # (3·10)
+        f_dq=(f_n * np.sqrt(np.maximum(disc, 0.0)))[()],             # (3·10)
         F=F[()],
     )
+
+
+def regulate_zeta(m: float, f_n: float, zeta, ba: float, a: float = 1.0) -> ZetaSweep:
+    """Optimal regulator at one b/a for each passive damping ratio in ``zeta`` (2·7–3·10).
+
+    The closed form of :func:`regulate`, vectorised over ζ instead of b/a: one
+    call draws κ₂ and ζ_q against ζ at fixed b/a (Fig. 3-7). Element i equals
+    ``regulate(Suspension(m, f_n, zeta[i]), ba)``.
+
+    Parameters
+    ----------
+    m : float
+        Sprung mass. [kg], > 0
+    f_n : float
+        Natural frequency of the passive system. [Hz], > 0
+    zeta : float or 1-D array
+        Damping ratios of the passive system. [unitless], >= 0
+    ba : float
+        Weight ratio b/a; 0 means no control. [kg²], >= 0
+    a : float
+        Energy weight R = a; P scales with it, gains do not. [1/(N²·s)], > 0
+
+    Returns
+    -------
+    ZetaSweep
+
+    Raises
+    ------
+    ParameterError
+        If a parameter is not finite or out of range, or ``ba`` is not a single number.
+
+    Notes
+    -----
+    Elements with ζ = 0 take the limits of :func:`regulate`: R₂ = κ₂ = inf
+    when b/a > 0 (c = 2ζmω = 0), while ζR₂ = √(κ₁/2) (2·14) and everything
+    computed from it (k₂, w, q, poles, ζ_q (3·12), f_dq (3·13)) stays finite.
+
+    Examples
+    --------
+    >>> sw = regulate_zeta(300.0, 1.0, [0.0, 0.3, 1.0], ba=1e5)
+    >>> [round(float(x), 4) for x in sw.zeta_q]   # ζ_q grows with ζ at fixed b/a (Fig. 3-7)
+    [0.3948, 0.5354, 1.2684]
+    >>> float(sw.kappa2[0])                      # unbounded at ζ = 0
+    inf
+    """
+    m = check_scalar(m, "m", "kg", lower=0, strict=True)
+    f_n = check_scalar(f_n, "f_n", "Hz", lower=0, strict=True)
+    z = check_array(zeta, "zeta", "-", lower=0)
+    ba = check_scalar(ba, "ba", "kg²", lower=0)
+    a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
+    om = 2.0 * math.pi * f_n                     # as Suspension.omega
+    fields = _closed_form(m, om, f_n, np.atleast_1d(z), np.float64(ba / (m * m)), a)
+    if z.ndim == 0:                              # a scalar ζ gives 0-d fields, as in regulate
+        fields = {k: (x[0] if k in ("P", "poles") else x[0][()]) for k, x in fields.items()}
+    return ZetaSweep(m=m, f_n=f_n, ba=ba, a=a, zeta=z[()], **fields)
 
 
 def _regulate_scalar(s: Suspension, ba: float, a: float) -> RegulatorResult:
