@@ -110,7 +110,8 @@ def test_first_render_of_a_complete_link_writes_no_url():
 
 def test_store_keys():
     store = first_render()[STORE]
-    assert store == {"curves": [300.0, 1.0, 0.3], "grid": [300.0, 1.0, 0.3, 2.0, 29.42]}
+    assert store == {"curves": [300.0, 1.0, 0.3], "grid": [300.0, 1.0, 0.3, 2.0, 29.42],
+                     "lang": "en", "params": defaults()}
 
 
 def test_a_sync_before_anything_is_rendered_renders_everything():
@@ -182,7 +183,8 @@ def test_url_trigger_sets_the_controls_and_writes_no_url():
     assert list(out[SLIDERS]) == pytest.approx(slider_values(p), rel=1e-12)
     assert out[Z_OUT] == -5.0 and out[TOGGLE] == ["on"]
     assert all(isinstance(fig, Patch) for fig in out[FIGS])
-    assert out[STORE] == {"curves": [1200.0, 2.5, 0.7], "grid": [1200.0, 2.5, 0.7, 4.0, -5.0]}
+    assert out[STORE] == {"curves": [1200.0, 2.5, 0.7], "grid": [1200.0, 2.5, 0.7, 4.0, -5.0],
+                          "lang": "en", "params": p}
 
 
 def test_url_trigger_with_regulator_off_unticks_the_toggle():
@@ -297,3 +299,59 @@ def test_outputs_are_finite_when_zeta_moves(zeta):
     assert_all_finite(out)
     assert_all_finite(update("slider-zeta.drag_value", DEFAULT_QUERY, LAYOUT_VALUES, values,
                              29.42, ["on"], store))
+
+
+# ------------------------------------------------------------------ language, tab, stores
+
+def test_switching_the_language_redraws_everything_and_writes_lang_to_the_url():
+    store = first_render()[STORE]
+    out = update("lang-switch.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
+                 store, "ja", "live")
+    assert out[URL] == DEFAULT_QUERY + "&lang=ja"
+    assert all(isinstance(fig, dict) for fig in out[FIGS])     # full figures, not Patches
+    assert out[FIGS][1]["layout"]["title"]["text"] == "b/a に対するゲイン倍率 κ₁, κ₂ (3·3)"
+    assert out[STORE]["lang"] == "ja"
+    # the same numbers in both languages
+    en = first_render()
+    for fig_ja, fig_en in zip(out[FIGS], en[FIGS], strict=True):
+        for tr_ja, tr_en in zip(fig_ja["data"], fig_en["data"], strict=True):
+            for key in ("x", "y"):
+                assert tr_ja.get(key) == tr_en.get(key)
+    # the next slider move in Japanese only patches
+    out2 = update("slider-ba.value", out[URL], [0.3, 300, 1, 6.0, 2], NO_DRAG, 29.42, ["on"],
+                  out[STORE], "ja", "live")
+    assert all(isinstance(fig, Patch) for fig in out2[FIGS])
+    assert out2[URL] == "?zeta=0.3&m=300&fn=1&ba=1e6&fin=2&Z=29.42&lang=ja"
+
+
+def test_a_tab_change_only_writes_the_link():
+    store = first_render()[STORE]
+    out = update("tabs.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"], store,
+                 "en", "paper")
+    assert out[URL] == DEFAULT_QUERY + "&view=paper"
+    assert all(o is no_update for o in out[1:])
+
+
+def test_a_link_sets_the_language_and_the_tab():
+    out = first_render(DEFAULT_QUERY + "&lang=ja&view=equations")
+    assert list(out[15:17]) == ["ja", "equations"]
+    out = first_render(DEFAULT_QUERY + "&lang=xx")
+    assert list(out[15:17]) == ["en", "live"]
+    assert any("lang = 'xx' rejected" in line for line in message_lines(out[MESSAGE]))
+
+
+@pytest.mark.parametrize("data", [None, 3, "x", {}, {"params": "x"}, {"params": {"m": "heavy"}},
+                                  {"params": {"m": 1e9, "zeta": float("nan")}, "lang": 5},
+                                  {"params": {"m": [1, 2]}, "lang": "ja"}])
+def test_the_tab_stores_are_validated_again(data):
+    from suspdash.ui.callbacks import params_from_store
+    params, lang = params_from_store(data)
+    expected = defaults()
+    assert params == expected
+    assert lang == ("ja" if isinstance(data, dict) and data.get("lang") == "ja" else "en")
+
+
+def test_the_tab_store_keeps_valid_values():
+    from suspdash.ui.callbacks import params_from_store
+    p = {"zeta": 0.0, "m": 2000.0, "f_n": 0.2, "ba": 0.0, "f_in": 10.0, "Z": -3.0}
+    assert params_from_store({"params": p, "lang": "ja"}) == (p, "ja")

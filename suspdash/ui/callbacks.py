@@ -6,10 +6,21 @@ process, so any number of gunicorn workers can answer any request.
 
 from __future__ import annotations
 
+import base64
 import json
 import math
 
-from dash import ALL, Input, Output, Patch, State, callback_context, html, no_update
+from dash import (
+    ALL,
+    ClientsideFunction,
+    Input,
+    Output,
+    Patch,
+    State,
+    callback_context,
+    html,
+    no_update,
+)
 from dash.exceptions import PreventUpdate
 
 from .. import ParameterError
@@ -24,8 +35,19 @@ from .figures import (
     locus_base,
     locus_updates,
 )
+from .i18n import LANGS, tr
+from .layout import preset_label, preset_title, speed_options, toggle_options
 from .readouts import fmt, readouts
-from .urlstate import PRESETS, defaults, encode_query, parse_query, validate
+from .urlstate import (
+    CHOICES,
+    PARAMS,
+    PRESETS,
+    defaults,
+    encode_query,
+    parse_choices,
+    parse_query,
+    validate,
+)
 
 SLIDER_ORDER = ("zeta", "m", "f_n", "ba", "f_in")
 SLIDER_IDS = tuple(ids.SLIDERS[name] for name in SLIDER_ORDER)
@@ -40,11 +62,11 @@ def ba_to_exponent(ba: float) -> float:
     return math.log10(ba) if ba > 0 else 5.0
 
 
-def ba_label(ba: float) -> str:
-    return "= 0 kg² (regulator off)" if ba == 0 else f"= {fmt(ba)} kg²"
+def ba_label(ba: float, lang: str = "en") -> str:
+    return tr(lang, "ba_off") if ba == 0 else f"= {fmt(ba)} kg²"
 
 
-def read_controls(trigger, search, values, drags, Z, toggle):
+def read_controls(trigger, search, values, drags, Z, toggle, lang: str = "en"):
     """Parameters from the controls (falling back to the URL's), and messages.
 
     ``values``/``drags``: the five sliders' value and drag_value in SLIDER_ORDER.
@@ -57,24 +79,26 @@ def read_controls(trigger, search, values, drags, Z, toggle):
         if name == "ba":
             raw = ba_from_exponent(raw) if isinstance(raw, (int, float)) and \
                 math.isfinite(raw) else raw
-        x, msg = validate(name, raw)
+        x, msg = validate(name, raw, lang)
         if msg:
-            messages.append(msg + "; keeping the previous value")
+            messages.append(msg + tr(lang, "msg_keep"))
         params[name] = base[name] if x is None else x
     if trigger not in (ids.SLIDER_BA + ".value", ids.SLIDER_BA + ".drag_value") \
             and "on" not in (toggle or []):
         params["ba"] = 0.0
-    x, msg = validate("Z", Z)
+    x, msg = validate("Z", Z, lang)
     if msg:
-        messages.append(msg + "; keeping the previous value")
+        messages.append(msg + tr(lang, "msg_keep"))
     params["Z"] = base["Z"] if x is None else x
     return params, messages
 
 
-def update(trigger: str | None, search, values, drags, Z, toggle, store):
+def update(trigger: str | None, search, values, drags, Z, toggle, store,
+           lang_value: str | None = "en", view_value: str | None = "live"):
     """The callback body, callable without Dash (tests call it directly).
 
     Returns the outputs in the order of :func:`register`'s Output list.
+    ``lang_value``/``view_value``: the language switch and the tab shown.
     """
     messages = []
     set_controls = False
@@ -87,8 +111,22 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store):
             # the sliders' mount-time sync can overtake (and cancel) the first render:
             # then this call is the first render
             trigger = None
-    if trigger is None or trigger == ids.URL + ".search":
-        params, messages = parse_query(search)
+    from_url = trigger is None or trigger == ids.URL + ".search"
+    if from_url or store is None:         # the link says which language and tab
+        choices, _ = parse_choices(search)
+        lang, view = choices["lang"], choices["view"]
+    else:
+        lang = lang_value if lang_value in LANGS else "en"
+        view = view_value if view_value in CHOICES["view"][0] else "live"
+    if trigger == ids.TABS + ".value" and store is not None:
+        # only the link changes: the tab's own callback draws it
+        params, _ = parse_query(search)
+        query = encode_query(params, lang=lang, view=view)
+        return (query if query != (search or "") else no_update,
+                *[no_update] * (N_OUTPUTS - 1))
+    if from_url:
+        params, messages = parse_query(search, lang)
+        messages += parse_choices(search, lang)[1]
         set_controls = True
         # on the first load complete the link; on Back/Forward the URL already is the state
         write_url = store is None
@@ -97,7 +135,7 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store):
         params = dict(PRESETS.get(name, defaults()))
         set_controls = True
     else:
-        params, messages = read_controls(trigger, search, values, drags, Z, toggle)
+        params, messages = read_controls(trigger, search, values, drags, Z, toggle, lang)
         write_url = not trigger.endswith(".drag_value")
 
     try:
@@ -106,18 +144,19 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store):
         params, res = defaults(), compute(defaults())
         messages.append(str(err))
 
-    first = store is None
+    first = store is None or store.get("lang") != lang    # a new language redraws all
     curves_key = [params["m"], params["f_n"], params["zeta"]]
     grid_key = [*curves_key, params["f_in"], params["Z"]]
     curves = first or store.get("curves") != curves_key
     grid = first or store.get("grid") != grid_key
     figs = []
-    for base, updates in ((locus_base, locus_updates(res, curves)),
-                          (kappa_base, kappa_updates(res, curves)),
-                          (accel_base, accel_updates(res, grid))):
-        figs.append(apply_updates(base(), updates) if first else apply_updates(Patch(), updates))
+    for base, updates in ((locus_base, locus_updates(res, curves, lang)),
+                          (kappa_base, kappa_updates(res, curves, lang)),
+                          (accel_base, accel_updates(res, grid, lang))):
+        figs.append(apply_updates(base(lang), updates) if first
+                    else apply_updates(Patch(), updates))
 
-    query = encode_query(params)
+    query = encode_query(params, lang=lang, view=view)
     url_out = query if (write_url and query != (search or "")) else no_update
     if set_controls:
         ctrl = [params["zeta"], params["m"], params["f_n"], ba_to_exponent(params["ba"]),
@@ -126,14 +165,16 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store):
         ctrl = [no_update] * 6 + [["on"] if params["ba"] > 0 else no_update]
         if trigger and trigger.startswith(ids.SLIDER_BA):
             ctrl[6] = ["on"]
-    return (url_out, *ctrl, *figs, readouts(res), _message(messages), ba_label(params["ba"]),
-            {"curves": curves_key, "grid": grid_key})
+    choice_out = [lang, view] if (from_url or store is None) else [no_update, no_update]
+    store_out = {"curves": curves_key, "grid": grid_key, "lang": lang, "params": params}
+    return (url_out, *ctrl, *figs, readouts(res, lang), _message(messages, lang),
+            ba_label(params["ba"], lang), store_out, *choice_out)
 
 
-def _message(messages: list[str]) -> list:
+def _message(messages: list[str], lang: str = "en") -> list:
     if not messages:
         return []
-    return [html.Strong("Some values were not accepted:"), html.Ul([html.Li(m) for m in messages])]
+    return [html.Strong(tr(lang, "msg_head")), html.Ul([html.Li(m) for m in messages])]
 
 
 def _preset_name(trigger: str) -> str:
@@ -143,27 +184,141 @@ def _preset_name(trigger: str) -> str:
         return "defaults"
 
 
+OUTPUTS = (
+    Output(ids.URL, "search"),
+    *[Output(sid, "value") for sid in SLIDER_IDS],
+    Output(ids.INPUT_Z, "value"), Output(ids.TOGGLE_CONTROL, "value"),
+    Output(ids.GRAPH_LOCUS, "figure"), Output(ids.GRAPH_KAPPA, "figure"),
+    Output(ids.GRAPH_ACCEL, "figure"), Output(ids.READOUTS, "children"),
+    Output(ids.MESSAGE, "children"), Output(ids.BA_VALUE, "children"),
+    Output(ids.VIEW_STORE, "data"), Output(ids.LANG_SWITCH, "value"), Output(ids.TABS, "value"),
+)
+N_OUTPUTS = len(OUTPUTS)
+
+
+def translate(lang: str, keys: list[str], presets: list[str]) -> tuple:
+    """The language callback's outputs: every translatable span, the preset buttons'
+    labels and tooltips, the tab labels, and the option labels of the toggle and speed."""
+    return ([tr(lang, k) for k in keys], [preset_label(n, lang) for n in presets],
+            [preset_title(n, lang) for n in presets],
+            tr(lang, "tab_live"), tr(lang, "tab_paper"), tr(lang, "tab_equations"),
+            toggle_options(lang), speed_options(lang))
+
+
+def params_from_store(data) -> tuple[dict, str]:
+    """Parameters and language from the view store. It comes back from the browser, so
+    every value is validated again; anything unusable falls back to its default."""
+    params = defaults()
+    stored = data.get("params") if isinstance(data, dict) else None
+    if isinstance(stored, dict):
+        for p in PARAMS:
+            x, _ = validate(p.name, stored.get(p.name))
+            if x is not None:
+                params[p.name] = x
+    lang = data.get("lang") if isinstance(data, dict) else None
+    return params, lang if lang in LANGS else "en"
+
+
+def paper_outputs(data) -> list:
+    """Figure and caption of each paper figure, in ids.PAPER_KEYS order."""
+    from .paper import paper_figures
+
+    params, lang = params_from_store(data)
+    figs = {f.key: f for f in paper_figures(params, lang)}
+    out = []
+    for key in ids.PAPER_KEYS:
+        f = figs[key]
+        out += [f.figure, f.caption]
+    return out
+
+
+def equations_output(data) -> str:
+    from .equations import equations_markdown
+
+    params, lang = params_from_store(data)
+    return equations_markdown(params, lang)
+
+
+def export_download(kind: str, data) -> dict:
+    """The file of one export button, as dcc.Download data."""
+    from .export import export_file
+
+    params, lang = params_from_store(data)
+    name, content, mime = export_file(kind, params, lang)
+    return {"content": base64.b64encode(content).decode("ascii"), "filename": name,
+            "type": mime, "base64": True}
+
+
 def register(app) -> None:
-    """Attach the callback to ``app``."""
-    outputs = [Output(ids.URL, "search"),
-               *[Output(sid, "value") for sid in SLIDER_IDS],
-               Output(ids.INPUT_Z, "value"), Output(ids.TOGGLE_CONTROL, "value"),
-               Output(ids.GRAPH_LOCUS, "figure"), Output(ids.GRAPH_KAPPA, "figure"),
-               Output(ids.GRAPH_ACCEL, "figure"), Output(ids.READOUTS, "children"),
-               Output(ids.MESSAGE, "children"), Output(ids.BA_VALUE, "children"),
-               Output(ids.VIEW_STORE, "data")]
+    """Attach the callbacks to ``app``."""
     inputs = [Input(ids.URL, "search"),
               *[Input(sid, "value") for sid in SLIDER_IDS],
               *[Input(sid, "drag_value") for sid in SLIDER_IDS],
               Input(ids.INPUT_Z, "value"), Input(ids.TOGGLE_CONTROL, "value"),
-              Input({"type": ids.PRESET, "index": ALL}, "n_clicks")]
+              Input({"type": ids.PRESET, "index": ALL}, "n_clicks"),
+              Input(ids.LANG_SWITCH, "value"), Input(ids.TABS, "value")]
 
-    @app.callback(*outputs, *inputs, State(ids.VIEW_STORE, "data"))
+    @app.callback(*OUTPUTS, *inputs, State(ids.VIEW_STORE, "data"))
     def on_change(search, *args):
         values, drags = args[0:5], args[5:10]
-        Z, toggle, _clicks, store = args[10:14]
+        Z, toggle, _clicks, lang, view, store = args[10:16]
         trigger = _trigger(callback_context)
-        return update(trigger, search, values, drags, Z, toggle, store)
+        return update(trigger, search, values, drags, Z, toggle, store, lang, view)
+
+    @app.callback(
+        Output({"type": ids.I18N, "key": ALL}, "children"),
+        Output({"type": ids.PRESET, "index": ALL}, "children"),
+        Output({"type": ids.PRESET, "index": ALL}, "title"),
+        Output(ids.TAB_LIVE, "label"), Output(ids.TAB_PAPER, "label"),
+        Output(ids.TAB_EQUATIONS, "label"),
+        Output(ids.TOGGLE_CONTROL, "options"), Output(ids.SWEEP_SPEED, "options"),
+        Input(ids.LANG_SWITCH, "value"), prevent_initial_call=True)
+    def on_language(lang):
+        outs = callback_context.outputs_list
+        return translate(lang if lang in LANGS else "en",
+                         [o["id"]["key"] for o in outs[0]],
+                         [o["id"]["index"] for o in outs[1]])
+
+    # The tabs' own callbacks run only while their tab is shown: the browser passes the
+    # view store on to a tab's store then, and not otherwise (assets/suspdash.js).
+    for store in (ids.PAPER_STORE, ids.EQUATIONS_STORE):
+        app.clientside_callback(
+            ClientsideFunction("suspdash", "gate"), Output(store, "data"),
+            Input(ids.VIEW_STORE, "data"), Input(ids.TABS, "value"),
+            State(store, "id"), prevent_initial_call=True)
+
+    paper_out = [Output(ids.paper_graph(k) + suffix, prop) for k in ids.PAPER_KEYS
+                 for suffix, prop in (("", "figure"), ("-caption", "children"))]
+    app.callback(*paper_out, Input(ids.PAPER_STORE, "data"),
+                 prevent_initial_call=True)(paper_outputs)
+    app.callback(Output(ids.EQUATIONS, "children"), Input(ids.EQUATIONS_STORE, "data"),
+                 prevent_initial_call=True)(equations_output)
+
+    @app.callback(Output(ids.DOWNLOAD, "data"),
+                  Input({"type": ids.EXPORT, "index": ALL}, "n_clicks"),
+                  State(ids.VIEW_STORE, "data"), prevent_initial_call=True)
+    def on_export(clicks, data):
+        fired = callback_context.triggered_id
+        if not isinstance(fired, dict) or not any(clicks):
+            raise PreventUpdate
+        return export_download(fired.get("index"), data)
+
+    # the b/a sweep animation runs in the browser: no round trip per tick for the slider
+    app.clientside_callback(
+        ClientsideFunction("suspdash", "sweepToggle"),
+        Output(ids.SWEEP_INTERVAL, "disabled"), Output(ids.SWEEP_BUTTON, "className"),
+        Output(ids.SWEEP_BUTTON, "aria-pressed"),
+        Input(ids.SWEEP_BUTTON, "n_clicks"), State(ids.SWEEP_INTERVAL, "disabled"),
+        prevent_initial_call=True)
+    app.clientside_callback(
+        ClientsideFunction("suspdash", "sweepTick"),
+        Output(ids.SLIDER_BA, "value", allow_duplicate=True), Output(ids.SWEEP_STORE, "data"),
+        Input(ids.SWEEP_INTERVAL, "n_intervals"), State(ids.SLIDER_BA, "value"),
+        State(ids.SWEEP_STORE, "data"), State(ids.SWEEP_SPEED, "value"),
+        prevent_initial_call=True)
+    app.clientside_callback(
+        ClientsideFunction("suspdash", "setTitle"),
+        Input(ids.LANG_SWITCH, "value"), prevent_initial_call=True)
 
 
 def _trigger(ctx) -> str | None:
@@ -185,4 +340,4 @@ def _trigger(ctx) -> str | None:
     return fired[0]
 
 
-__all__ = ["read_controls", "register", "update"]
+__all__ = ["OUTPUTS", "params_from_store", "read_controls", "register", "translate", "update"]

@@ -30,9 +30,11 @@ from .. import (
     response_metrics,
 )
 from .format import fmt
+from .i18n import tr
 
 __all__ = ["SWEEP_BA", "Results", "accel_base", "accel_updates", "apply_updates", "compute",
-           "kappa_base", "kappa_updates", "locus_base", "locus_updates", "pack"]
+           "critical_point", "display_index", "force_samples", "kappa_base", "kappa_updates",
+           "locus_base", "locus_updates", "pack"]
 
 #: b/a sweep of the locus and κ plots [kg²]: the slider's range.
 SWEEP_BA = np.logspace(0.0, 10.0, 400)
@@ -123,7 +125,7 @@ COLORSCALE = "Viridis"
 MARK_COLORS = sample_colorscale(COLORSCALE, list(np.tile(LOG_SWEEP[MARKED], 2) / 10.0))
 
 
-def _color_key() -> dict:
+def _color_key(lang: str = "en") -> dict:
     """The marker colour key as one annotation under the plot (a Plotly colour bar costs
     ~6 ms on every redraw): a coloured square per even decade of b/a."""
     decades = range(0, 11, 2)
@@ -133,10 +135,10 @@ def _color_key() -> dict:
                      for k, c in zip(decades, colors, strict=True))
     return {"x": 0.0, "xref": "paper", "xanchor": "left", "y": -0.45, "yref": "paper",
             "yanchor": "top", "showarrow": False, "align": "left",
-            "text": f"markers: b/a = {chips} kg²", "font": {"size": 12}}
+            "text": tr(lang, "markers", chips=chips), "font": {"size": 12}}
 
 
-COLOR_KEY = _color_key()
+COLOR_KEYS = {lang: _color_key(lang) for lang in ("en", "ja")}
 
 
 def pack2(values) -> dict:
@@ -145,37 +147,39 @@ def pack2(values) -> dict:
     return {**pack(arr.ravel()), "shape": f"{arr.shape[0]}, {arr.shape[1]}"}
 
 
-def locus_base() -> dict:
+def locus_base(lang: str = "en") -> dict:
     branch = {"type": "scatter", "mode": "lines", "hovertemplate": LOCUS_LINE_HOVER,
               "line": {"color": "#9a9a9a", "width": 2.5}, "showlegend": False}
     return {
         "data": [
-            {**branch, "name": "λ₁ over b/a"},
-            {**branch, "name": "λ₂ over b/a"},
-            {"type": "scatter", "mode": "markers", "name": "passive poles",
+            {**branch, "name": tr(lang, "locus_branch", lam="λ₁")},
+            {**branch, "name": tr(lang, "locus_branch", lam="λ₂")},
+            {"type": "scatter", "mode": "markers", "name": tr(lang, "passive_poles"),
              "marker": {"symbol": "x-thin", "size": 14, "line": {"width": 3, "color": BLACK}},
-             "hovertemplate": "passive pole<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
-            {"type": "scatter", "mode": "markers", "name": "current b/a",
+             "hovertemplate": tr(lang, "passive_pole_hover")
+             + "<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
+            {"type": "scatter", "mode": "markers", "name": tr(lang, "current_ba"),
              "marker": {"symbol": "circle-open", "size": 16,
                         "line": {"width": 3, "color": VERMILLION}},
-             "hovertemplate": "current b/a<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
-            {"type": "scatter", "mode": "markers", "name": "critical b/a (3·7)",
+             "hovertemplate": tr(lang, "current_ba")
+             + "<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
+            {"type": "scatter", "mode": "markers", "name": tr(lang, "critical_ba"),
              "marker": {"symbol": "diamond", "size": 13, "color": GREEN,
                         "line": {"width": 1, "color": BLACK}},
              "hovertemplate": "%{text}<extra></extra>"},
-            {"type": "scatter", "mode": "markers", "name": "b/a = 10⁰, 10^0.25, …",
+            {"type": "scatter", "mode": "markers", "name": tr(lang, "marker_trace"),
              "showlegend": False, "hovertemplate": LOCUS_HOVER,
              "marker": {"size": 8, "color": MARK_COLORS,
                         "line": {"width": 0.5, "color": "white"}}},
         ],
         "layout": _layout(
-            "Pole locus over b/a (3·6)",
+            tr(lang, "locus_title"),
             xaxis=_axis("Re λ [rad/s]"),
             yaxis=_axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1),
             legend={"orientation": "h", "y": -0.2, "yanchor": "top", "x": 0,
                     "font": {"size": 13}},
             margin={"l": 64, "r": 24, "t": 44, "b": 116},
-            annotations=[COLOR_KEY],
+            annotations=[COLOR_KEYS[lang]],
         ),
     }
 
@@ -203,7 +207,7 @@ def _critical_pole(res: Results) -> float:
     return float(regulate(res.suspension, res.critical_ba).omega_q)
 
 
-def locus_updates(res: Results, curves: bool):
+def locus_updates(res: Results, curves: bool, lang: str = "en"):
     """Updates for the locus; ``curves`` when m, f_n or ζ changed (the branches move)."""
     out = []
     xr, yr = _locus_view(res)     # also tells which current pole is off view
@@ -220,24 +224,24 @@ def locus_updates(res: Results, curves: bool):
                 (("data", 5, "customdata"), pack2(np.concatenate([custom[MARKED]] * 2)))]
         pp = res.passive.poles
         out += [(("data", 2, "x"), pp.real.tolist()), (("data", 2, "y"), pp.imag.tolist())]
-        if math.isfinite(res.critical_ba) and 0 < res.critical_ba <= SWEEP_BA[-1]:
-            lam = -_critical_pole(res)
+        if crit := critical_point(res):
+            lam = crit[0]
             out += [(("data", 4, "x"), [lam]), (("data", 4, "y"), [0.0]),
-                    (("data", 4, "text"), [f"critical b/a = {fmt(res.critical_ba)} kg²"
-                                           f"<br>double pole λ = {lam:.4g} rad/s"]),
-                    (("data", 4, "name"), f"critical b/a = {fmt(res.critical_ba)} kg²")]
+                    (("data", 4, "text"), [tr(lang, "critical_ba_is", ba=fmt(res.critical_ba))
+                                           + "<br>" + tr(lang, "double_pole", lam=f"{lam:.4g}")]),
+                    (("data", 4, "name"), tr(lang, "critical_ba_is", ba=fmt(res.critical_ba)))]
         else:
-            why = "never (ζ = 0)" if res.suspension.zeta == 0 else "real from b/a = 0 (ζ ≥ 1)"
+            why = "critical_never" if res.suspension.zeta == 0 else "critical_zero"
             out += [(("data", 4, "x"), []), (("data", 4, "y"), []),
-                    (("data", 4, "name"), f"critical b/a: {why}")]
+                    (("data", 4, "name"), tr(lang, why))]
         key = [res.params["m"], res.params["f_n"], res.params["zeta"]]
         out += [(("layout", "xaxis", "range"), xr), (("layout", "yaxis", "range"), yr),
                 (("layout", "uirevision"), str(key))]
-    notes = [COLOR_KEY]
+    notes = [COLOR_KEYS[lang]]
     if res.params["ba"] > 0:
         cp = res.reg.poles
         out += [(("data", 3, "x"), cp.real.tolist()), (("data", 3, "y"), cp.imag.tolist()),
-                (("data", 3, "name"), f"current b/a = {fmt(res.params['ba'])} kg²")]
+                (("data", 3, "name"), tr(lang, "current_ba_is", ba=fmt(res.params["ba"])))]
         left = xr[0]
         for lam in cp:
             if lam.real < left:   # the fast real pole beyond the view: say where it is
@@ -248,14 +252,14 @@ def locus_updates(res: Results, curves: bool):
                               "bgcolor": "rgba(255,255,255,0.85)", "standoff": 4})
     else:
         out += [(("data", 3, "x"), []), (("data", 3, "y"), []),
-                (("data", 3, "name"), "regulator off (b/a = 0)")]
+                (("data", 3, "name"), tr(lang, "regulator_off"))]
     out.append((("layout", "annotations"), notes))
     return out
 
 
 # -- 2. κ₁, κ₂ against b/a -----------------------------------------------------------------
 
-def kappa_base() -> dict:
+def kappa_base(lang: str = "en") -> dict:
     line = {"type": "scatter", "mode": "lines", "x": pack(SWEEP_BA)}
     return {
         "data": [
@@ -264,12 +268,14 @@ def kappa_base() -> dict:
             {**line, "name": "κ₂ = k₂/(2ζmω)",
              "line": {"color": ORANGE, "width": 3, "dash": "dash"},
              "hovertemplate": "b/a = %{x:.3e} kg²<br>κ₂ = %{y:.4g}<extra></extra>"},
-            {"type": "scatter", "mode": "markers", "name": "current b/a", "showlegend": False,
+            {"type": "scatter", "mode": "markers", "name": tr(lang, "current_ba"),
+             "showlegend": False,
              "marker": {"size": 12, "color": VERMILLION, "line": {"width": 1, "color": BLACK}},
-             "hovertemplate": "current b/a = %{x:.3e} kg²<br>κ = %{y:.4g}<extra></extra>"},
+             "hovertemplate": tr(lang, "current_ba")
+             + " = %{x:.3e} kg²<br>κ = %{y:.4g}<extra></extra>"},
         ],
         "layout": _layout(
-            "Gains κ₁, κ₂ against b/a (3·3)",
+            tr(lang, "kappa_title"),
             xaxis=_axis("b/a [kg²]", type="log", exponentformat="power", dtick=2,
                         range=[0, 10]),
             yaxis=_axis("κ [–]", type="log", exponentformat="power"),
@@ -289,7 +295,7 @@ def _vlabel(x: float, text: str, color: str, y: float) -> dict:
             "font": {"color": color, "size": 13}, "bgcolor": "rgba(255,255,255,0.85)"}
 
 
-def kappa_updates(res: Results, curves: bool):
+def kappa_updates(res: Results, curves: bool, lang: str = "en"):
     out = []
     ba, crit = res.params["ba"], res.critical_ba
     if curves:
@@ -300,16 +306,16 @@ def kappa_updates(res: Results, curves: bool):
     marks_x, marks_y = [], []
     if ba > 0:
         shapes.append(_vline(ba, VERMILLION, "solid"))
-        notes.append(_vlabel(ba, "current", VERMILLION, 0.04))
+        notes.append(_vlabel(ba, tr(lang, "current"), VERMILLION, 0.04))
         marks_x += [ba, ba] if math.isfinite(float(res.reg.kappa2)) else [ba]
         marks_y += [float(res.reg.kappa1)] + (
             [float(res.reg.kappa2)] if math.isfinite(float(res.reg.kappa2)) else [])
     if math.isfinite(crit) and SWEEP_BA[0] <= crit <= SWEEP_BA[-1]:
         shapes.append(_vline(crit, GREEN, "dot"))
-        notes.append(_vlabel(crit, f"critical {fmt(crit)} kg²", GREEN, 0.95))
+        notes.append(_vlabel(crit, tr(lang, "critical", ba=fmt(crit)), GREEN, 0.95))
     if res.suspension.zeta == 0:
         notes.append({"x": 0.02, "y": 0.5, "xref": "paper", "yref": "paper", "showarrow": False,
-                      "xanchor": "left", "text": "κ₂ unbounded: c = 2ζmω = 0 at ζ = 0",
+                      "xanchor": "left", "text": tr(lang, "kappa2_unbounded"),
                       "font": {"color": ORANGE, "size": 13}})
     out += [(("data", 2, "x"), marks_x), (("data", 2, "y"), marks_y),
             (("layout", "shapes"), shapes), (("layout", "annotations"), notes)]
@@ -318,21 +324,21 @@ def kappa_updates(res: Results, curves: bool):
 
 # -- 3. acceleration against time -------------------------------------------------------
 
-def accel_base() -> dict:
+def accel_base(lang: str = "en") -> dict:
     return {
         "data": [
-            {"type": "scatter", "mode": "lines", "name": "uncontrolled (b/a = 0)",
+            {"type": "scatter", "mode": "lines", "name": tr(lang, "uncontrolled"),
              "line": {"color": GREY, "width": 2.5},
              "hovertemplate": "ẋ₂ = %{y:.4g} m/s²<extra></extra>"},
-            {"type": "scatter", "mode": "lines", "name": "with regulator",
+            {"type": "scatter", "mode": "lines", "name": tr(lang, "with_regulator"),
              "line": {"color": BLUE, "width": 3},
              "hovertemplate": "ẋ₂ = %{y:.4g} m/s²<extra></extra>"},
-            {"type": "scatter", "mode": "lines", "name": "axle force f", "yaxis": "y2",
+            {"type": "scatter", "mode": "lines", "name": tr(lang, "axle_force"), "yaxis": "y2",
              "line": {"color": ORANGE, "width": 2.5},
              "hovertemplate": "f = %{y:.4g} N<extra></extra>"},
         ],
         "layout": _layout(
-            "Acceleration ẋ₂ under the pulse (4·3)",
+            tr(lang, "accel_title"),
             xaxis=_axis("t [s]", anchor="y2"),
             yaxis=_axis("ẋ₂ [m/s²]", domain=[0.3, 1.0]),
             yaxis2=_axis("f [N]", domain=[0.0, 0.2]),
@@ -352,18 +358,31 @@ def display_index(t: np.ndarray, tau: float) -> np.ndarray:
     return np.concatenate([np.arange(head), tail])
 
 
-def accel_updates(res: Results, passive: bool):
+def force_samples(res: Results) -> tuple[np.ndarray, np.ndarray]:
+    """The force trace: 101 points over the pulse (4·1) and one at the window's end. [s], [N]"""
+    tau, T = res.controlled.tau, float(res.controlled.t[-1])
+    tf = np.concatenate([np.linspace(0.0, min(tau, T), 101), [T]])
+    return tf, half_sine_force(tf, res.params["f_in"], res.params["Z"])
+
+
+def critical_point(res: Results) -> list[float]:
+    """Re λ of the double pole at the critical b/a when it is on the locus, else []. [rad/s]"""
+    if math.isfinite(res.critical_ba) and 0 < res.critical_ba <= SWEEP_BA[-1]:
+        return [-_critical_pole(res)]
+    return []
+
+
+def accel_updates(res: Results, passive: bool, lang: str = "en"):
     """Updates for the waveform plot; ``passive`` when the grid or baseline changed."""
     ctrl, unc = res.controlled, res.uncontrolled
     shown = display_index(ctrl.t, ctrl.tau)
     out = [(("data", 1, "y"), pack(ctrl.acceleration[shown])),
-           (("data", 1, "name"), "with regulator" if res.params["ba"] > 0
-            else "with regulator (off: b/a = 0)")]
+           (("data", 1, "name"), tr(lang, "with_regulator" if res.params["ba"] > 0
+                                    else "with_regulator_off"))]
     if passive:
         t = pack(ctrl.t[shown])
-        tau, T = ctrl.tau, float(ctrl.t[-1])
-        tf = np.concatenate([np.linspace(0.0, min(tau, T), 101), [T]])
-        f = half_sine_force(tf, res.params["f_in"], res.params["Z"])
+        T = float(ctrl.t[-1])
+        tf, f = force_samples(res)
         out += [(("data", 0, "x"), t), (("data", 0, "y"), pack(unc.acceleration[shown])),
                 (("data", 1, "x"), t),
                 (("data", 2, "x"), pack(tf)), (("data", 2, "y"), pack(f)),

@@ -19,3 +19,26 @@ PRESET = "preset"          # pattern-matching type: {"type": PRESET, "index": na
 
 SLIDERS = {"zeta": SLIDER_ZETA, "m": SLIDER_M, "f_n": SLIDER_FN, "ba": SLIDER_BA,
            "f_in": SLIDER_FIN}
+
+LANG_SWITCH = "lang-switch"
+TABS = "tabs"
+TAB_LIVE, TAB_PAPER, TAB_EQUATIONS = "tab-live", "tab-paper", "tab-equations"
+EQUATIONS = "equations"
+PAPER_STORE = "paper-store"          # the view store, passed on only while its tab is shown
+EQUATIONS_STORE = "equations-store"
+SWEEP_BUTTON = "sweep-button"
+SWEEP_SPEED = "sweep-speed"
+SWEEP_INTERVAL = "sweep-interval"
+SWEEP_STORE = "sweep-store"          # direction of the b/a sweep (+1 up, −1 down)
+EXPORT = "export"                    # pattern-matching type: {"type": EXPORT, "index": kind}
+DOWNLOAD = "download"
+I18N = "i18n"                        # pattern-matching type: {"type": I18N, "key": text key}
+
+#: The paper's figures shown in the "Paper figures" tab, in the paper's order.
+PAPER_KEYS = ("2-1", "3-1", "3-2", "3-3", "3-4", "3-5", "3-6", "3-7",
+              "4-2", "4-3", "4-4", "4-5", "4-6", "4-7")
+
+
+def paper_graph(key: str) -> str:
+    """Graph id of the paper's figure ``key``, e.g. ``graph-paper-3-4``."""
+    return f"graph-paper-{key}"

@@ -6,6 +6,7 @@ from dash import dcc, html
 
 from . import ids
 from .figures import accel_base, kappa_base, locus_base
+from .i18n import LANG_NAMES, tr
 from .urlstate import BY_NAME, PRESETS, defaults, format_number
 
 _SUP = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
@@ -22,13 +23,45 @@ SLIDER_SPECS = (
     ("f_in", ids.SLIDER_FIN, 0.1, 10.0, 0.01, {v: f"{v:g}" for v in (0.1, 2, 4, 6, 8, 10)}),
 )
 
+#: (symbol, i18n key of the description, unit) of each slider's label.
 LABELS = {
-    "zeta": ("ζ", "damping ratio of the passive system", "–"),
-    "m": ("m", "sprung mass", "kg"),
-    "f_n": ("f_n", "natural frequency of the passive system", "Hz"),
-    "ba": ("b/a", "weight ratio: output (acceleration) over control energy", "kg²"),
-    "f_in": ("f_in", "half-sine input frequency, τ = 1/(2 f_in)", "Hz"),
+    "zeta": ("ζ", "what_zeta", "–"),
+    "m": ("m", "what_m", "kg"),
+    "f_n": ("f_n", "what_f_n", "Hz"),
+    "ba": ("b/a", "what_ba", "kg²"),
+    "f_in": ("f_in", "what_f_in", "Hz"),
 }
+#: b/a exponent steps per sweep tick [decades per 200 ms]: a full pass takes 40, 20, 10 s.
+SWEEP_SPEEDS = (("speed_slow", 0.05), ("speed_normal", 0.1), ("speed_fast", 0.2))
+SWEEP_TICK_MS = 200
+EXPORT_KINDS = (("csv", "export_csv"), ("json", "export_json"), ("html", "export_html"))
+
+
+def text(key: str, lang: str = "en", **props) -> html.Span:
+    """A translatable string: the language callback rewrites every such span."""
+    return html.Span(tr(lang, key), id={"type": ids.I18N, "key": key}, **props)
+
+
+def toggle_options(lang: str) -> list[dict]:
+    return [{"label": tr(lang, "toggle"), "value": "on"}]
+
+
+def speed_options(lang: str) -> list[dict]:
+    return [{"label": tr(lang, key), "value": step} for key, step in SWEEP_SPEEDS]
+
+
+def preset_label(name: str, lang: str) -> str:
+    if name == "defaults":
+        return tr(lang, "defaults")
+    return tr(lang, "preset_name", fig=name.removeprefix("Fig. "))
+
+
+def preset_title(name: str, lang: str) -> str:
+    if name == "defaults":
+        return tr(lang, "defaults_title")
+    v = PRESETS[name]
+    ba = tr(lang, "preset_no_control") if v["ba"] == 0 else f"{format_number(v['ba'])} kg²"
+    return tr(lang, "preset_title", ba=ba, f_in=f"{v['f_in']:g}")
 
 
 def _slider(name: str, sid: str, lo: float, hi: float, step: float, marks: dict) -> html.Div:
@@ -37,7 +70,7 @@ def _slider(name: str, sid: str, lo: float, hi: float, step: float, marks: dict)
     is_ba = name == "ba"
     value = 5.0 if is_ba else d[name]
     label = [html.Span(sym, className="sym"), html.Span(f" [{unit}]", className="unit"),
-             html.Span(f" {what}", className="what")]
+             " ", text(what, className="what")]
     if is_ba:
         label.append(html.Span(f"= {format_number(d['ba'])} kg²", id=ids.BA_VALUE,
                                className="ba-value"))
@@ -50,37 +83,59 @@ def _slider(name: str, sid: str, lo: float, hi: float, step: float, marks: dict)
             tooltip={"placement": "bottom", "always_visible": False,
                      **({"transform": "pow10"} if is_ba else {})},
         ),
+        *([_sweep_controls()] if is_ba else []),
     ])
 
 
-def build_layout() -> html.Div:
-    """The page: controls on the left, three live plots and the readouts on the right."""
+def _sweep_controls() -> html.Div:
+    """Play/pause of the b/a sweep (driven in the browser, see assets/sweep.js)."""
+    return html.Div(className="sweep", children=[
+        html.Button(id=ids.SWEEP_BUTTON, className="sweep-button", n_clicks=0,
+                    **{"aria-pressed": "false"},
+                    children=[text("play", className="when-paused"),
+                              text("pause", className="when-playing")]),
+        html.Span(className="sweep-speed", children=[
+            text("speed"), " ",
+            dcc.RadioItems(id=ids.SWEEP_SPEED, options=speed_options("en"), value=0.1,
+                           inline=True, className="speed-options"),
+        ]),
+        dcc.Interval(id=ids.SWEEP_INTERVAL, interval=SWEEP_TICK_MS, disabled=True),
+        dcc.Store(id=ids.SWEEP_STORE, storage_type="memory", data=1),
+    ])
+
+
+def _controls() -> html.Section:
     z = BY_NAME["Z"]
-    controls = html.Section(className="panel controls", children=[
-        html.H2("Parameters"),
+    names = [*PRESETS, "defaults"]
+    return html.Section(className="panel controls", children=[
+        html.H2(text("parameters")),
         *[_slider(*spec) for spec in SLIDER_SPECS],
         dcc.Checklist(id=ids.TOGGLE_CONTROL, className="toggle",
-                      options=[{"label": " regulator on (off = b/a = 0, the passive system)",
-                                "value": "on"}], value=["on"]),
+                      options=toggle_options("en"), value=["on"]),
         html.Div(className="control", children=[
             html.Label([html.Span("Z", className="sym"), html.Span(" [N]", className="unit"),
-                        html.Span(" half-sine force amplitude", className="what")],
-                       htmlFor=ids.INPUT_Z),
+                        " ", text("what_Z", className="what")], htmlFor=ids.INPUT_Z),
             dcc.Input(id=ids.INPUT_Z, type="number", value=z.default, step="any",
                       min=z.lo, max=z.hi, debounce=True, inputMode="decimal",
                       className="number-input"),
         ]),
-        html.H3("Presets: the paper's Table 4-1"),
+        html.H3(text("presets")),
         html.Div(className="presets", children=[
-            html.Button(name, id={"type": ids.PRESET, "index": name}, n_clicks=0,
-                        title=_preset_title(values), className="preset")
-            for name, values in PRESETS.items()
-        ] + [html.Button("Defaults", id={"type": ids.PRESET, "index": "defaults"}, n_clicks=0,
-                         title="ζ = 0.3, m = 300 kg, f_n = 1 Hz, b/a = 10⁵ kg², f_in = 2 Hz, "
-                               "Z = 29.42 N", className="preset")]),
+            html.Button(preset_label(name, "en"), id={"type": ids.PRESET, "index": name},
+                        n_clicks=0, title=preset_title(name, "en"), className="preset")
+            for name in names]),
+        html.H3(text("export")),
+        html.Div(className="exports", children=[
+            html.Button(text(key), id={"type": ids.EXPORT, "index": kind}, n_clicks=0,
+                        className="preset export")
+            for kind, key in EXPORT_KINDS]),
+        dcc.Download(id=ids.DOWNLOAD),
     ])
+
+
+def _live_tab() -> list:
     graph = {"config": GRAPH_CONFIG, "className": "graph"}
-    plots = html.Section(className="plots", children=[
+    return [html.Div(className="plots", children=[
         html.Div(className="panel", children=[
             dcc.Graph(id=ids.GRAPH_LOCUS, figure=locus_base(), **graph)]),
         html.Div(className="panel", children=[
@@ -88,25 +143,52 @@ def build_layout() -> html.Div:
         html.Div(className="panel wide", children=[
             dcc.Graph(id=ids.GRAPH_ACCEL, figure=accel_base(), **graph)]),
         html.Div(className="panel wide", children=[
-            html.H2("Readouts"), html.Div(id=ids.READOUTS, className="readouts")]),
+            html.H2(text("readouts")), html.Div(id=ids.READOUTS, className="readouts")]),
+    ])]
+
+
+def _paper_tab() -> list:
+    """One panel per paper figure; the paper callback fills them while the tab is shown."""
+    return [html.Div(className="plots paper", children=[
+        html.Figure(className="panel", children=[
+            dcc.Graph(id=ids.paper_graph(key), figure={"data": [], "layout": {}},
+                      config=GRAPH_CONFIG, className="graph"),
+            html.Figcaption(id=ids.paper_graph(key) + "-caption", className="caption"),
+        ]) for key in ids.PAPER_KEYS])]
+
+
+def _equations_tab() -> list:
+    return [html.Div(className="panel equations", children=[
+        dcc.Markdown(id=ids.EQUATIONS, mathjax=True, children="")])]
+
+
+def build_layout() -> html.Div:
+    """The page: controls on the left; live plots, paper figures and equations in tabs."""
+    tabs = dcc.Tabs(id=ids.TABS, value="live", className="tabs", children=[
+        dcc.Tab(label=tr("en", "tab_live"), value="live", id=ids.TAB_LIVE,
+                children=_live_tab()),
+        dcc.Tab(label=tr("en", "tab_paper"), value="paper", id=ids.TAB_PAPER,
+                children=_paper_tab()),
+        dcc.Tab(label=tr("en", "tab_equations"), value="equations", id=ids.TAB_EQUATIONS,
+                children=_equations_tab()),
     ])
     return html.Div(className="page", children=[
         dcc.Location(id=ids.URL, refresh=False),
         dcc.Store(id=ids.VIEW_STORE, storage_type="memory"),
+        dcc.Store(id=ids.PAPER_STORE, storage_type="memory"),
+        dcc.Store(id=ids.EQUATIONS_STORE, storage_type="memory"),
         html.Header(className="header", children=[
-            html.H1("suspdash: LQ optimal regulator of a vehicle suspension"),
-            html.P("A 1-DOF sprung mass under a half-sine axle force, with the optimal "
-                   "regulator minimising J = ∫(yᵀWy + uᵀRu)dt, R = a, W = b·I. "
-                   "Drag a slider: every plot follows."),
+            html.Div(className="header-text", children=[
+                html.H1(text("title")), html.P(text("intro"))]),
+            html.Div(className="lang", children=[
+                html.Label(text("language"), htmlFor=ids.LANG_SWITCH),
+                dcc.RadioItems(id=ids.LANG_SWITCH, inline=True, value="en",
+                               options=[{"label": name, "value": code}
+                                        for code, name in LANG_NAMES.items()]),
+            ]),
         ]),
         html.Div(id=ids.MESSAGE, className="message", role="alert", **{"aria-live": "polite"}),
-        html.Main(className="layout", children=[controls, plots]),
-        html.Footer(className="footer", children=[
-            "Equations (2·1)–(4·4) as derived, with the paper's misprints corrected: "
-            "see docs/errata.md."]),
+        html.Main(className="layout", children=[_controls(), html.Div(className="views",
+                                                                      children=[tabs])]),
+        html.Footer(className="footer", children=[text("footer")]),
     ])
-
-
-def _preset_title(v: dict) -> str:
-    ba = "0 (no control)" if v["ba"] == 0 else f"{format_number(v['ba'])} kg²"
-    return f"b/a = {ba}, f_in = {v['f_in']:g} Hz (m = 300 kg, f_n = 1 Hz, ζ = 0.3, Z = 29.42 N)"

@@ -8,6 +8,7 @@ from dash import html
 
 from .figures import Results
 from .format import fmt, fmt_pole
+from .i18n import tr
 
 
 def _row(label, unit, *cells, cls=None):
@@ -22,21 +23,21 @@ def _change(new: float, old: float) -> str:
     return f"{pct:+.1f} %".replace("-", "−")
 
 
-def readouts(res: Results) -> list:
-    """Regulator values and the controlled-vs-passive comparison tables."""
+def readouts(res: Results, lang: str = "en") -> list:
+    """Regulator values and the controlled-vs-passive comparison tables, in ``lang``."""
     r, ba = res.reg, res.params["ba"]
     crit = res.critical_ba
     if math.isinf(crit):
-        crit_text = "never (ζ = 0: ζ_q < 1/√2)"
+        crit_text = tr(lang, "ro_crit_never")
     elif crit == 0:
-        crit_text = "0 (ζ ≥ 1: passive poles already real)"
+        crit_text = tr(lang, "ro_crit_zero")
     else:
         crit_text = fmt(crit)
-    regime = ("underdamped" if float(r.f_dq) > 0 else
-              "critically damped" if float(r.zeta_q) == 1 else "overdamped")
+    regime = tr(lang, "ro_under" if float(r.f_dq) > 0 else
+                "ro_critdamped" if float(r.zeta_q) == 1 else "ro_over")
     lam1, lam2 = complex(r.poles[0]), complex(r.poles[1])
     reg_rows = [
-        _row("b/a", "kg²", "0 (regulator off)" if ba == 0 else fmt(ba)),
+        _row("b/a", "kg²", tr(lang, "ro_off") if ba == 0 else fmt(ba)),
         _row("k₁ (3·2)", "N/m", fmt(float(r.k1))),
         _row("k₂ (3·2)", "N·s/m", fmt(float(r.k2))),
         _row("κ₁ = k₁/(mω²) (3·3)", "–", fmt(float(r.kappa1))),
@@ -44,30 +45,31 @@ def readouts(res: Results) -> list:
         _row("f_q (3·8)", "Hz", fmt(float(r.f_q))),
         _row("ζ_q (3·9)", "–", fmt(float(r.zeta_q))),
         _row("f_dq (3·10)", "Hz", fmt(float(r.f_dq))),
-        _row("λ₁, λ₂ (3·6)", "rad/s", f"{fmt_pole(lam1)},  {fmt_pole(lam2)}  ({regime})"),
-        _row("critical b/a (3·7)", "kg²", crit_text),
+        _row(tr(lang, "ro_poles"), "rad/s", f"{fmt_pole(lam1)},  {fmt_pole(lam2)}  ({regime})"),
+        _row(tr(lang, "ro_critical"), "kg²", crit_text),
     ]
     mc, mu = res.m_controlled, res.m_uncontrolled
     pairs = [
-        ("peak |ẋ₂|", "m/s²", mc.peak_acceleration, mu.peak_acceleration),
-        ("RMS ẋ₂ (over the plotted window)", "m/s²", mc.rms_acceleration, mu.rms_acceleration),
-        ("stroke, peak |x₁|", "mm", 1e3 * mc.peak_stroke, 1e3 * mu.peak_stroke),
-        ("peak control force |u|", "N", mc.peak_control, mu.peak_control),
-        ("settling time (2 % of peak ẋ₂)", "s", mc.settling_time, mu.settling_time),
+        (tr(lang, "ro_peak_acc"), "m/s²", mc.peak_acceleration, mu.peak_acceleration),
+        (tr(lang, "ro_rms_acc"), "m/s²", mc.rms_acceleration, mu.rms_acceleration),
+        (tr(lang, "ro_stroke"), "mm", 1e3 * mc.peak_stroke, 1e3 * mu.peak_stroke),
+        (tr(lang, "ro_peak_u"), "N", mc.peak_control, mu.peak_control),
+        (tr(lang, "ro_settling"), "s", mc.settling_time, mu.settling_time),
     ]
     cmp_rows = [_row(name, unit, fmt(c), fmt(p), _change(c, p)) for name, unit, c, p in pairs]
     for row, (_, _, c, _) in zip(cmp_rows[-1:], pairs[-1:], strict=True):
         if math.isinf(c):
-            row.children[1].children = "> window"
+            row.children[1].children = tr(lang, "ro_window")
     if math.isinf(mu.settling_time):
-        cmp_rows[-1].children[2].children = "> window"
+        cmp_rows[-1].children[2].children = tr(lang, "ro_window")
     return [
         html.Table(className="readout-table", id="readout-regulator", children=[
-            html.Caption("Regulator at the current b/a"),
+            html.Caption(tr(lang, "ro_regulator")),
             html.Tbody(reg_rows)]),
         html.Table(className="readout-table", id="readout-compare", children=[
-            html.Caption("Response to the half-sine force"),
-            html.Thead(html.Tr([html.Th(""), html.Th("regulated"), html.Th("passive"),
-                                html.Th("change"), html.Th("")])),
+            html.Caption(tr(lang, "ro_response")),
+            html.Thead(html.Tr([html.Th(""), html.Th(tr(lang, "ro_regulated")),
+                                html.Th(tr(lang, "ro_passive")), html.Th(tr(lang, "ro_change")),
+                                html.Th("")])),
             html.Tbody(cmp_rows)]),
     ]

@@ -14,8 +14,10 @@ from urllib.parse import parse_qs, urlencode
 
 import numpy as np
 
-__all__ = ["PARAMS", "PRESETS", "Param", "defaults", "encode_query", "format_number",
-           "parse_query", "validate"]
+from .i18n import tr
+
+__all__ = ["CHOICES", "PARAMS", "PRESETS", "Param", "defaults", "encode_query",
+           "format_number", "parse_choices", "parse_query", "validate"]
 
 #: Longest query value looked at; anything longer is rejected unread.
 MAX_VALUE_CHARS = 64
@@ -35,10 +37,10 @@ class Param:
     default: float
     zero_ok: bool = False   # b/a = 0 means "no control", outside the slider range
 
-    def allowed(self) -> str:
-        unit = self.unit or "(dimensionless)"
-        text = f"{format_number(self.lo)} to {format_number(self.hi)} {unit}"
-        return ("0 (no control) or " + text) if self.zero_ok else text
+    def allowed(self, lang: str = "en") -> str:
+        unit = self.unit or tr(lang, "dimensionless")
+        text = tr(lang, "range", lo=format_number(self.lo), hi=format_number(self.hi), unit=unit)
+        return tr(lang, "range_zero", text=text) if self.zero_ok else text
 
 
 PARAMS: tuple[Param, ...] = (
@@ -74,13 +76,13 @@ def format_number(x: float) -> str:
     return np.format_float_positional(x, unique=True, trim="-")
 
 
-def validate(name: str, value) -> tuple[float | None, str | None]:
-    """(value as float, None) if allowed, else (None, message)."""
+def validate(name: str, value, lang: str = "en") -> tuple[float | None, str | None]:
+    """(value as float, None) if allowed, else (None, message in ``lang``)."""
     p = BY_NAME[name]
     shown = repr(value) if not isinstance(value, str) else f"'{value}'"
     if len(shown) > MAX_VALUE_CHARS + 2:
         shown = shown[:MAX_VALUE_CHARS] + "…'"
-    msg = f"{p.label} = {shown} rejected: allowed {p.allowed()}"
+    msg = tr(lang, "msg_rejected", label=p.label, shown=shown, allowed=p.allowed(lang))
     if value is None or isinstance(value, bool):
         return None, msg
     if isinstance(value, str):
@@ -102,8 +104,8 @@ def validate(name: str, value) -> tuple[float | None, str | None]:
     return x, None
 
 
-def parse_query(search: str | None) -> tuple[dict[str, float], list[str]]:
-    """Parameters from a query string, and a message for each rejected one.
+def parse_query(search: str | None, lang: str = "en") -> tuple[dict[str, float], list[str]]:
+    """Parameters from a query string, and a message (in ``lang``) for each rejected one.
 
     Missing keys take their default silently only when the whole query is
     empty; otherwise a missing key is reported too. Unknown keys are ignored.
@@ -111,29 +113,66 @@ def parse_query(search: str | None) -> tuple[dict[str, float], list[str]]:
     values, messages = defaults(), []
     query = (search or "").lstrip("?")
     if len(query) > 4096:
-        return values, [f"the link's query string is too long ({len(query)} characters); "
-                        "all parameters reset to their defaults"]
+        return values, [tr(lang, "msg_too_long", n=len(query))]
     fields = parse_qs(query, keep_blank_values=True)
-    if not fields:
+    if not any(p.key in fields for p in PARAMS):   # e.g. only ?lang=ja: the defaults
         return values, messages
     for p in PARAMS:
         given = fields.get(p.key)
         if given is None:
-            messages.append(f"{p.label} missing from the link: using the default "
-                            f"{format_number(p.default)} {p.unit}".rstrip())
+            fallback = f"{format_number(p.default)} {p.unit}".rstrip()
+            messages.append(tr(lang, "msg_missing", label=p.label, fallback=fallback))
             continue
-        x, msg = validate(p.name, given[-1])
+        x, msg = validate(p.name, given[-1], lang)
         if len(given) > 1 and msg is None:
-            messages.append(f"{p.label} given {len(given)} times: using the last, "
-                            f"{format_number(x)} {p.unit}".rstrip())
+            messages.append(tr(lang, "msg_repeated", label=p.label, n=len(given),
+                               value=f"{format_number(x)} {p.unit}".rstrip()))
         if msg is not None:
             fallback = f"{format_number(p.default)} {p.unit}".rstrip()
-            messages.append(f"{msg}; using the default {fallback}")
+            messages.append(msg + tr(lang, "msg_default", fallback=fallback))
         else:
             values[p.name] = x
     return values, messages
 
 
-def encode_query(values: dict[str, float]) -> str:
-    """``?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42`` in a fixed order."""
-    return "?" + urlencode([(p.key, format_number(values[p.name])) for p in PARAMS], safe="")
+def encode_query(values: dict[str, float], **choices: str) -> str:
+    """``?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42`` in a fixed order.
+
+    ``lang=ja`` and ``view=paper`` (see :data:`CHOICES`) are appended only when
+    they differ from their defaults, so the plain link stays short.
+    """
+    fields = [(p.key, format_number(values[p.name])) for p in PARAMS]
+    fields += [(key, choices[key]) for key, (allowed, _) in CHOICES.items()
+               if choices.get(key, allowed[0]) != allowed[0]]
+    return "?" + urlencode(fields, safe="")
+
+
+#: The link's non-numeric keys: allowed values, the first being the default, and what
+#: each selects.
+CHOICES: dict[str, tuple[tuple[str, ...], str]] = {
+    "lang": (("en", "ja"), "language of every label"),
+    "view": (("live", "paper", "equations"), "the tab shown"),
+}
+
+
+def parse_choices(search: str | None, lang: str | None = None) -> tuple[dict[str, str], list[str]]:
+    """``lang`` and ``view`` from a query string (defaults when absent), and a message
+    for each value that is not allowed. Messages are in ``lang`` or, if None, in the
+    link's own (valid) language."""
+    fields = parse_qs((search or "").lstrip("?")[:4096], keep_blank_values=True)
+    out, bad = {}, []
+    for key, (allowed, _) in CHOICES.items():
+        given = fields.get(key)
+        value = given[-1] if given else allowed[0]
+        if value in allowed:
+            out[key] = value
+        else:
+            out[key] = allowed[0]
+            bad.append((key, value, allowed))
+    lang = out["lang"] if lang is None else lang
+    messages = []
+    for key, value, allowed in bad:
+        shown = f"'{value[:MAX_VALUE_CHARS]}{'…' if len(value) > MAX_VALUE_CHARS else ''}'"
+        messages.append(tr(lang, "msg_choice", key=key, shown=shown,
+                           allowed=", ".join(allowed), fallback=allowed[0]))
+    return out, messages

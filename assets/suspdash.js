@@ -1,0 +1,29 @@
+// Clientside callbacks: they need no server round trip (see suspdash/ui/callbacks.py).
+window.dash_clientside = Object.assign({}, window.dash_clientside, {
+  suspdash: {
+    // Pass the view store on to a tab's own store only while that tab is shown.
+    gate: function (data, tab, storeId) {
+      var wanted = storeId === "paper-store" ? "paper" : "equations";
+      if (tab !== wanted || !data) { return window.dash_clientside.no_update; }
+      return data;
+    },
+    // Play/pause: the interval runs while playing.
+    sweepToggle: function (nClicks, disabled) {
+      var play = disabled !== false;
+      return [!play, play ? "sweep-button playing" : "sweep-button", play ? "true" : "false"];
+    },
+    // One tick: move the b/a exponent by `step` decades, turning round at 10⁰ and 10¹⁰.
+    sweepTick: function (n, value, direction, step) {
+      var dir = direction === -1 ? -1 : 1;
+      var x = (typeof value === "number" ? value : 5) + dir * (step || 0.1);
+      if (x >= 10) { x = 10; dir = -1; }
+      if (x <= 0) { x = 0; dir = 1; }
+      return [Math.round(x * 100) / 100, dir];
+    },
+    // The page title follows the language (the strings are i18n.TEXT["page_title"]).
+    setTitle: function (lang) {
+      document.title = lang === "ja" ? "suspdash: LQ 最適サスペンション レギュレータ"
+                                     : "suspdash: LQ optimal suspension regulator";
+    }
+  }
+});
