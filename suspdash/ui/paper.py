@@ -1,0 +1,826 @@
+"""The paper's figures (Figs. 2-1 … 4-7), live for the current parameters.
+
+:func:`paper_figures` runs the core for one set of dashboard parameters and
+returns one :class:`PaperFigure` per figure of the paper, in the paper's
+order: a plain-dict Plotly figure (as :mod:`suspdash.ui.figures` builds them:
+no go.Figure, curves as float32 typed arrays), its title, a caption naming the
+equations it draws with the current numbers, and the float64 values behind
+every curve (``columns``, for CSV/JSON export).
+
+Every sweep is one vectorised core call: the b/a sweep (Figs. 2-1, 3-1, 3-2,
+3-3, 3-5) is shared, Fig. 3-4 sweeps κ₁, Fig. 3-6 the undamped system and
+Fig. 3-7 ζ (:func:`suspdash.regulate_zeta`); Figs. 4-2…4-7 are the six cases
+of Table 4-1 with the current m, f_n, ζ and Z.
+
+Every user-visible string is in :data:`TEXT` (English and Japanese, the same
+keys); formulas, which are symbols only and the same in both languages, are in
+:data:`EQUATIONS`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import (
+    Suspension,
+    critical_ba,
+    half_sine_response,
+    regulate,
+    regulate_zeta,
+    response_grid,
+    response_metrics,
+)
+from .figures import (
+    BLACK,
+    BLUE,
+    GREEN,
+    GREY,
+    ORANGE,
+    PURPLE,
+    SKY,
+    SWEEP_BA,
+    VERMILLION,
+    _axis,
+    _layout,
+    pack,
+)
+from .format import fmt
+from .urlstate import PRESETS
+
+__all__ = ["EQUATIONS", "PAPER_KEYS", "TEXT", "ZETA_SWEEP", "PaperFigure", "paper_figures",
+           "paper_graph_id"]
+
+#: The paper's figures, in its order (Fig. 4-1, the input pulse, is drawn in every 4-x).
+PAPER_KEYS = ("2-1", "3-1", "3-2", "3-3", "3-4", "3-5", "3-6", "3-7",
+              "4-2", "4-3", "4-4", "4-5", "4-6", "4-7")
+#: ζ sweep of Fig. 3-7: the slider's range [-].
+ZETA_SWEEP = np.linspace(0.0, 2.0, 401)
+#: Points on the κ₁ axis of Fig. 3-4.
+KAPPA_POINTS = 301
+#: Samples per waveform of Figs. 4-2…4-7: six cases per update, so half the live plot's
+#: 2001; response_grid still clusters samples after the force's kinks where needed.
+WAVE_SAMPLES = 1001
+SQRT_HALF = math.sqrt(0.5)
+
+
+def paper_graph_id(key: str) -> str:
+    """Graph id of the paper's figure ``key``, e.g. ``graph-paper-3-4``."""
+    return f"graph-paper-{key}"
+
+
+@dataclass(frozen=True)
+class PaperFigure:
+    """One figure of the paper for the current parameters.
+
+    ``columns`` maps a column name (with its unit, in the figure's language) to
+    the float64 values of the curves as computed by the core: the x values
+    first, then each curve's y values in trace order, all of one length (one
+    CSV table per figure); Fig. 3-1 adds its sweep parameter b/a first. The
+    traces draw exactly these values (as float32) except entries an axis
+    cannot show, which are left out of the trace: inf (κ₂ at ζ = 0; Fig. 3-4
+    draws no curve at ζ = 0) and, on a log axis, values <= 0 (κ₂ at b/a = 0).
+    Marker points (the current parameters) are not in ``columns``.
+    """
+
+    key: str                         #: the paper's figure number, e.g. "3-4"
+    graph_id: str                    #: dcc.Graph id, e.g. "graph-paper-3-4"
+    title: str                       #: also the figure's layout title
+    caption: str                     #: the equations drawn, with the current numbers
+    equations: tuple[str, ...]       #: the equation numbers drawn, e.g. ("3·11",)
+    figure: dict                     #: plain-dict Plotly figure
+    columns: dict[str, np.ndarray]   #: name [unit] → float64 values of the curves
+
+
+# ------------------------------------------------------------------------------ strings
+
+#: Formulas, as in the paper (corrected where docs/errata.md says so): the same in
+#: both languages.
+EQUATIONS = {
+    "2-1": "(2·7) v = am²ω²(R₁ − 1), (2·8) w = 2am²ζω(R₂ − 1), (2·10) R₁ = √(1 + b/(am²)), "
+           "R₂ = √(R₁² + (R₁ − 1)/(2ζ²)).",
+    "3-1": "(3·6) λ₁,₂ = ω(−ζR₂ ± √((ζR₂)² − R₁)); (3·7) b/a = [((1 + √(1 + 8ζ²))/(4ζ²))² − 1]m².",
+    "3-2": "(3·8) f_q = f_n√(1 + κ₁), (3·9) ζ_q = ζ√(1 + κ₁ + (1/(2ζ²))(1 − 1/(1 + κ₁))).",
+    "3-3": "(3·8) f_q = f_n√R₁, (3·9) ζ_q = ζR₂/√R₁, (3·10) f_dq = √(R₁ − (ζR₂)²)·f_n "
+           "= √(1 − ζ_q²)·f_q.",
+    "3-4": "(3·11) (κ₁ + 1 + 1/(4ζ²))² − (κ₂ + 1)² = (1/(2ζ²))(1 + 1/(8ζ²)); "
+           "κ₂ → κ₁ + 1/(4ζ²).",
+    "3-5": "(3·3) κ₁ = k₁/k = R₁ − 1, κ₂ = k₂/c = R₂ − 1.",
+    "3-6": "(3·12) ζ_q = √(½(1 − 1/R₁)) = √(½(1 − 1/(1 + κ₁))) → 1/√2 (b/a → ∞).",
+    "3-7": "(3·3) κ₂ = R₂ − 1, (3·9) ζ_q = ζR₂/√R₁, R₂ = √(R₁² + (R₁ − 1)/(2ζ²)).",
+    "4": "(4·2) D = ζωR₂, J = √(ω²R₁ − D²), K = (ω²R₁ − (π/τ)²)/(2D); (4·3) ẋ₂(t); "
+         "(4·4) S = 0 (t ≤ τ), 1 (t > τ).",
+}
+
+#: Every user-visible string, English and Japanese, with the same keys. Paper symbols
+#: (ζ, κ₁, b/a, f_q, …) and units are the same in both languages.
+TEXT: dict[str, dict[str, str]] = {
+    "en": {
+        "fig": "Fig. {key}  {what}",
+        # titles
+        "t_2-1": "v, w against b/a (2·7), (2·8)",
+        "t_3-1": "Root locus over b/a (3·6)",
+        "t_3-2": "f_q, ζ_q against κ₁ (3·8), (3·9)",
+        "t_3-3": "f_q, ζ_q, f_dq against b/a (3·8)–(3·10)",
+        "t_3-4": "κ₂ against κ₁: a hyperbola (3·11)",
+        "t_3-5": "κ₁, κ₂ against b/a (3·3)",
+        "t_3-6": "ζ_q of the undamped system, ζ = 0 (3·12)",
+        "t_3-7": "κ₂, ζ_q against ζ at b/a = {ba} kg² (3·3), (3·9)",
+        "t_4": "Acceleration ẋ₂: b/a = {ba} kg², f_in = {f_in} Hz (4·3)",
+        # axes
+        "ax_ba": "weight ratio b/a [kg²]",
+        "ax_v": "v [s/m²]",
+        "ax_w": "w [s²/m²]",
+        "ax_re": "real part Re λ [rad/s]",
+        "ax_im": "imaginary part Im λ [rad/s]",
+        "ax_kappa": "gain multipliers κ₁, κ₂ [–]",
+        "ax_kappa1": "stiffness multiplier κ₁ [–]",
+        "ax_kappa2": "damping multiplier κ₂ [–]",
+        "ax_fq": "natural frequency f_q [Hz]",
+        "ax_freq": "f_q, f_dq [Hz]",
+        "ax_zq": "damping ratio ζ_q [–]",
+        "ax_zq_short": "ζ_q [–]",
+        "ax_fq_short": "f_q [Hz]",
+        "ax_kappa2_short": "κ₂ [–]",
+        "ax_zeta": "passive damping ratio ζ [–]",
+        "ax_t": "time t [s]",
+        "ax_acc": "acceleration ẋ₂ [m/s²]",
+        # traces
+        "v": "v (2·7)",
+        "w": "w (2·8)",
+        "branch1": "branch λ₁",
+        "branch2": "branch λ₂",
+        "passive_poles": "passive (b/a = 0)",
+        "current_poles": "current b/a",
+        "double_pole": "critical b/a (3·7)",
+        "f_q": "f_q (3·8)",
+        "f_dq": "f_dq (3·10)",
+        "zeta_q": "ζ_q (3·9)",
+        "kappa1": "κ₁ = k₁/k (3·3)",
+        "kappa2": "κ₂ = k₂/c (3·3)",
+        "hyperbola": "branch of (3·11), b/a ≥ 0",
+        "asymptote": "45° asymptote κ₂ = κ₁ + 1/(4ζ²)",
+        "zq_undamped": "ζ_q at ζ = 0 (3·12)",
+        "regulated": "with regulator",
+        "regulated_off": "with regulator (off: b/a = 0)",
+        "uncontrolled": "uncontrolled (b/a = 0)",
+        "current_ba": "current b/a = {ba} kg²",
+        "current_zeta": "current ζ = {zeta}",
+        # hover
+        "h_current": "current",
+        "h_passive": "passive pole",
+        "h_double": "double pole",
+        # lines and notes
+        "critical": "critical b/a",
+        "current": "current",
+        "limit": "limit 1/√2 ≈ 0.7071 (b/a → ∞)",
+        "zq_one": "ζ_q = 1: critically damped",
+        "zq_passive": "ζ_q = ζ (no control)",
+        "pulse": "half-sine force, τ = {tau} s",
+        "off": "regulator off (b/a = 0)",
+        "k2_unbounded": "κ₂ unbounded at ζ = 0: c = 2ζmω = 0",
+        "k2_zero": "regulator off (b/a = 0): κ₂ = 0 for every ζ",
+        "off_view": "λ₂ = {lam} rad/s (off view)",
+        # captions
+        "c_2-1": "{eq} Values for a = 1 N⁻²s⁻¹ (P scales with a, the gains do not); the "
+                 "printed (2·8) and (2·10) misplace R₂'s radical, R₂ is as derived "
+                 "(docs/errata.md). {now}",
+        "c_2-1_now": "At the current b/a = {ba} kg²: v = {v} s/m², w = {w} s²/m².",
+        "c_3-1": "{eq} As b/a grows the poles leave the passive pair; Im λ₁ rises while "
+                 "R₁ < 1/(4ζ²) (only if ζ < 1/2), then falls to 0 at the critical b/a, "
+                 "beyond which both poles are real. {crit} Equal scales on both axes.",
+        "c_3-1_crit": "Here the critical b/a is {ba} kg² (double pole λ = {lam} rad/s).",
+        "c_3-1_outside": "Here the critical b/a is {ba} kg², outside the range shown.",
+        "c_3-1_never": "At ζ = 0 the poles never turn real.",
+        "c_3-1_zero": "At ζ ≥ 1 the poles are real from b/a = 0.",
+        "c_3-2": "{eq} κ₁ over the b/a range 1…10¹⁰ kg² for m = {m} kg; f_q does not depend "
+                 "on ζ. The printed last form of (3·9) has 1 − 1/κ₁ for 1 − 1/(1 + κ₁) "
+                 "(docs/errata.md). {now}",
+        "c_3-2_now": "At the current b/a: κ₁ = {k1}, f_q = {fq} Hz, ζ_q = {zq}.",
+        "c_3-3": "{eq} f_dq is 0 from the critical b/a on (ζ_q ≥ 1). {now}",
+        "c_3-3_now": "At the current b/a = {ba} kg²: f_q = {fq} Hz, ζ_q = {zq}, "
+                     "f_dq = {fdq} Hz.",
+        "c_3-4": "{eq} For ζ = {zeta}: (1/(2ζ²))(1 + 1/(8ζ²)) = {rhs}, and the asymptote "
+                 "passes through (0, 1/(4ζ²)) = (0, {c}) at 45° (equal scales). {now}",
+        "c_3-4_zero": "{eq} At ζ = 0, c = 2ζmω = 0 and κ₂ = k₂/c is unbounded: there is no "
+                      "curve (ζR₂ stays finite, (2·14)).",
+        "c_3-4_now": "Current point: κ₁ = {k1}, κ₂ = {k2}.",
+        "c_3-5": "{eq} Both grow with b/a, as v and w do (Fig. 2-1). {now}",
+        "c_3-5_now": "At the current b/a = {ba} kg²: κ₁ = {k1}, κ₂ = {k2}.",
+        "c_3-6": "{eq} The passive system without damping (ζ = 0, m = {m} kg; f_n does not "
+                 "enter); ζ_q stays below 1/√2 for every b/a. {now}",
+        "c_3-6_now": "At the current b/a = {ba} kg²: ζ_q = {zq}.",
+        "c_3-7": "{eq} κ₁ = {k1} and f_q = {fq} Hz do not depend on ζ; κ₂ falls and ζ_q "
+                 "rises with ζ. At the current ζ = {zeta}: κ₂ = {k2}, ζ_q = {zq}.",
+        "c_4": "{eq} The third term's factor is (π/τ)², not π/τ (docs/errata.md). Table 4-1: "
+               "b/a = {ba} kg², f_in = {f_in} Hz (τ = {tau} s), with the current m = {m} kg, "
+               "f_n = {f_n} Hz, ζ = {zeta}, Z = {Z} N. Peak |ẋ₂|: {pc} m/s² with the "
+               "regulator, {pu} m/s² uncontrolled.",
+        "c_4_off": " Table 4-1 prints b/a = 0 for Fig. 4-5, so both curves coincide "
+                   "(docs/errata.md).",
+        "c_off": "The regulator is off (b/a = 0).",
+        # columns
+        "col_regulated": "ẋ₂ with regulator [m/s²]",
+        "col_uncontrolled": "ẋ₂ uncontrolled [m/s²]",
+    },
+    "ja": {
+        "fig": "図{key}  {what}",
+        "t_2-1": "b/a に対する v, w (2·7), (2·8)",
+        "t_3-1": "b/a に対する根軌跡 (3·6)",
+        "t_3-2": "κ₁ に対する f_q, ζ_q (3·8), (3·9)",
+        "t_3-3": "b/a に対する f_q, ζ_q, f_dq (3·8)–(3·10)",
+        "t_3-4": "κ₁ に対する κ₂: 双曲線 (3·11)",
+        "t_3-5": "b/a に対する κ₁, κ₂ (3·3)",
+        "t_3-6": "非減衰系 (ζ = 0) の ζ_q (3·12)",
+        "t_3-7": "b/a = {ba} kg² での ζ に対する κ₂, ζ_q (3·3), (3·9)",
+        "t_4": "ばね上加速度 ẋ₂: b/a = {ba} kg², f_in = {f_in} Hz (4·3)",
+        "ax_ba": "重み比 b/a [kg²]",
+        "ax_v": "v [s/m²]",
+        "ax_w": "w [s²/m²]",
+        "ax_re": "実部 Re λ [rad/s]",
+        "ax_im": "虚部 Im λ [rad/s]",
+        "ax_kappa": "倍率 κ₁、κ₂ [–]",
+        "ax_kappa1": "ばね定数倍率 κ₁ [–]",
+        "ax_kappa2": "減衰比倍率 κ₂ [–]",
+        "ax_fq": "固有振動数 f_q [Hz]",
+        "ax_freq": "f_q, f_dq [Hz]",
+        "ax_zq": "減衰比 ζ_q [–]",
+        "ax_zq_short": "ζ_q [–]",
+        "ax_fq_short": "f_q [Hz]",
+        "ax_kappa2_short": "κ₂ [–]",
+        "ax_zeta": "原系の減衰比 ζ [–]",
+        "ax_t": "時間 t [s]",
+        "ax_acc": "ばね上加速度 ẋ₂ [m/s²]",
+        "v": "v (2·7)",
+        "w": "w (2·8)",
+        "branch1": "λ₁ の軌跡",
+        "branch2": "λ₂ の軌跡",
+        "passive_poles": "原系 (b/a = 0)",
+        "current_poles": "現在の b/a",
+        "double_pole": "臨界 b/a (3·7)",
+        "f_q": "f_q (3·8)",
+        "f_dq": "f_dq (3·10)",
+        "zeta_q": "ζ_q (3·9)",
+        "kappa1": "κ₁ = k₁/k (3·3)",
+        "kappa2": "κ₂ = k₂/c (3·3)",
+        "hyperbola": "(3·11) の双曲線の一分支 (b/a ≥ 0)",
+        "asymptote": "45° の漸近線 κ₂ = κ₁ + 1/(4ζ²)",
+        "zq_undamped": "ζ = 0 での ζ_q (3·12)",
+        "regulated": "レギュレータ付き",
+        "regulated_off": "レギュレータ付き (オフ: b/a = 0)",
+        "uncontrolled": "制御なし (b/a = 0)",
+        "current_ba": "現在の b/a = {ba} kg²",
+        "current_zeta": "現在の ζ = {zeta}",
+        "h_current": "現在値",
+        "h_passive": "原系の特性根",
+        "h_double": "重根",
+        "critical": "臨界 b/a",
+        "current": "現在値",
+        "limit": "極限 1/√2 ≈ 0.7071 (b/a → ∞)",
+        "zq_one": "ζ_q = 1: 臨界減衰",
+        "zq_passive": "ζ_q = ζ (制御なし)",
+        "pulse": "正弦半波の入力 (τ = {tau} s)",
+        "off": "レギュレータ オフ (b/a = 0)",
+        "k2_unbounded": "ζ = 0 では κ₂ は無限大: c = 2ζmω = 0",
+        "k2_zero": "レギュレータ オフ (b/a = 0): 全ての ζ で κ₂ = 0",
+        "off_view": "λ₂ = {lam} rad/s (表示範囲外)",
+        "c_2-1": "{eq} a = 1 N⁻²s⁻¹ の場合の値 (P は a に比例し、ゲインは a によらない)。"
+                 "印刷された (2·8)、(2·10) は R₂ の根号の範囲が誤っており、導出どおりの R₂ "
+                 "を用いる (正誤表 docs/errata.md)。{now}",
+        "c_2-1_now": "現在の b/a = {ba} kg² では v = {v} s/m²、w = {w} s²/m²。",
+        "c_3-1": "{eq} b/a と共に特性根は原系の位置から離れる。Im λ₁ は R₁ < 1/(4ζ²) の間 "
+                 "(ζ < 1/2 の場合のみ) 上昇した後に減少し、臨界 b/a で 0 となり、それを越えると"
+                 "両根とも実数になる。{crit}両軸は等尺。",
+        "c_3-1_crit": "この場合の臨界 b/a は {ba} kg² (重根 λ = {lam} rad/s)。",
+        "c_3-1_outside": "この場合の臨界 b/a は {ba} kg² で、表示範囲の外にある。",
+        "c_3-1_never": "ζ = 0 では特性根は実数にならない。",
+        "c_3-1_zero": "ζ ≥ 1 では b/a = 0 から特性根は実数。",
+        "c_3-2": "{eq} κ₁ の範囲は m = {m} kg で b/a = 1…10¹⁰ kg² に対応する。f_q は ζ に"
+                 "よらない。印刷された (3·9) の最後の形は 1 − 1/(1 + κ₁) が 1 − 1/κ₁ と"
+                 "なっている (正誤表 docs/errata.md)。{now}",
+        "c_3-2_now": "現在の b/a では κ₁ = {k1}、f_q = {fq} Hz、ζ_q = {zq}。",
+        "c_3-3": "{eq} 臨界 b/a 以上 (ζ_q ≥ 1) では f_dq = 0。{now}",
+        "c_3-3_now": "現在の b/a = {ba} kg² では f_q = {fq} Hz、ζ_q = {zq}、f_dq = {fdq} Hz。",
+        "c_3-4": "{eq} ζ = {zeta} では (1/(2ζ²))(1 + 1/(8ζ²)) = {rhs} であり、漸近線は "
+                 "(0, 1/(4ζ²)) = (0, {c}) を通る 45° の直線 (両軸は等尺)。{now}",
+        "c_3-4_zero": "{eq} ζ = 0 では c = 2ζmω = 0 のため κ₂ = k₂/c は無限大となり、曲線は"
+                      "描けない (ζR₂ は有限、(2·14))。",
+        "c_3-4_now": "現在点: κ₁ = {k1}、κ₂ = {k2}。",
+        "c_3-5": "{eq} κ₁、κ₂ とも b/a と共に増加し、v、w (図2-1) と同様に動く。{now}",
+        "c_3-5_now": "現在の b/a = {ba} kg² では κ₁ = {k1}、κ₂ = {k2}。",
+        "c_3-6": "{eq} 減衰のない原系 (ζ = 0、m = {m} kg。f_n にはよらない)。ζ_q は全ての "
+                 "b/a で 1/√2 未満。{now}",
+        "c_3-6_now": "現在の b/a = {ba} kg² では ζ_q = {zq}。",
+        "c_3-7": "{eq} κ₁ = {k1} と f_q = {fq} Hz は ζ によらない。ζ と共に κ₂ は減少し、"
+                 "ζ_q は増加する。現在の ζ = {zeta} では κ₂ = {k2}、ζ_q = {zq}。",
+        "c_4": "{eq} 第 3 項の係数は π/τ ではなく (π/τ)² (正誤表 docs/errata.md)。表4-1 の "
+               "b/a = {ba} kg²、f_in = {f_in} Hz (τ = {tau} s) に、現在の m = {m} kg、"
+               "f_n = {f_n} Hz、ζ = {zeta}、Z = {Z} N を用いる。|ẋ₂| の最大値は"
+               "レギュレータ付きで {pc} m/s²、制御なしで {pu} m/s²。",
+        "c_4_off": "表4-1 では図4-5 の b/a が 0 と印刷されているため、2 本の曲線は一致する"
+                   " (正誤表 docs/errata.md)。",
+        "c_off": "レギュレータはオフ (b/a = 0)。",
+        "col_regulated": "ẋ₂ レギュレータ付き [m/s²]",
+        "col_uncontrolled": "ẋ₂ 制御なし [m/s²]",
+    },
+}
+
+
+# ------------------------------------------------------------------------------ the core
+
+@dataclass(frozen=True)
+class _Core:
+    """The core results behind all figures of one parameter set."""
+
+    params: dict
+    s: Suspension
+    reg: object          # RegulatorResult at the current b/a
+    passive: object      # b/a = 0
+    crit: float          # critical b/a (3·7) [kg²]
+    grid: np.ndarray     # the b/a sweep: SWEEP_BA and the critical b/a if inside it
+    sweep: object        # regulate over grid
+
+
+def _core(params: dict) -> _Core:
+    s = Suspension(params["m"], params["f_n"], params["zeta"])
+    crit = critical_ba(s)
+    grid = SWEEP_BA
+    if SWEEP_BA[0] < crit < SWEEP_BA[-1]:     # the locus then reaches its double pole exactly
+        grid = np.insert(SWEEP_BA, np.searchsorted(SWEEP_BA, crit), crit)
+    return _Core(params=dict(params), s=s, reg=regulate(s, params["ba"]),
+                 passive=regulate(s, 0.0), crit=crit, grid=grid, sweep=regulate(s, grid))
+
+
+# ------------------------------------------------------------------------------ plot pieces
+
+def _hover(*lines: str) -> str:
+    return "<br>".join(lines) + "<extra></extra>"
+
+
+def _line(name, x, y, color, hover, *, dash=None, width=3, yaxis="y", customdata=None,
+          mask=None) -> dict:
+    """A curve; ``mask`` leaves out the points the axes cannot show."""
+    x, y = np.asarray(x), np.asarray(y)
+    if mask is not None:
+        x, y = x[mask], y[mask]
+        customdata = None if customdata is None else np.asarray(customdata)[mask]
+    trace = {"type": "scatter", "mode": "lines", "name": name, "x": pack(x), "y": pack(y),
+             "line": {"color": color, "width": width, **({"dash": dash} if dash else {})},
+             "hovertemplate": hover, "xaxis": "x", "yaxis": yaxis}
+    if customdata is not None:
+        trace["customdata"] = pack(customdata)
+    return trace
+
+
+def _points(name, x, y, color, hover, *, symbol="circle", size=12, yaxis="y",
+            showlegend=True) -> dict:
+    """Marker points at full precision (the current parameters, a double pole …)."""
+    return {"type": "scatter", "mode": "markers", "name": name,
+            "x": [float(v) for v in x], "y": [float(v) for v in y],
+            "marker": {"symbol": symbol, "size": size, "color": color,
+                       "line": {"width": 1.5, "color": BLACK}},
+            "hovertemplate": hover, "xaxis": "x", "yaxis": yaxis, "showlegend": showlegend}
+
+
+def _vline(x: float, color: str, dash: str) -> dict:
+    return {"type": "line", "xref": "x", "yref": "paper", "x0": x, "x1": x, "y0": 0, "y1": 1,
+            "line": {"color": color, "width": 2, "dash": dash}}
+
+
+def _hline(y: float, color: str, dash: str, yref: str = "y") -> dict:
+    return {"type": "line", "xref": "paper", "yref": yref, "x0": 0, "x1": 1, "y0": y, "y1": y,
+            "line": {"color": color, "width": 2, "dash": dash}}
+
+
+def _note(text: str, x: float, y: float, color: str, *, xref="x", yref="paper",
+          xanchor="left", yanchor="middle") -> dict:
+    """A label; on a log axis ``x`` or ``y`` is log₁₀ of the value (Plotly's convention)."""
+    return {"x": x, "y": y, "xref": xref, "yref": yref, "text": text, "showarrow": False,
+            "xanchor": xanchor, "yanchor": yanchor, "xshift": 4 if xanchor == "left" else 0,
+            "font": {"color": color, "size": 13}, "bgcolor": "rgba(255,255,255,0.85)"}
+
+
+LOG_BA = {"type": "log", "exponentformat": "power", "dtick": 2, "range": [0, 10]}
+TWO_PANELS = ([0.55, 1.0], [0.0, 0.45])   # y domains: top, bottom
+
+
+def _ba_lines(core: _Core, T: dict, label_y: float = 0.02) -> tuple[list, list]:
+    """Vertical lines and labels at the current and the critical b/a (log b/a axis)."""
+    shapes, notes = [], []
+    ba, crit = core.params["ba"], core.crit
+    if ba > 0:
+        shapes.append(_vline(ba, VERMILLION, "solid"))
+        notes.append(_note(T["current"], math.log10(ba), label_y, VERMILLION,
+                           yanchor="bottom"))
+    if SWEEP_BA[0] < crit < SWEEP_BA[-1]:
+        shapes.append(_vline(crit, GREEN, "dot"))
+        notes.append(_note(f"{T['critical']} {fmt(crit)} kg²", math.log10(crit), 0.98, GREEN,
+                           yanchor="top"))
+    return shapes, notes
+
+
+def _title(T: dict, key: str, what_key: str, **fields) -> str:
+    return T["fig"].format(key=key, what=T[what_key].format(**fields))
+
+
+def _entry(key, title, caption, equations, data, layout, columns) -> PaperFigure:
+    layout.setdefault("margin", {"l": 72, "r": 24, "t": 78, "b": 56})
+    figure = {"data": data, "layout": _layout(title, **layout)}
+    return PaperFigure(key=key, graph_id=paper_graph_id(key), title=title, caption=caption,
+                       equations=equations, figure=figure,
+                       columns={k: np.asarray(v, dtype=float) for k, v in columns.items()})
+
+
+B_HOVER = "b/a = %{x:.4~g} kg²"
+
+
+# ------------------------------------------------------------------------------ the figures
+
+def _fig_2_1(core: _Core, T: dict) -> PaperFigure:
+    """v and w of (2·7), (2·8) against b/a, for a = 1 (P scales with a)."""
+    sw, ba, reg = core.sweep, core.params["ba"], core.reg
+    data = [
+        _line(T["v"], core.grid, sw.v, BLUE, _hover(B_HOVER, "v = %{y:.4g} s/m²")),
+        _line(T["w"], core.grid, sw.w, ORANGE, _hover(B_HOVER, "w = %{y:.4g} s²/m²"),
+              dash="dash", yaxis="y2"),
+    ]
+    shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
+    if ba > 0:
+        hover = _hover(T["h_current"], B_HOVER, "%{y:.4g}")
+        data += [_points(T["current_ba"].format(ba=fmt(ba)), [ba], [reg.v], VERMILLION, hover),
+                 _points(T["current_ba"].format(ba=fmt(ba)), [ba], [reg.w], VERMILLION, hover,
+                         yaxis="y2", showlegend=False)]
+        now = T["c_2-1_now"].format(ba=fmt(ba), v=fmt(float(reg.v)), w=fmt(float(reg.w)))
+    else:
+        now = T["c_off"]
+    layout = {"xaxis": _axis(T["ax_ba"], anchor="y2", **LOG_BA),
+              "yaxis": _axis(T["ax_v"], type="log", exponentformat="power",
+                             domain=TWO_PANELS[0]),
+              "yaxis2": _axis(T["ax_w"], type="log", exponentformat="power",
+                              domain=TWO_PANELS[1]),
+              "shapes": shapes, "annotations": notes}
+    return _entry("2-1", _title(T, "2-1", "t_2-1"),
+                  T["c_2-1"].format(eq=EQUATIONS["2-1"], now=now), ("2·7", "2·8", "2·10"),
+                  data, layout,
+                  {"b/a [kg²]": core.grid, "v [s/m²]": sw.v, "w [s²/m²]": sw.w})
+
+
+def _locus_view(core: _Core) -> tuple[list, list]:
+    """Axis ranges of the locus: its complex part, the passive poles, the double pole and
+    the slow real branch, with the fast real pole allowed to leave on the left."""
+    p = core.sweep.poles
+    pts = [core.passive.poles.ravel(), p[np.abs(p.imag) > 0], p[:, 0]]   # p[:, 0]: slow
+    pts = np.concatenate([np.atleast_1d(x) for x in pts])
+    left = 1.6 * float(np.min(pts.real))
+    top = float(np.max(np.abs(pts.imag)))
+    span = max(-left, top, 1e-9)
+    half = 1.15 * max(top, 0.3 * span)
+    return [left - 0.05 * span, 0.1 * span], [-half, half]
+
+
+def _fig_3_1(core: _Core, T: dict) -> PaperFigure:
+    """Both closed-loop poles (3·6) over b/a, the passive poles and the double pole (3·7)."""
+    sw, ba, crit = core.sweep, core.params["ba"], core.crit
+    lam = sw.poles
+    hover = _hover("b/a = %{customdata:.4~g} kg²", "λ = %{x:.4g} %{y:+.4g}i rad/s")
+    data = [
+        _line(T["branch1"], lam[:, 0].real, lam[:, 0].imag, BLUE, hover, customdata=core.grid),
+        _line(T["branch2"], lam[:, 1].real, lam[:, 1].imag, SKY, hover, dash="dash",
+              customdata=core.grid),
+        {**_points(T["passive_poles"], core.passive.poles.real, core.passive.poles.imag, BLACK,
+                   _hover(T["h_passive"], "λ = %{x:.4g} %{y:+.4g}i rad/s"), symbol="x-thin",
+                   size=14),
+         "marker": {"symbol": "x-thin", "size": 14, "color": BLACK,
+                    "line": {"width": 3, "color": BLACK}}},
+    ]
+    if SWEEP_BA[0] < crit < SWEEP_BA[-1]:
+        i = int(np.searchsorted(core.grid, crit))
+        double = float(lam[i, 0].real)
+        data.append(_points(T["double_pole"], [double], [0.0], GREEN,
+                            _hover(f"{T['critical']} = {fmt(crit)} kg²", T["h_double"]
+                                   + " λ = %{x:.4g} rad/s"), symbol="diamond", size=13))
+        crit_text = T["c_3-1_crit"].format(ba=fmt(crit), lam=fmt(double))
+    elif math.isinf(crit):
+        crit_text = T["c_3-1_never"]
+    elif crit == 0:
+        crit_text = T["c_3-1_zero"]
+    else:
+        crit_text = T["c_3-1_outside"].format(ba=fmt(crit))
+    xr, yr = _locus_view(core)
+    notes = []
+    if ba > 0:
+        cp = core.reg.poles
+        # an open marker is stroked in marker.color
+        data.append({**_points(T["current_poles"], cp.real, cp.imag, VERMILLION,
+                               _hover(T["current_ba"].format(ba=fmt(ba)),
+                                      "λ = %{x:.4g} %{y:+.4g}i rad/s")),
+                     "marker": {"symbol": "circle-open", "size": 16, "color": VERMILLION,
+                                "line": {"width": 3, "color": VERMILLION}}})
+        for pole in cp:
+            if pole.real < xr[0]:   # the fast real pole beyond the view: say where it is
+                notes.append({"x": 0.0, "xref": "paper", "y": 0.0, "yref": "y", "ax": 70,
+                              "ay": 28, "showarrow": True, "arrowhead": 2,
+                              "arrowcolor": VERMILLION, "xanchor": "left",
+                              "text": T["off_view"].format(lam=fmt(pole.real)),
+                              "font": {"color": VERMILLION}, "bgcolor": "rgba(255,255,255,0.85)"})
+    layout = {"xaxis": _axis(T["ax_re"], range=xr),
+              "yaxis": _axis(T["ax_im"], range=yr, scaleanchor="x", scaleratio=1),
+              "annotations": notes}
+    cols = {"b/a [kg²]": core.grid, "Re λ₁ [rad/s]": lam[:, 0].real,
+            "Im λ₁ [rad/s]": lam[:, 0].imag, "Re λ₂ [rad/s]": lam[:, 1].real,
+            "Im λ₂ [rad/s]": lam[:, 1].imag}
+    return _entry("3-1", _title(T, "3-1", "t_3-1"),
+                  T["c_3-1"].format(eq=EQUATIONS["3-1"], crit=crit_text), ("3·6", "3·7"),
+                  data, layout, cols)
+
+
+def _fig_3_2(core: _Core, T: dict) -> PaperFigure:
+    """f_q (3·8) and ζ_q (3·9) against κ₁, over the b/a sweep (log–log, two panels)."""
+    sw, ba, reg = core.sweep, core.params["ba"], core.reg
+    k1 = sw.kappa1
+    data = [
+        _line(T["f_q"], k1, sw.f_q, BLUE, _hover("κ₁ = %{x:.4g}", "f_q = %{y:.4g} Hz")),
+        _line(T["zeta_q"], k1, sw.zeta_q, ORANGE, _hover("κ₁ = %{x:.4g}", "ζ_q = %{y:.4g}"),
+              dash="dash", yaxis="y2"),
+    ]
+    shapes, notes = [], []
+    if ba > 0:
+        hover = _hover(T["h_current"], "κ₁ = %{x:.4g}", "%{y:.4g}")
+        name = T["current_ba"].format(ba=fmt(ba))
+        data += [_points(name, [reg.kappa1], [reg.f_q], VERMILLION, hover),
+                 _points(name, [reg.kappa1], [reg.zeta_q], VERMILLION, hover, yaxis="y2",
+                         showlegend=False)]
+        shapes.append(_vline(float(reg.kappa1), VERMILLION, "solid"))
+        now = T["c_3-2_now"].format(k1=fmt(float(reg.kappa1)), fq=fmt(float(reg.f_q)),
+                                    zq=fmt(float(reg.zeta_q)))
+    else:
+        now = T["c_off"]
+    shapes.append(_hline(1.0, GREY, "dot", "y2"))
+    notes.append(_note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2",
+                       yanchor="bottom"))
+    layout = {"xaxis": _axis(T["ax_kappa1"], anchor="y2", type="log", exponentformat="power"),
+              "yaxis": _axis(T["ax_fq_short"], domain=TWO_PANELS[0], rangemode="tozero"),
+              "yaxis2": _axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
+              "shapes": shapes, "annotations": notes}
+    return _entry("3-2", _title(T, "3-2", "t_3-2"),
+                  T["c_3-2"].format(eq=EQUATIONS["3-2"], m=fmt(core.s.m), now=now),
+                  ("3·8", "3·9"), data, layout,
+                  {"κ₁ [–]": k1, "f_q [Hz]": sw.f_q, "ζ_q [–]": sw.zeta_q})
+
+
+def _fig_3_3(core: _Core, T: dict) -> PaperFigure:
+    """f_q, f_dq (3·8), (3·10) and ζ_q (3·9) against b/a (two panels)."""
+    sw, ba, reg = core.sweep, core.params["ba"], core.reg
+    data = [
+        _line(T["f_q"], core.grid, sw.f_q, BLUE, _hover(B_HOVER, "f_q = %{y:.4g} Hz")),
+        _line(T["f_dq"], core.grid, sw.f_dq, PURPLE, _hover(B_HOVER, "f_dq = %{y:.4g} Hz"),
+              dash="dot"),
+        _line(T["zeta_q"], core.grid, sw.zeta_q, ORANGE, _hover(B_HOVER, "ζ_q = %{y:.4g}"),
+              dash="dash", yaxis="y2"),
+    ]
+    shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
+    if ba > 0:
+        hover = _hover(T["h_current"], B_HOVER, "%{y:.4g}")
+        name = T["current_ba"].format(ba=fmt(ba))
+        data += [_points(name, [ba, ba], [reg.f_q, reg.f_dq], VERMILLION, hover),
+                 _points(name, [ba], [reg.zeta_q], VERMILLION, hover, yaxis="y2",
+                         showlegend=False)]
+        now = T["c_3-3_now"].format(ba=fmt(ba), fq=fmt(float(reg.f_q)),
+                                    zq=fmt(float(reg.zeta_q)), fdq=fmt(float(reg.f_dq)))
+    else:
+        now = T["c_off"]
+    shapes.append(_hline(1.0, GREY, "dot", "y2"))
+    notes.append(_note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2",
+                       yanchor="bottom"))
+    layout = {"xaxis": _axis(T["ax_ba"], anchor="y2", **LOG_BA),
+              "yaxis": _axis(T["ax_freq"], domain=TWO_PANELS[0], rangemode="tozero"),
+              "yaxis2": _axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
+              "shapes": shapes, "annotations": notes}
+    return _entry("3-3", _title(T, "3-3", "t_3-3"),
+                  T["c_3-3"].format(eq=EQUATIONS["3-3"], now=now), ("3·8", "3·9", "3·10"),
+                  data, layout,
+                  {"b/a [kg²]": core.grid, "f_q [Hz]": sw.f_q, "f_dq [Hz]": sw.f_dq,
+                   "ζ_q [–]": sw.zeta_q})
+
+
+def _kappa1_range(zeta: float, kappa1_now: float) -> float:
+    """End of the κ₁ axis of Fig. 3-4: 10 + 4c with c = 1/(4ζ²), where the branch has come
+    within ~10 % of c to its asymptote (κ₂ − κ₁ − c ≈ −c(2 + c)/(2(κ₁ + 1 + c))), and the
+    current point."""
+    end = 10.0 + 1.0 / (zeta * zeta) if zeta > 0 else 10.0
+    return max(end, 1.2 * kappa1_now)
+
+
+def _fig_3_4(core: _Core, T: dict) -> PaperFigure:
+    """κ₂ against κ₁: the branch of the hyperbola (3·11) from b/a = 0, and its asymptote."""
+    z, m, ba, reg = core.s.zeta, core.s.m, core.params["ba"], core.reg
+    end = _kappa1_range(z, float(reg.kappa1))
+    k1_axis = np.linspace(0.0, end, KAPPA_POINTS)
+    sw = regulate(core.s, k1_axis * (k1_axis + 2.0) * m * m)   # b/a = κ₁(κ₁ + 2)m² (3·3)
+    k1, k2 = sw.kappa1, sw.kappa2
+    c = 0.25 / (z * z) if z > 0 else math.inf                 # 1/(4ζ²), inf at ζ = 0
+    asym = k1 + c
+    hover = _hover("κ₁ = %{x:.4g}", "κ₂ = %{y:.4g}", "b/a = %{customdata:.4~g} kg²")
+    data, notes = [], []
+    drawn = np.isfinite(k2) & (z > 0)          # at ζ = 0 only b/a = 0 is finite: no curve
+    data.append(_line(T["hyperbola"], k1, k2, BLUE, hover, customdata=sw.ba, mask=drawn))
+    data.append(_line(T["asymptote"], k1, asym, GREY, _hover("κ₁ = %{x:.4g}",
+                                                              "κ₁ + 1/(4ζ²) = %{y:.4g}"),
+                      dash="dash", width=2.5, mask=np.isfinite(asym)))
+    if z > 0:
+        rhs = (0.5 / (z * z)) * (1.0 + 0.125 / (z * z))
+        notes.append({"x": 0.0, "y": c, "xref": "x", "yref": "y", "text": f"(0, {fmt(c)})",
+                      "showarrow": True, "ax": 40, "ay": -24, "arrowcolor": GREY,
+                      "font": {"color": GREY, "size": 13}, "bgcolor": "rgba(255,255,255,0.85)"})
+        if ba > 0:
+            now = T["c_3-4_now"].format(k1=fmt(float(reg.kappa1)), k2=fmt(float(reg.kappa2)))
+        else:
+            now = T["c_off"]
+        caption = T["c_3-4"].format(eq=EQUATIONS["3-4"], zeta=fmt(z), rhs=fmt(rhs), c=fmt(c),
+                                    now=now)
+        top = 1.02 * (end + c)                   # the asymptote's end: above the branch
+        yaxis = _axis(T["ax_kappa2"], range=[0.0, top], scaleanchor="x", scaleratio=1,
+                      constrain="domain")
+    else:
+        notes.append(_note(T["k2_unbounded"], 0.5, 0.5, ORANGE, xref="paper",
+                           xanchor="center"))
+        caption = T["c_3-4_zero"].format(eq=EQUATIONS["3-4"])
+        yaxis = _axis(T["ax_kappa2"], range=[0.0, end], scaleanchor="x", scaleratio=1,
+                      constrain="domain")
+    if ba > 0 and math.isfinite(float(reg.kappa2)):
+        data.append(_points(T["current_ba"].format(ba=fmt(ba)), [reg.kappa1], [reg.kappa2],
+                            VERMILLION, _hover(T["h_current"], "κ₁ = %{x:.4g}",
+                                               "κ₂ = %{y:.4g}")))
+    layout = {"xaxis": _axis(T["ax_kappa1"], range=[0.0, end], constrain="domain"),
+              "yaxis": yaxis, "annotations": notes}
+    return _entry("3-4", _title(T, "3-4", "t_3-4"), caption, ("3·11",), data,
+                  layout, {"κ₁ [–]": k1, "κ₂ [–]": k2, "κ₁ + 1/(4ζ²) [–]": asym})
+
+
+def _fig_3_5(core: _Core, T: dict) -> PaperFigure:
+    """κ₁ and κ₂ (3·3) against b/a (log–log)."""
+    sw, ba, reg = core.sweep, core.params["ba"], core.reg
+    k2 = sw.kappa2
+    data = [
+        _line(T["kappa1"], core.grid, sw.kappa1, BLUE, _hover(B_HOVER, "κ₁ = %{y:.4g}")),
+        _line(T["kappa2"], core.grid, k2, ORANGE, _hover(B_HOVER, "κ₂ = %{y:.4g}"),
+              dash="dash", mask=np.isfinite(k2) & (k2 > 0)),
+    ]
+    shapes, notes = _ba_lines(core, T)
+    if ba > 0:
+        ys = [reg.kappa1] + ([reg.kappa2] if math.isfinite(float(reg.kappa2)) else [])
+        data.append(_points(T["current_ba"].format(ba=fmt(ba)), [ba] * len(ys), ys, VERMILLION,
+                            _hover(T["h_current"], B_HOVER, "κ = %{y:.4g}")))
+        now = T["c_3-5_now"].format(ba=fmt(ba), k1=fmt(float(reg.kappa1)),
+                                    k2=fmt(float(reg.kappa2)))
+    else:
+        now = T["c_off"]
+    if core.s.zeta == 0:
+        notes.append(_note(T["k2_unbounded"], 0.02, 0.5, ORANGE, xref="paper"))
+    layout = {"xaxis": _axis(T["ax_ba"], **LOG_BA),
+              "yaxis": _axis(T["ax_kappa"], type="log", exponentformat="power"),
+              "shapes": shapes, "annotations": notes}
+    return _entry("3-5", _title(T, "3-5", "t_3-5"),
+                  T["c_3-5"].format(eq=EQUATIONS["3-5"], now=now), ("3·3",), data, layout,
+                  {"b/a [kg²]": core.grid, "κ₁ [–]": sw.kappa1, "κ₂ [–]": k2})
+
+
+def _fig_3_6(core: _Core, T: dict) -> PaperFigure:
+    """ζ_q of the undamped system (ζ = 0) against b/a (3·12), and its limit 1/√2."""
+    undamped = Suspension(core.s.m, core.s.f_n, 0.0)
+    sw = regulate(undamped, SWEEP_BA)
+    ba = core.params["ba"]
+    data = [_line(T["zq_undamped"], SWEEP_BA, sw.zeta_q, BLUE,
+                  _hover(B_HOVER, "ζ_q = %{y:.5g}"))]
+    shapes = [_hline(SQRT_HALF, GREY, "dash")]
+    notes = [_note(T["limit"], 0.0, SQRT_HALF, GREY, xref="paper", yref="y",
+                   yanchor="bottom")]
+    if ba > 0:
+        now_zq = float(regulate(undamped, ba).zeta_q)
+        data.append(_points(T["current_ba"].format(ba=fmt(ba)), [ba], [now_zq], VERMILLION,
+                            _hover(T["h_current"], B_HOVER, "ζ_q = %{y:.5g}")))
+        shapes.append(_vline(ba, VERMILLION, "solid"))
+        now = T["c_3-6_now"].format(ba=fmt(ba), zq=fmt(now_zq))
+    else:
+        now = T["c_off"]
+    layout = {"xaxis": _axis(T["ax_ba"], **LOG_BA),
+              "yaxis": _axis(T["ax_zq"], range=[0.0, 0.8]),
+              "shapes": shapes, "annotations": notes}
+    return _entry("3-6", _title(T, "3-6", "t_3-6"),
+                  T["c_3-6"].format(eq=EQUATIONS["3-6"], m=fmt(core.s.m), now=now),
+                  ("3·12", "2·14"), data, layout,
+                  {"b/a [kg²]": SWEEP_BA, "ζ_q (ζ = 0) [–]": sw.zeta_q})
+
+
+def _fig_3_7(core: _Core, T: dict) -> PaperFigure:
+    """κ₂ (3·3) and ζ_q (3·9) against the passive ζ at the current b/a (one ζ sweep)."""
+    s, ba, reg = core.s, core.params["ba"], core.reg
+    sw = regulate_zeta(s.m, s.f_n, ZETA_SWEEP, ba)
+    k2 = sw.kappa2
+    data = [
+        _line(T["kappa2"], ZETA_SWEEP, k2, ORANGE, _hover("ζ = %{x:.4g}", "κ₂ = %{y:.4g}"),
+              dash="dash", mask=np.isfinite(k2) & (k2 > 0)),
+        _line(T["zeta_q"], ZETA_SWEEP, sw.zeta_q, BLUE, _hover("ζ = %{x:.4g}",
+                                                             "ζ_q = %{y:.4g}"), yaxis="y2"),
+    ]
+    name = T["current_zeta"].format(zeta=fmt(s.zeta))
+    hover = _hover(T["h_current"], "ζ = %{x:.4g}", "%{y:.4g}")
+    if math.isfinite(float(reg.kappa2)) and reg.kappa2 > 0:
+        data.append(_points(name, [s.zeta], [reg.kappa2], VERMILLION, hover))
+    data.append(_points(name, [s.zeta], [reg.zeta_q], VERMILLION, hover, yaxis="y2",
+                        showlegend=len(data) == 2))
+    shapes = [{"type": "line", "xref": "x", "yref": "paper", "x0": s.zeta, "x1": s.zeta,
+               "y0": 0, "y1": 1, "line": {"color": VERMILLION, "width": 2}},
+              {"type": "line", "xref": "x", "yref": "y2", "x0": 0.0, "y0": 0.0, "x1": 2.0,
+               "y1": 2.0, "line": {"color": GREY, "width": 2, "dash": "dot"}},
+              _hline(1.0, GREY, "dot", "y2")]
+    notes = [_note(T["zq_passive"], 2.0, 2.0, GREY, yref="y2", xanchor="right",
+                   yanchor="top"),                      # below the line, at its end
+             _note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2", yanchor="bottom")]
+    if ba == 0:
+        notes.append(_note(T["k2_zero"], 0.5, 0.78, ORANGE, xref="paper", xanchor="center"))
+    layout = {"xaxis": _axis(T["ax_zeta"], anchor="y2", range=[0.0, 2.0]),
+              "yaxis": _axis(T["ax_kappa2_short"], type="log", exponentformat="power",
+                             dtick=1, domain=TWO_PANELS[0]),   # decades only
+              "yaxis2": _axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
+              "shapes": shapes, "annotations": notes}
+    caption = T["c_3-7"].format(eq=EQUATIONS["3-7"], k1=fmt(float(reg.kappa1)),
+                                fq=fmt(float(reg.f_q)), zeta=fmt(s.zeta),
+                                k2=fmt(float(reg.kappa2)), zq=fmt(float(reg.zeta_q)))
+    return _entry("3-7", _title(T, "3-7", "t_3-7", ba=fmt(ba)), caption,
+                  ("3·3", "3·9"), data, layout,
+                  {"ζ [–]": ZETA_SWEEP, "κ₂ [–]": k2, "ζ_q [–]": sw.zeta_q})
+
+
+def _fig_4(core: _Core, T: dict, key: str) -> PaperFigure:
+    """One case of Table 4-1: ẋ₂ (4·3) with the regulator against the uncontrolled system,
+    on one time grid that resolves both."""
+    case = PRESETS[f"Fig. {key}"]
+    s, Z = core.s, core.params["Z"]
+    ba, f_in = case["ba"], case["f_in"]
+    t = response_grid(regulate(s, np.array([0.0, ba])), f_in, WAVE_SAMPLES)
+    ctrl = half_sine_response(s, ba, f_in, Z, t)
+    unc = half_sine_response(s, 0.0, f_in, Z, t)
+    regulated = T["regulated"] if ba > 0 else T["regulated_off"]
+    # unified hover lists both curves at one t: each line names its curve
+    data = [_line(T["uncontrolled"], t, unc.acceleration, GREY,
+                  _hover(T["uncontrolled"] + ": ẋ₂ = %{y:.4g} m/s²"), width=2.5),
+            _line(regulated, t, ctrl.acceleration, BLUE,
+                  _hover(regulated + ": ẋ₂ = %{y:.4g} m/s²"))]
+    tau = ctrl.tau
+    shapes = [{"type": "rect", "xref": "x", "yref": "paper", "x0": 0.0, "x1": tau, "y0": 0,
+               "y1": 1, "fillcolor": ORANGE, "opacity": 0.12, "line": {"width": 0},
+               "layer": "below"}]
+    notes = [{**_note(T["pulse"].format(tau=fmt(tau)), 0.0, 0.98, "#8a5a00", yanchor="top"),
+              "bgcolor": "rgba(0,0,0,0)"}]
+    layout = {"xaxis": _axis(T["ax_t"], range=[0.0, float(t[-1])]),
+              "yaxis": _axis(T["ax_acc"]), "hovermode": "x unified",
+              "shapes": shapes, "annotations": notes}
+    p = core.params
+    caption = T["c_4"].format(
+        eq=EQUATIONS["4"], ba=fmt(ba), f_in=fmt(f_in), tau=fmt(tau), m=fmt(s.m),
+        f_n=fmt(s.f_n), zeta=fmt(s.zeta), Z=fmt(p["Z"]),
+        pc=fmt(response_metrics(ctrl).peak_acceleration),
+        pu=fmt(response_metrics(unc).peak_acceleration))
+    if ba == 0:
+        caption += T["c_4_off"]
+    return _entry(key, _title(T, key, "t_4", ba=fmt(ba), f_in=fmt(f_in)), caption,
+                  ("4·1", "4·2", "4·3", "4·4"), data, layout,
+                  {"t [s]": t, T["col_uncontrolled"]: unc.acceleration,
+                   T["col_regulated"]: ctrl.acceleration})
+
+
+_BUILDERS = {"2-1": _fig_2_1, "3-1": _fig_3_1, "3-2": _fig_3_2, "3-3": _fig_3_3,
+             "3-4": _fig_3_4, "3-5": _fig_3_5, "3-6": _fig_3_6, "3-7": _fig_3_7}
+
+
+def paper_figures(params: dict, lang: str = "en") -> list[PaperFigure]:
+    """Every figure of the paper for one set of dashboard parameters, in the paper's order.
+
+    Parameters
+    ----------
+    params : dict
+        ``zeta`` [-], ``m`` [kg], ``f_n`` [Hz], ``ba`` [kg²] (0 = regulator off),
+        ``f_in`` [Hz] and ``Z`` [N], as :func:`suspdash.ui.urlstate.defaults`.
+        Figs. 4-2…4-7 take b/a and f_in from Table 4-1 instead (``PRESETS``) and
+        the other four from ``params``.
+    lang : str
+        ``"en"`` or ``"ja"``; anything else gives English.
+
+    Returns
+    -------
+    list of PaperFigure
+        One per key of :data:`PAPER_KEYS`, in that order.
+
+    Raises
+    ------
+    ParameterError
+        If a parameter is out of the core's range.
+    """
+    T = TEXT.get(lang, TEXT["en"])
+    core = _core(params)
+    out = [_BUILDERS[key](core, T) if key in _BUILDERS else _fig_4(core, T, key)
+           for key in PAPER_KEYS]
+    return out
