@@ -133,15 +133,18 @@ def _controls() -> html.Section:
     ])
 
 
+def graph(gid: str, figure: dict) -> html.Div:
+    """A graph in a box of fixed height: a responsive dcc.Graph fills its parent
+    (``height: 100%``), so the box, not the graph, sets the height (assets/style.css)."""
+    return html.Div(className="graph-box", children=[
+        dcc.Graph(id=gid, figure=figure, config=GRAPH_CONFIG, className="graph")])
+
+
 def _live_tab() -> list:
-    graph = {"config": GRAPH_CONFIG, "className": "graph"}
     return [html.Div(className="plots", children=[
-        html.Div(className="panel", children=[
-            dcc.Graph(id=ids.GRAPH_LOCUS, figure=locus_base(), **graph)]),
-        html.Div(className="panel", children=[
-            dcc.Graph(id=ids.GRAPH_KAPPA, figure=kappa_base(), **graph)]),
-        html.Div(className="panel wide", children=[
-            dcc.Graph(id=ids.GRAPH_ACCEL, figure=accel_base(), **graph)]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_LOCUS, locus_base())]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_KAPPA, kappa_base())]),
+        html.Div(className="panel wide", children=[graph(ids.GRAPH_ACCEL, accel_base())]),
         html.Div(className="panel wide", children=[
             html.H2(text("readouts")), html.Div(id=ids.READOUTS, className="readouts")]),
     ])]
@@ -151,8 +154,7 @@ def _paper_tab() -> list:
     """One panel per paper figure; the paper callback fills them while the tab is shown."""
     return [html.Div(className="plots paper", children=[
         html.Figure(className="panel", children=[
-            dcc.Graph(id=ids.paper_graph(key), figure={"data": [], "layout": {}},
-                      config=GRAPH_CONFIG, className="graph"),
+            graph(ids.paper_graph(key), {"data": [], "layout": {}}),
             html.Figcaption(id=ids.paper_graph(key) + "-caption", className="caption"),
         ]) for key in ids.PAPER_KEYS])]
 
