@@ -108,9 +108,11 @@ EQUATIONS = {
     "3-4": "(3·11) (κ₁ + 1 + 1/(4ζ²))² − (κ₂ + 1)² = (1/(2ζ²))(1 + 1/(8ζ²)); "
            "κ₂ → κ₁ + 1/(4ζ²).",
     "3-5": "(3·3) κ₁ = k₁/k = R₁ − 1, κ₂ = k₂/c = R₂ − 1.",
-    "3-6": "(3·12) ζ_q = √(½(1 − 1/R₁)) = √(½(1 − 1/(1 + κ₁))) → 1/√2 (b/a → ∞).",
+    "3-6": "(2·14) ζR₂|ζ=0 = √(½(R₁ − 1)); (3·12) ζ_q = √(½(1 − 1/R₁)) "
+           "= √(½(1 − 1/(1 + κ₁))) → 1/√2 (b/a → ∞).",
     "3-7": "(3·3) κ₂ = R₂ − 1, (3·9) ζ_q = ζR₂/√R₁, R₂ = √(R₁² + (R₁ − 1)/(2ζ²)).",
-    "4": "(4·2) D = ζωR₂, J = √(ω²R₁ − D²), K = (ω²R₁ − (π/τ)²)/(2D); (4·3) ẋ₂(t); "
+    "4": "(4·1) X(s) = L[x(t)], f(t) = Z sin(πt/τ) (0 ≤ t ≤ τ); (4·2) D = ζωR₂, "
+         "J = √(ω²R₁ − D²), K = (ω²R₁ − (π/τ)²)/(2D); (4·3) ẋ₂(t); "
          "(4·4) S = 0 (t ≤ τ), 1 (t > τ).",
 }
 
@@ -448,10 +450,12 @@ def _fig_2_1(core: _Core, T: dict) -> PaperFigure:
     ]
     shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
     if ba > 0:
-        hover = _hover(T["h_current"], B_HOVER, "%{y:.4g}")
-        data += [_points(T["current_ba"].format(ba=fmt(ba)), [ba], [reg.v], VERMILLION, hover),
-                 _points(T["current_ba"].format(ba=fmt(ba)), [ba], [reg.w], VERMILLION, hover,
-                         yaxis="y2", showlegend=False)]
+        name = T["current_ba"].format(ba=fmt(ba))
+        data += [_points(name, [ba], [reg.v], VERMILLION,
+                         _hover(T["h_current"], B_HOVER, "v = %{y:.4g} s/m²")),
+                 _points(name, [ba], [reg.w], VERMILLION,
+                         _hover(T["h_current"], B_HOVER, "w = %{y:.4g} s²/m²"), yaxis="y2",
+                         showlegend=False)]
         now = T["c_2-1_now"].format(ba=fmt(ba), v=fmt(float(reg.v)), w=fmt(float(reg.w)))
     else:
         now = T["c_off"]
@@ -547,11 +551,12 @@ def _fig_3_2(core: _Core, T: dict) -> PaperFigure:
     ]
     shapes, notes = [], []
     if ba > 0:
-        hover = _hover(T["h_current"], "κ₁ = %{x:.4g}", "%{y:.4g}")
         name = T["current_ba"].format(ba=fmt(ba))
-        data += [_points(name, [reg.kappa1], [reg.f_q], VERMILLION, hover),
-                 _points(name, [reg.kappa1], [reg.zeta_q], VERMILLION, hover, yaxis="y2",
-                         showlegend=False)]
+        data += [_points(name, [reg.kappa1], [reg.f_q], VERMILLION,
+                         _hover(T["h_current"], "κ₁ = %{x:.4g}", "f_q = %{y:.4g} Hz")),
+                 _points(name, [reg.kappa1], [reg.zeta_q], VERMILLION,
+                         _hover(T["h_current"], "κ₁ = %{x:.4g}", "ζ_q = %{y:.4g}"),
+                         yaxis="y2", showlegend=False)]
         shapes.append(_vline(float(reg.kappa1), VERMILLION, "solid"))
         now = T["c_3-2_now"].format(k1=fmt(float(reg.kappa1)), fq=fmt(float(reg.f_q)),
                                     zq=fmt(float(reg.zeta_q)))
@@ -582,10 +587,11 @@ def _fig_3_3(core: _Core, T: dict) -> PaperFigure:
     ]
     shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
     if ba > 0:
-        hover = _hover(T["h_current"], B_HOVER, "%{y:.4g}")
         name = T["current_ba"].format(ba=fmt(ba))
-        data += [_points(name, [ba, ba], [reg.f_q, reg.f_dq], VERMILLION, hover),
-                 _points(name, [ba], [reg.zeta_q], VERMILLION, hover, yaxis="y2",
+        data += [_points(name, [ba, ba], [reg.f_q, reg.f_dq], VERMILLION,
+                         _hover(T["h_current"], B_HOVER, "f = %{y:.4g} Hz")),
+                 _points(name, [ba], [reg.zeta_q], VERMILLION,
+                         _hover(T["h_current"], B_HOVER, "ζ_q = %{y:.4g}"), yaxis="y2",
                          showlegend=False)]
         now = T["c_3-3_now"].format(ba=fmt(ba), fq=fmt(float(reg.f_q)),
                                     zq=fmt(float(reg.zeta_q)), fdq=fmt(float(reg.f_dq)))
