@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import (
+    RegulatorResult,
     Suspension,
     critical_ba,
     half_sine_response,
@@ -140,7 +141,6 @@ TEXT: dict[str, dict[str, str]] = {
         "ax_kappa": "gain multipliers κ₁, κ₂ [–]",
         "ax_kappa1": "stiffness multiplier κ₁ [–]",
         "ax_kappa2": "damping multiplier κ₂ [–]",
-        "ax_fq": "natural frequency f_q [Hz]",
         "ax_freq": "f_q, f_dq [Hz]",
         "ax_zq": "damping ratio ζ_q [–]",
         "ax_zq_short": "ζ_q [–]",
@@ -181,7 +181,6 @@ TEXT: dict[str, dict[str, str]] = {
         "zq_one": "ζ_q = 1: critically damped",
         "zq_passive": "ζ_q = ζ (no control)",
         "pulse": "half-sine force, τ = {tau} s",
-        "off": "regulator off (b/a = 0)",
         "k2_unbounded": "κ₂ unbounded at ζ = 0: c = 2ζmω = 0",
         "k2_zero": "regulator off (b/a = 0): κ₂ = 0 for every ζ",
         "off_view": "λ₂ = {lam} rad/s (off view)",
@@ -246,7 +245,6 @@ TEXT: dict[str, dict[str, str]] = {
         "ax_kappa": "倍率 κ₁、κ₂ [–]",
         "ax_kappa1": "ばね定数倍率 κ₁ [–]",
         "ax_kappa2": "減衰比倍率 κ₂ [–]",
-        "ax_fq": "固有振動数 f_q [Hz]",
         "ax_freq": "f_q, f_dq [Hz]",
         "ax_zq": "減衰比 ζ_q [–]",
         "ax_zq_short": "ζ_q [–]",
@@ -284,7 +282,6 @@ TEXT: dict[str, dict[str, str]] = {
         "zq_one": "ζ_q = 1: 臨界減衰",
         "zq_passive": "ζ_q = ζ (制御なし)",
         "pulse": "正弦半波の入力 (τ = {tau} s)",
-        "off": "レギュレータ オフ (b/a = 0)",
         "k2_unbounded": "ζ = 0 では κ₂ は無限大: c = 2ζmω = 0",
         "k2_zero": "レギュレータ オフ (b/a = 0): 全ての ζ で κ₂ = 0",
         "off_view": "λ₂ = {lam} rad/s (表示範囲外)",
@@ -338,11 +335,11 @@ class _Core:
 
     params: dict
     s: Suspension
-    reg: object          # RegulatorResult at the current b/a
-    passive: object      # b/a = 0
-    crit: float          # critical b/a (3·7) [kg²]
-    grid: np.ndarray     # the b/a sweep: SWEEP_BA and the critical b/a if inside it
-    sweep: object        # regulate over grid
+    reg: RegulatorResult       # at the current b/a
+    passive: RegulatorResult   # b/a = 0
+    crit: float                # critical b/a (3·7) [kg²]
+    grid: np.ndarray           # the b/a sweep: SWEEP_BA and the critical b/a if inside it
+    sweep: RegulatorResult     # over grid
 
 
 def _core(params: dict) -> _Core:
