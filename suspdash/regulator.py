@@ -345,6 +345,8 @@ def critical_ba(s: Suspension) -> float:
         return math.inf
     if z >= 1:
         return 0.0
+    if z * z == 0.0:      # ζ² underflows: b/a* ≈ m²/(4ζ⁴) is beyond any float anyway
+        return math.inf
     root = math.sqrt(1.0 + 8.0 * z * z)
     # √(1+8ζ²) − 1 = 8ζ²/(√(1+8ζ²) + 1): no cancellation for small ζ
     kappa1 = (1.0 - z * z) / (z * z * (2.0 / (root + 1.0) + 1.0))

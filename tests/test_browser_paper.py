@@ -190,13 +190,14 @@ def test_4_x_waveforms_are_the_closed_form_response(drawn, key):
 
 
 def test_4_5_to_4_7_a_heavier_weight_gives_a_smaller_faster_wave(drawn):
-    """The paper on Figs. 4-5…4-7 (f_in = 2 Hz): as b/a grows, the amplitude shrinks and
-    the wave settles sooner."""
+    """The paper on Figs. 4-5…4-7 (f_in = 2 Hz): as b/a grows the wave settles sooner, and
+    the heaviest weight gives the smallest wave. (That the peak shrinks at every step does
+    not hold for every suspension: see docs/errata.md, "Left as printed".)"""
     peaks, settle = [], []
     for key in ("4-5", "4-6", "4-7"):
         ctrl = plotted(drawn, key)[1]
         a = np.abs(ctrl.y)
         peaks.append(a.max())
         settle.append(ctrl.x[np.flatnonzero(a > 0.02 * a.max())[-1]])
-    assert peaks[0] > peaks[1] > peaks[2]
+    assert peaks[2] < min(peaks[0], peaks[1])
     assert settle[0] > settle[1] > settle[2]

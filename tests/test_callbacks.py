@@ -355,3 +355,16 @@ def test_the_tab_store_keeps_valid_values():
     from suspdash.ui.callbacks import params_from_store
     p = {"zeta": 0.0, "m": 2000.0, "f_n": 0.2, "ba": 0.0, "f_in": 10.0, "Z": -3.0}
     assert params_from_store({"params": p, "lang": "ja"}) == (p, "ja")
+
+
+def test_a_ba_that_is_no_exact_power_of_ten_survives_other_changes():
+    query = "?zeta=0.45&m=420&fn=1.3&ba=3e4&fin=1.5&Z=20"
+    store = first_render(query)[STORE]
+    values = [0.45, 420.0, 1.3, math.log10(3e4), 1.5]
+    out = update("slider-zeta.value", query, [0.5, *values[1:]], NO_DRAG, 20.0, ["on"], store)
+    assert out[URL] == "?zeta=0.5&m=420&fn=1.3&ba=30000&fin=1.5&Z=20"
+    out = update("lang-switch.value", query, values, NO_DRAG, 20.0, ["on"], store, "ja")
+    assert out[URL] == "?zeta=0.45&m=420&fn=1.3&ba=30000&fin=1.5&Z=20&lang=ja"
+    # moving the b/a slider itself takes the slider's value
+    out = update("slider-ba.value", query, [*values[:3], 4.5, 1.5], NO_DRAG, 20.0, ["on"], store)
+    assert parse_query(out[URL])[0]["ba"] == 10 ** 4.5

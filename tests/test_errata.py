@@ -9,6 +9,7 @@ scipy solution is checked to satisfy (2·5) to 1e-13 of its terms before use.
 """
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -65,6 +66,40 @@ def test_eq_2_10_R2_radical(zeta, ba):
     assert differs(printed, R2_true)
     assert corrected == pytest.approx(R2_true, rel=1e-9)
     assert float(sd.regulate(s, ba).R2) == pytest.approx(corrected, rel=1e-14)
+
+
+@pytest.mark.parametrize(("zeta", "ba"), CASES, ids=CASE_IDS)
+def test_eq_2_9_q_expanded(zeta, ba):
+    """(2·9): the expansion misplaces R₂'s radical; the short form 2am²ζω³R₁(R₂ − R₁) holds."""
+    s = sd.Suspension(300.0, 1.0, zeta)
+    m, om, a = s.m, s.omega, A_WEIGHT
+    P, _, _ = scipy_care(s, ba)
+    beta = ba / (a * m**2)
+    r1 = math.sqrt(1 + beta)
+    printed = 2 * a * m**2 * zeta * om**3 * r1 * (
+        math.sqrt(1 + beta + 1 / (2 * zeta**2)) * (r1 - 1) - r1)
+    R2 = math.sqrt(r1**2 + (r1 - 1) / (2 * zeta**2))
+    corrected = 2 * a * m**2 * zeta * om**3 * r1 * (R2 - r1)
+    assert differs(printed, P[0, 0])
+    assert corrected == pytest.approx(P[0, 0], rel=1e-9)
+    assert float(sd.regulate(s, ba).q) == pytest.approx(P[0, 0], rel=1e-9)
+
+
+def test_symbol_list_velocity_gain_is_k2():
+    """The symbol list gives k₁ twice; [N·s/m] is the unit of the velocity gain k₂ = w/(am)
+    (3·2), the gain on x₂: u = −k₁x₁ − k₂x₂ (3·1). Checked against scipy's gain K = R⁻¹BᵀP."""
+    text = (Path(__file__).resolve().parents[2] / "shared" / "seed"
+            / "000_4216bf13c7f92230.txt")
+    s = sd.Suspension(300.0, 1.0, 0.3)
+    _, K, _ = scipy_care(s, 1e5)
+    r = sd.regulate(s, 1e5)
+    assert float(r.k2) == pytest.approx(K[0, 1], rel=1e-9)    # the x₂ (velocity) entry
+    assert float(r.k1) == pytest.approx(K[0, 0], rel=1e-9)
+    if text.exists():    # the print, where the paper is at hand
+        lines = text.read_text(encoding="utf-8").splitlines()
+        gains = [ln for ln in lines if "フィードバック係数" in ln and ln.startswith("k ")]
+        assert [ln.split(":")[0].strip() for ln in gains] == ["k ₁", "k ₁"]
+        assert "[Ns/m]" in gains[1]
 
 
 @pytest.mark.parametrize(("zeta", "ba"), CASES, ids=CASE_IDS)
@@ -300,3 +335,35 @@ def test_eq_4_3_third_term(zeta, ba, f_in):
     assert abs(printed[0]) > 1e-2 * peak
     resp = sd.half_sine_response(s, ba, f_in, Z=Z_TABLE, t=t)
     assert np.max(np.abs(resp.acceleration - corrected)) <= 1e-9 * peak
+
+
+def test_figs_4_5_to_4_7_peak_and_settling():
+    """Left as printed (§4 on Figs. 4-5…4-7): at f_in = 2 Hz the peak |ẋ₂| first grows a little
+    with b/a and then falls, while the settling time falls throughout. Peaks from an
+    independent ODE integration on a dense grid; settling from the core's metrics."""
+    s, f_in = TABLE_4_1, 2.0
+    tau = 1.0 / (2.0 * f_in)
+    peaks, settling = [], []
+    for ba in (0.0, 1e4, 1e5, 1e6):
+        K = np.zeros((1, 2)) if ba == 0 else scipy_care(s, ba)[1]
+        A_cl = s.A - s.B @ K
+
+        def rhs(t, x, A_cl=A_cl):
+            f = Z_TABLE * math.sin(math.pi * t / tau) if t <= tau else 0.0
+            return A_cl @ x + s.B[:, 0] * f
+
+        t1 = np.linspace(0.0, tau, 2001)
+        t2 = np.linspace(tau, 4.0, 20001)
+        a1 = solve_ivp(rhs, (0, tau), [0.0, 0.0], t_eval=t1, rtol=1e-11, atol=1e-14)
+        a2 = solve_ivp(rhs, (tau, 4.0), a1.y[:, -1], t_eval=t2, rtol=1e-11, atol=1e-14)
+        acc = np.concatenate([[rhs(t, x)[1] for t, x in zip(a1.t, a1.y.T, strict=True)],
+                              [rhs(t, x)[1] for t, x in zip(a2.t, a2.y.T, strict=True)]])
+        peaks.append(float(np.max(np.abs(acc))))
+        resp = sd.half_sine_response(s, ba, f_in, Z_TABLE)
+        assert sd.response_metrics(resp).peak_acceleration == pytest.approx(peaks[-1],
+                                                                             rel=1e-6)
+        settling.append(sd.response_metrics(resp).settling_time)
+    assert peaks[0] < peaks[1] < peaks[2]          # not "smaller at every step"
+    assert peaks[3] < peaks[0]                     # but the heaviest weight is the smallest
+    assert settling[0] > settling[1] > settling[2] > settling[3]
+    assert peaks == pytest.approx([0.07508, 0.07661, 0.07816, 0.05572], abs=5e-6)

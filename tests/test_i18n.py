@@ -106,3 +106,10 @@ def test_the_callback_speaks_the_links_language():
     assert "現在の b/a のレギュレータ" in str(readouts)
     figure = out[8]
     assert figure["layout"]["title"]["text"] == tr("ja", "locus_title")
+
+
+@pytest.mark.parametrize("key", sorted(TEXT))
+def test_both_languages_hold_the_same_numbers(key):
+    en, ja = TEXT[key]
+    numbers = lambda s: sorted(re.findall(r"\d+(?:\.\d+)?", s))  # noqa: E731
+    assert numbers(en) == numbers(ja), key

@@ -492,3 +492,11 @@ def test_critical_ba_accurate_for_small_zeta(zeta):
     assert crit == pytest.approx(_decimal_eq_3_7(s), rel=1e-12)
     r = sd.regulate(s, np.array([crit * (1 - 1e-9), crit * (1 + 1e-9)]))
     assert r.f_dq[0] > 0 and r.f_dq[1] == 0
+
+
+@pytest.mark.parametrize("zeta", [1e-200, 5e-324, 1e-160, 1e-150])
+def test_critical_ba_of_a_tiny_zeta_is_huge_not_an_error(zeta):
+    """(3·7) for ζ so small that ζ² underflows: b/a* ≈ m²/(4ζ⁴), beyond a float."""
+    s = sd.Suspension(300.0, 1.0, zeta)
+    crit = sd.critical_ba(s)
+    assert crit == math.inf or crit > 1e290

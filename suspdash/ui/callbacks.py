@@ -25,6 +25,8 @@ from dash.exceptions import PreventUpdate
 
 from .. import ParameterError
 from . import ids
+from .equations import equations_markdown
+from .export import export_file
 from .figures import (
     accel_base,
     accel_updates,
@@ -37,6 +39,7 @@ from .figures import (
 )
 from .i18n import LANGS, tr
 from .layout import preset_label, preset_title, speed_options, toggle_options
+from .paper import paper_figures
 from .readouts import fmt, readouts
 from .urlstate import (
     CHOICES,
@@ -76,9 +79,11 @@ def read_controls(trigger, search, values, drags, Z, toggle, lang: str = "en"):
     params, messages = {}, []
     for name, sid, value, drag in zip(SLIDER_ORDER, SLIDER_IDS, values, drags, strict=True):
         raw = drag if (trigger == sid + ".drag_value" and drag is not None) else value
-        if name == "ba":
-            raw = ba_from_exponent(raw) if isinstance(raw, (int, float)) and \
-                math.isfinite(raw) else raw
+        if name == "ba" and isinstance(raw, (int, float)) and math.isfinite(raw):
+            # the slider still where the link put it: keep the link's exact b/a
+            # (10**log10(3e4) is 30000.00000000001)
+            exact = base["ba"] > 0 and raw == ba_to_exponent(base["ba"])
+            raw = base["ba"] if exact else ba_from_exponent(raw)
         x, msg = validate(name, raw, lang)
         if msg:
             messages.append(msg + tr(lang, "msg_keep"))
@@ -221,8 +226,6 @@ def params_from_store(data) -> tuple[dict, str]:
 
 def paper_outputs(data) -> list:
     """Figure and caption of each paper figure, in ids.PAPER_KEYS order."""
-    from .paper import paper_figures
-
     params, lang = params_from_store(data)
     figs = {f.key: f for f in paper_figures(params, lang)}
     out = []
@@ -233,16 +236,12 @@ def paper_outputs(data) -> list:
 
 
 def equations_output(data) -> str:
-    from .equations import equations_markdown
-
     params, lang = params_from_store(data)
     return equations_markdown(params, lang)
 
 
 def export_download(kind: str, data) -> dict:
     """The file of one export button, as dcc.Download data."""
-    from .export import export_file
-
     params, lang = params_from_store(data)
     name, content, mime = export_file(kind, params, lang)
     return {"content": base64.b64encode(content).decode("ascii"), "filename": name,

@@ -147,6 +147,29 @@ ERRATA: dict[str, Erratum] = {
          "根号は積全体にかかる。そのときに限り w = 2am²ζω(R₂ − 1) が (2·5) の (2,2) 成分 "
          "w² + 4ζωam²w − am²(2v + 4bζ²ω²) = 0 の正の根になる。(2·20) の R₃ = ζR₂ も"
          "これと一致する。")),
+    "(2·9), expanded form": Erratum(
+        ("(2·9), expanded form", "(2·9) の展開形"),
+        r"q = 2am^2\zeta\omega^3\sqrt{1 + \tfrac{b}{am^2}}\left(\sqrt{1 + \tfrac{b}{am^2}"
+        r" + \tfrac{1}{2\zeta^2}}\left(\sqrt{1 + \tfrac{b}{am^2}} - 1\right)"
+        r" - \sqrt{1 + \tfrac{b}{am^2}}\right)",
+        r"q = 2am^2\zeta\omega^3\sqrt{1 + \tfrac{b}{am^2}}\left(\sqrt{1 + \tfrac{b}{am^2}"
+        r" + \tfrac{1}{2\zeta^2}\left(\sqrt{1 + \tfrac{b}{am^2}} - 1\right)}"
+        r" - \sqrt{1 + \tfrac{b}{am^2}}\right) = 2am^2\zeta\omega^3 R_1(R_2 - R_1)",
+        "q = 2am²ζω³√(1 + b/(am²))·(√(1 + b/(am²) + 1/(2ζ²))·(√(1 + b/(am²)) − 1)"
+        " − √(1 + b/(am²)))",
+        "q = 2am²ζω³√(1 + b/(am²))·(√(1 + b/(am²) + (√(1 + b/(am²)) − 1)/(2ζ²))"
+        " − √(1 + b/(am²))) = 2am²ζω³R₁(R₂ − R₁)",
+        ("The same misplaced radical as R₂ in (2·8), (2·10); the short form "
+         "2am²ζω³R₁(R₂ − R₁) is right.",
+         "(2·8), (2·10) の R₂ と同じく根号の範囲の誤り。短い形 2am²ζω³R₁(R₂ − R₁) は正しい。")),
+    "(3·2), symbol list": Erratum(
+        ("(3·2), symbol list", "(3·2), 記号表"),
+        r"k_1\ [\mathrm{N\,s/m}]",
+        r"k_2\ [\mathrm{N\,s/m}]",
+        "k₁ [N·s/m]",
+        "k₂ [N·s/m]",
+        ("The symbol list names k₁ twice; the velocity gain is k₂ of (3·1), (3·2).",
+         "記号表で k₁ が二度現れる。速度のフィードバック係数は (3·1), (3·2) の k₂ である。")),
     "(2·13)": Erratum(
         ("(2·13)", "(2·13)"),
         r"F = \frac{q\omega - v^2}{(am^2\omega^2)^2}",
@@ -439,7 +462,7 @@ def _sections(n: _Numbers) -> list[_Section]:
         _Line(r"v = am^2\omega^2(R_1 - 1)", "v = am²ω²(R₁ − 1)", "2·7"),
         _Line(r"w = 2am^2\zeta\omega(R_2 - 1)", "w = 2am²ζω(R₂ − 1)", "2·8"),
         _Line(r"q = 2am^2\zeta\omega^3 R_1(R_2 - R_1)", "q = 2am²ζω³R₁(R₂ − R₁)", "2·9"),
-    ], sub))
+    ], sub, ("(2·9), expanded form",)))
 
     # (2·13), (2·23)
     out.append(_Section("det", "t_det", [
@@ -468,7 +491,7 @@ def _sections(n: _Numbers) -> list[_Section]:
               "k₁ = %(v)s/(1·%(m)s) = %(k1)s N/m"),
         _Line(r"k_2 = \frac{%(w)s}{1\cdot %(m)s} = %(k2)s\ \mathrm{N\,s/m}",
               "k₂ = %(w)s/(1·%(m)s) = %(k2)s N·s/m"),
-    ]))
+    ], ("(3·2), symbol list",)))
 
     # (3·3)
     sub = [

@@ -43,7 +43,8 @@ LOG_SWEEP = np.log10(SWEEP_BA)
 # Okabe–Ito: distinguishable with every common colour-vision deficiency.
 BLUE, ORANGE, VERMILLION, GREEN, GREY, SKY, PURPLE, BLACK = (
     "#0072B2", "#E69F00", "#D55E00", "#009E73", "#8c8c8c", "#56B4E9", "#CC79A7", "#000000")
-FONT = {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif", "size": 14}
+FONT = {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, 'Hiragino Sans', 'Yu Gothic', "
+                  "'Noto Sans JP', 'Noto Sans CJK JP', sans-serif", "size": 14}
 
 
 @dataclass(frozen=True)

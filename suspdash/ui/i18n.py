@@ -69,7 +69,7 @@ TEXT: dict[str, tuple[str, str]] = {
     "speed_fast": ("fast", "速い"),
     # export
     "export": ("Download", "ダウンロード"),
-    "export_csv": ("CSV (zip, one file per plot)", "CSV (zip, グラフごとに 1 ファイル)"),
+    "export_csv": ("CSV (zip, one file per plot)", "CSV (zip, グラフごとのファイル)"),
     "export_json": ("JSON", "JSON"),
     "export_html": ("HTML report (works offline)", "HTML レポート (オフラインで表示可)"),
     # messages

@@ -1,0 +1,295 @@
+"""The classroom features in headless Chromium: language switch, b/a sweep animation,
+CSV/JSON export and the offline HTML report (the paper figures: test_browser_paper.py)."""
+
+from __future__ import annotations
+
+import json
+import re
+import zipfile
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import pytest
+from playwright.sync_api import expect
+
+from suspdash.ui.export import read_csv
+from suspdash.ui.i18n import tr
+from suspdash.ui.urlstate import defaults, encode_query, parse_query
+from tests.browser import (
+    GRAPHS,
+    assert_console_clean,
+    fingerprint,
+    open_app,
+    readout_cells,
+    search,
+    slider_value,
+    traces,
+    wait_for_idle,
+    wait_for_plots_change,
+    wait_for_search_change,
+)
+
+pytestmark = [pytest.mark.browser]
+
+LINK = "?zeta=0.45&m=420&fn=1.3&ba=30000&fin=1.5&Z=20"
+
+#: ASCII words that are names, units or symbols in both languages.
+ALLOWED_WORDS = {"suspdash", "English", "CSV", "JSON", "HTML", "zip", "docs", "errata", "RMS",
+                 "rad", "Hz", "kg", "sin", "cos", "exp"}
+
+# Every text node that is rendered (HTML and SVG), in document order.
+_VISIBLE_TEXT_JS = """
+() => {
+  const out = [];
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    const t = n.textContent.trim();
+    const el = n.parentElement;
+    if (!t || !el || el.closest('script, style, mjx-container, .modebar')) continue;
+    const st = getComputedStyle(el);
+    if (st.visibility === 'hidden' || st.display === 'none' || el.getClientRects().length === 0)
+      continue;
+    out.push(t);
+  }
+  return out;
+}
+"""
+
+
+PAPER_OR_EQUATIONS_SHOWN_JS = """
+(tab) => tab === 'tab_paper'
+  ? Array.from(document.querySelectorAll('.paper .js-plotly-plot'))
+      .every((gd) => gd._fullData && gd._fullData.length > 0)
+  : !!document.querySelector('#equations mjx-container')
+"""
+
+
+def visible_text(pg) -> list[str]:
+    return pg.evaluate(_VISIBLE_TEXT_JS)
+
+
+def english_words(texts: list[str]) -> list[str]:
+    joined = re.sub(r"docs/errata\.md", "", " ".join(texts))
+    return sorted({w for w in re.findall(r"[A-Za-z]{3,}", joined) if w not in ALLOWED_WORDS})
+
+
+def numbers(texts: list[str]) -> Counter:
+    return Counter(re.findall(r"\d+(?:\.\d+)?", " ".join(texts)))
+
+
+def choose_language(pg, lang: str) -> None:
+    before = search(pg)
+    pg.locator(f"#lang-switch input[value={lang}]").check()
+    wait_for_search_change(pg, before)
+    wait_for_idle(pg)
+
+
+def wait_for_heading(pg, part: str) -> None:
+    pg.wait_for_function("(p) => document.querySelector('h1').innerText.includes(p)", arg=part)
+
+
+def show_tab(pg, tab_id: str, label: str) -> None:
+    tab = pg.locator(f"#{tab_id}")
+    expect(tab).to_have_text(label)
+    tab.click()
+    wait_for_idle(pg)
+
+
+def all_graph_data(pg) -> list:
+    return [[(t.name, t.x.tolist(), t.y.tolist()) for t in traces(pg, g)] for g in GRAPHS]
+
+
+# --------------------------------------------------------------------------------- language
+
+def test_switching_language_translates_every_visible_string_and_keeps_every_number(
+        page, live_server):
+    open_app(page, live_server, LINK)
+    en_live, en_cells, en_data = visible_text(page), readout_cells(page), all_graph_data(page)
+    assert "Parameters" in en_live
+    choose_language(page, "ja")
+    assert search(page) == LINK + "&lang=ja"
+    expect(page).to_have_title(tr("ja", "page_title"))
+    wait_for_heading(page, "サスペンション")
+    ja_live = visible_text(page)
+    assert not english_words(ja_live), english_words(ja_live)
+    assert numbers(ja_live) == numbers(en_live), (numbers(ja_live) - numbers(en_live),
+                                                  numbers(en_live) - numbers(ja_live))
+    # the same numbers plotted and in the readouts, under translated labels
+    ja_data = all_graph_data(page)
+    for g_en, g_ja in zip(en_data, ja_data, strict=True):
+        assert [t[1:] for t in g_en] == [t[1:] for t in g_ja]
+    row_numbers = lambda cells: [re.findall(r"[−+-]?\d+(?:\.\d+)?(?:×10\S+)?", " ".join(c))  # noqa: E731
+                                 for c in cells.values()]
+    assert row_numbers(readout_cells(page)) == row_numbers(en_cells)
+    assert len(en_cells) >= 15
+    # the other tabs, in Japanese
+    for tab in ("tab_paper", "tab_equations"):
+        show_tab(page, tab.replace("_", "-"), tr("ja", tab))
+        page.wait_for_function(PAPER_OR_EQUATIONS_SHOWN_JS, arg=tab)
+        words = english_words(visible_text(page))
+        assert not words, (tab, words)
+    # a link with lang=ja opens in Japanese; back to English restores the English text
+    page.goto(live_server + "/" + LINK + "&lang=ja")
+    wait_for_heading(page, "サスペンション")
+    wait_for_idle(page)
+    assert not english_words(visible_text(page))
+    choose_language(page, "en")
+    assert search(page) == LINK
+    wait_for_heading(page, "suspension")
+    expect(page).to_have_title(tr("en", "page_title"))
+    assert_console_clean(page)
+
+
+# -------------------------------------------------------------------------------- animation
+
+def test_the_sweep_moves_plots_and_url_and_pause_stops_both(page, live_server):
+    open_app(page, live_server, LINK)
+    start_ba = slider_value(page, "slider-ba")
+    before_url, before_plots = search(page), fingerprint(page)
+    page.locator("#sweep-button").click()
+    expect(page.locator("#sweep-button")).to_have_attribute("aria-pressed", "true")
+    seen = set()
+    for _ in range(3):      # several frames: the URL and the plots keep moving
+        before_url = wait_for_search_change(page, before_url)
+        seen.add(parse_query(before_url)[0]["ba"])
+        wait_for_plots_change(page, before_plots, graphs=("graph-locus", "graph-kappa"))
+        before_plots = fingerprint(page)
+    assert len(seen) == 3
+    page.locator("#sweep-button").click()
+    expect(page.locator("#sweep-button")).to_have_attribute("aria-pressed", "false")
+    wait_for_idle(page)
+    page.wait_for_timeout(400)             # two ticks' time: nothing may move now
+    wait_for_idle(page)
+    paused_url, paused_plots = search(page), fingerprint(page)
+    paused_ba = slider_value(page, "slider-ba")
+    assert paused_ba != start_ba
+    page.wait_for_timeout(1000)
+    assert search(page) == paused_url and fingerprint(page) == paused_plots
+    assert slider_value(page, "slider-ba") == paused_ba
+    # what is shown is the URL's state
+    assert parse_query(paused_url)[0]["ba"] == pytest.approx(10 ** paused_ba, rel=1e-12)
+    assert_console_clean(page)
+
+
+def test_the_sweep_turns_round_at_the_end_of_the_range(page, live_server):
+    open_app(page, live_server, "?zeta=0.3&m=300&fn=1&ba=8e9&fin=2&Z=29.42")
+    page.locator("#sweep-speed input").nth(2).check()        # fast: 0.2 decade per tick
+    page.locator("#sweep-button").click()
+    page.wait_for_function(
+        "() => +document.querySelector('#slider-ba [role=slider]')"
+        ".getAttribute('aria-valuenow') >= 10")
+    page.wait_for_function(
+        "() => +document.querySelector('#slider-ba [role=slider]')"
+        ".getAttribute('aria-valuenow') <= 9.5")
+    page.locator("#sweep-button").click()
+    wait_for_idle(page)
+    assert_console_clean(page)
+
+
+# ----------------------------------------------------------------------------------- export
+
+def download(pg, kind: str):
+    with pg.expect_download() as info:
+        pg.locator(f"button[id*='\"index\":\"{kind}\"']").click()
+    return info.value
+
+
+def test_csv_and_json_exports_hold_the_plotted_values(page, live_server, tmp_path):
+    open_app(page, live_server, LINK)
+    params = parse_query(LINK)[0]
+    zip_path = tmp_path / "export.zip"
+    dl = download(page, "csv")
+    assert dl.suggested_filename.endswith(".zip")
+    dl.save_as(zip_path)
+    with zipfile.ZipFile(zip_path) as zf:
+        files = {n: zf.read(n).decode("utf-8") for n in zf.namelist()}
+    assert {"live-locus.csv", "live-kappa.csv", "live-accel.csv"} <= files.keys()
+    assert len([n for n in files if n.startswith("paper-")]) == 14
+    for name, text in files.items():
+        head, _ = read_csv(text)
+        for token in ("ζ = 0.45", "m = 420 kg", "f_n = 1.3 Hz", "b/a = 30000 kg²",
+                      "f_in = 1.5 Hz", "Z = 20 N"):
+            assert token in head, (name, head)
+    # each live plot's traces, read back, are what the browser plots
+    _, locus = read_csv(files["live-locus.csv"])
+    plotted = traces(page, "graph-locus")
+    f32 = lambda a: np.asarray(a, dtype=np.float32).astype(float)  # noqa: E731
+    np.testing.assert_array_equal(f32(locus["Re λ₁ [rad/s]"]), plotted[0].x)
+    np.testing.assert_array_equal(f32(locus["Im λ₁ [rad/s]"]), plotted[0].y)
+    np.testing.assert_array_equal(f32(locus["Re λ₂ [rad/s]"]), plotted[1].x)
+    np.testing.assert_array_equal(f32(locus["Im λ₂ [rad/s]"]), plotted[1].y)
+    np.testing.assert_allclose(locus["current b/a: Re λ [rad/s]"], plotted[3].x, rtol=1e-15)
+    _, kappa = read_csv(files["live-kappa.csv"])
+    plotted = traces(page, "graph-kappa")
+    np.testing.assert_array_equal(f32(kappa["b/a [kg²]"]), plotted[0].x)
+    np.testing.assert_array_equal(f32(kappa["κ₁ [–]"]), plotted[0].y)
+    np.testing.assert_array_equal(f32(kappa["κ₂ [–]"]), plotted[1].y)
+    _, accel = read_csv(files["live-accel.csv"])
+    plotted = traces(page, "graph-accel")
+    np.testing.assert_array_equal(f32(accel["t [s]"]), plotted[0].x)
+    np.testing.assert_array_equal(f32(accel["uncontrolled (b/a = 0): ẋ₂ [m/s²]"]), plotted[0].y)
+    np.testing.assert_array_equal(f32(accel["with regulator: ẋ₂ [m/s²]"]), plotted[1].y)
+    np.testing.assert_array_equal(f32(accel["axle force f: f [N]"]), plotted[2].y)
+    # JSON: the same columns, and the parameters with units
+    json_path = tmp_path / "export.json"
+    download(page, "json").save_as(json_path)
+    doc = json.loads(json_path.read_text(encoding="utf-8"))
+    assert {k: v["value"] for k, v in doc["parameters"].items()} == params
+    assert doc["parameters"]["m"]["unit"] == "kg"
+    for name, text in files.items():
+        _, cols = read_csv(text)
+        got = doc["plots"][name.removesuffix(".csv")]["columns"]
+        assert got.keys() == cols.keys()
+        for col, values in cols.items():
+            finite = np.isfinite(values)     # JSON has no inf: null stands for it
+            assert [x is None for x in got[col]] == list(~finite), col
+            np.testing.assert_array_equal(np.array(got[col], dtype=float)[finite],
+                                          values[finite], err_msg=col)
+    assert_console_clean(page)
+
+
+def test_the_html_report_opens_offline_with_every_plot(page, live_server, browser, tmp_path):
+    open_app(page, live_server, LINK + "&lang=ja")
+    report = tmp_path / "report.html"
+    download(page, "html").save_as(report)
+    assert_console_clean(page)
+    html = report.read_text(encoding="utf-8")
+    assert not re.search(r"<script[^>]+src=|<link[^>]+href=", html)   # one self-contained file
+    offline = browser.new_context(offline=True)
+    requests = []
+    offline.on("request", lambda r: requests.append(r.url))
+    try:
+        pg = offline.new_page()
+        errors = []
+        pg.on("pageerror", lambda e: errors.append(str(e)))
+        pg.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        pg.goto(Path(report).as_uri())
+        n = pg.evaluate("() => document.querySelectorAll('.plot').length")
+        assert n == 3 + 14
+        pg.wait_for_function(
+            "() => Array.from(document.querySelectorAll('.plot')).every((gd) =>"
+            " gd._fullData && gd._fullData.length > 0 && gd.querySelector('.main-svg'))")
+        drawn = pg.evaluate("""() => Array.from(document.querySelectorAll('.plot')).map((gd) =>
+            gd._fullData.reduce((n, t) => n + (t.y ? t.y.length : 0), 0))""")
+        assert all(k > 0 for k in drawn), drawn
+        body = pg.inner_text("body")
+        assert "k₁" in body and "κ₁" in body and tr("ja", "tab_equations") in body
+        assert not errors, errors
+        assert all(u.startswith("file:") or u.startswith("data:") for u in requests), requests
+    finally:
+        offline.close()
+
+
+def test_report_numbers_are_the_live_numbers(page, live_server, tmp_path):
+    """The readouts in the report are the page's readouts."""
+    open_app(page, live_server, encode_query(defaults()))
+    cells = readout_cells(page)
+    report = tmp_path / "r.html"
+    download(page, "html").save_as(report)
+    text = re.sub(r"\s+", " ", report.read_text(encoding="utf-8"))   # as innerText shows it
+    for row in cells.values():
+        for cell in row:
+            assert cell in text, cell
+    assert text[:15].lower() == "<!doctype html>"
+    assert_console_clean(page)
