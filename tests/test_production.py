@@ -236,6 +236,34 @@ def test_every_control_under_csp_and_auth(browser, prod_server):
             act(name, page.get_by_role("button", name=name, exact=True).click,
                 re.compile(re.escape(query) + "$"))
 
+        # the sweep animation runs and stops
+        button = page.locator("#sweep-button")
+        url = page.url
+        button.click()
+        expect(page, "the sweep never moved the link").not_to_have_url(url)
+        button.click()
+        expect(button).to_have_attribute("aria-pressed", "false")
+
+        # language, the paper figures and the equations (MathJax) under the CSP
+        act("日本語", page.locator("#lang-switch input[value=ja]").check,
+            re.compile(r"[?&]lang=ja(&|$)"))
+        page.locator("#tab-paper").click()
+        expect(page).to_have_url(re.compile(r"[?&]view=paper(&|$)"))
+        page.wait_for_function("""() => Array.from(document.querySelectorAll(
+            '.paper .js-plotly-plot')).filter((gd) => gd._fullData && gd._fullData.length)
+            .length === 14""")
+        page.locator("#tab-equations").click()
+        expect(page.locator("#equations mjx-container").first).to_be_visible()
+        page.locator("#tab-live").click()
+        expect(page.locator("#graph-locus .main-svg").first).to_be_visible()
+
+        # the three downloads
+        for kind, suffix in (("csv", ".zip"), ("json", ".json"), ("html", ".html")):
+            with page.expect_download() as info:
+                page.locator(f"button[id*='\"index\":\"{kind}\"']").click()
+            assert info.value.suggested_filename.endswith(suffix), kind
+            assert info.value.failure() is None, kind
+
         page.wait_for_timeout(300)   # let any late report arrive
         violations = page.evaluate("() => window.__csp")
         assert violations == [], "CSP violations:\n" + "\n".join(violations)
