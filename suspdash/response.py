@@ -45,6 +45,7 @@ SETTLING_FRACTION = 0.02
 GRID_GROWTH = 1.08
 _GROWTH_POWERS = GRID_GROWTH ** np.arange(1000)   # step k / first step
 _GROWTH_SUMS = np.cumsum(_GROWTH_POWERS)          # offset of point k / first step
+_EPS = float(np.finfo(float).eps)
 
 
 @dataclass(frozen=True)
@@ -124,17 +125,13 @@ def half_sine_force(t, f_in: float, Z: float = 29.42) -> np.ndarray:
     return _force(np.atleast_1d(t), 2.0 * math.pi * f_in, 0.5 / f_in, Z)
 
 
-def _force(t: np.ndarray, Om: float, tau: float, Z: float) -> np.ndarray:
+def _force(t: np.ndarray, Om: float, tau: float, Z: float, pulse=None) -> np.ndarray:
+    """f(t) on t; ``pulse`` is the slice of a sorted t on [0, τ], if known."""
     out = np.zeros(t.size)
-    inside = (t >= 0) & (t <= tau)
-    out[inside] = Z * np.sin(Om * t[inside])
+    if pulse is None:
+        pulse = (t >= 0) & (t <= tau)
+    out[pulse] = Z * np.sin(Om * t[pulse])
     return out
-
-
-def _sinc(x):
-    """sin(x)/x, 1 at 0."""
-    safe = np.where(x == 0, 1.0, x)
-    return np.where(x == 0, 1.0, np.sin(safe) / safe)
 
 
 def _expm1_ratio(x):
@@ -143,48 +140,112 @@ def _expm1_ratio(x):
     return np.where(x == 0, 1.0, -np.expm1(-safe) / safe)
 
 
-def _exp_on_grid(lam: complex, t: np.ndarray) -> np.ndarray:
-    """e^{λt} for sorted t; the uniformly spaced tail by a running product.
+#: Step counts 0, 1, 2, … for the uniform-grid test of :func:`_is_uniform`.
+_STEPS = np.arange(4096.0)
+#: Powers of e^{λh} per block in :func:`_exp_rows`.
+_BLOCK = 64
 
-    The product's relative error grows like k·ε (2e-13 after 2000 steps); it
-    saves the complex exponential where grids are uniform.
+
+def _is_uniform(t: np.ndarray) -> bool:
+    """Whether the sorted t (more than one point) is t[0] + j·h, h > 0, to 16 ulp of max |t|."""
+    n = t.size
+    t0, t1 = float(t[0]), float(t[-1])
+    h = (t1 - t0) / (n - 1)
+    if not h > 0:
+        return False
+    dev = _STEPS[:n] * h if n <= _STEPS.size else np.arange(float(n)) * h
+    dev += t0
+    dev -= t
+    np.abs(dev, out=dev)
+    return float(dev[dev.argmax()]) <= 16.0 * _EPS * max(abs(t0), abs(t1))
+
+
+def _uniform_from(t: np.ndarray) -> int:
+    """Where the uniformly spaced tail of the sorted t starts; t.size if it has <= _BLOCK
+    points."""
+    n = t.size
+    if n <= _BLOCK:
+        return n
+    if _is_uniform(t):
+        return 0
+    d = np.diff(t)
+    h = float(d[-1])
+    off = np.flatnonzero(np.abs(d - h) > 1e-9 * h)
+    start = int(off[-1]) + 1 if off.size else 0
+    return start if n - start > _BLOCK and _is_uniform(t[start:]) else n
+
+
+def _exp_rows(alpha: np.ndarray, lam: complex, t: np.ndarray, t0: float, out: np.ndarray,
+              start: int | None = None) -> None:
+    """out[k] = Re(α_k·e^{λ(t − t0)}) for the sorted t >= t0.
+
+    The uniformly spaced tail t[start:] (see :func:`_uniform_from`) is taken at its ideal
+    times t_s + (iB + j)h, within 32 ulp of t (below the rounding of λt itself): there
+    e^{λ(t−t0)} = e^{λ(t_s−t0)}·vⁱ·wʲ with w = e^{λh}, v = e^{λhB}, B = _BLOCK, and the
+    rows are one real matrix product of the (row, block) factors α_k e^{λ(t_s−t0)}vⁱ and
+    the powers wʲ. The relative error of the powers grows like (i + j)·ε (about 1e-14 at
+    2000 points), and no complex exponential of the whole grid is taken.
     """
     n = t.size
-    if n > 64:
-        h = t[-1] - t[-2]
-        d = np.diff(t)
-        off = np.flatnonzero(np.abs(d - h) > 1e-9 * h)
-        start = int(off[-1]) + 1 if off.size else 0
-        k = n - start
-        if h > 0 and k > 64 and abs(t[-1] - (t[start] + h * (k - 1))) <= 1e-12 * t[-1]:
-            out = np.empty(n, dtype=complex)
-            out[:start] = np.exp(lam * t[:start])
-            tail = out[start:]
-            tail.fill(cmath.exp(lam * h))
-            tail[0] = cmath.exp(lam * t[start])
-            np.cumprod(tail, out=tail)
-            return out
-    return np.exp(lam * t)
+    if start is None:
+        start = _uniform_from(t)
+    if start:
+        z = np.exp(lam * (t[:start] - t0))
+        out[:, :start] = np.conj(alpha).view(float).reshape(-1, 2) @ z.view(float).reshape(-1, 2).T
+    k = n - start
+    if k:
+        ts = float(t[start])
+        h = (float(t[-1]) - ts) / (k - 1)
+        rows = -(-k // _BLOCK)
+        powers = np.empty(_BLOCK + rows - 1, dtype=complex)   # wʲ for j <= B, then w^B·vⁱ
+        powers.fill(cmath.exp(lam * h))
+        powers[0] = 1.0
+        powers[_BLOCK + 1:] = cmath.exp(lam * (h * _BLOCK))
+        np.cumprod(powers, out=powers)
+        head = alpha * cmath.exp(lam * (ts - t0))
+        A = np.empty((alpha.size, rows), dtype=complex)
+        A[:, 0] = head
+        np.multiply.outer(head, powers[_BLOCK:], out=A[:, 1:])
+        P = np.conj(A).view(float).reshape(-1, 2) @ powers[:_BLOCK].view(float).reshape(-1, 2).T
+        out[:, start:] = P.reshape(alpha.size, rows * _BLOCK)[:, :k]
 
 
 def _free_basis(t, D: float, j2: float):
-    """c(t) = e^{−Dt}cos(Jt) and s(t) = e^{−Dt}sin(Jt)/J, J² = j2, for t >= 0.
+    """c(t) and s(t) for a critically or overdamped loop (j2 = J² <= 0), t >= 0.
 
-    Continuous through j2 = 0 (critical damping, s = t·e^{−Dt}); overdamped
-    modes use the slow rate ω_q²/(D + μ) and expm1, so nothing overflows.
+    c = e^{−Dt}cosh(μt), s = e^{−Dt}sinh(μt)/μ, μ² = −j2; continuous through j2 = 0
+    (s = t·e^{−Dt}). The slow rate ω_q²/(D + μ) and expm1 keep everything finite.
     """
-    if j2 > 0:
-        J = math.sqrt(j2)
-        z = _exp_on_grid(complex(-D, J), t)
-        return z.real, z.imag / J
     mu = math.sqrt(-j2)
     slow = (D * D - mu * mu) / (D + mu) if D + mu > 0 else 0.0   # D − μ without cancellation
     es = np.exp(-slow * t)
     return es * 0.5 * (1.0 + np.exp(-2.0 * mu * t)), es * t * _expm1_ratio(2.0 * mu * t)
 
 
-def _sine_onset(t, D: float, wq2: float, Om: float):
-    """(x₁, x₂, ẋ₂)·m/(ZΩ) for the force Z·sin(Ωt) applied at t = 0 to ẍ + 2Dẋ + ω_q²x = f/m.
+def _free_rows(M: list, t: np.ndarray, t0: float, D: float, j2: float, out: np.ndarray,
+               start: int | None = None) -> None:
+    """out = M @ (c, s) at the sorted times t − t0 >= 0: the free motion (module docstring).
+
+    For an underdamped loop c + iJs = e^{λ(t−t0)}, λ = −D + iJ, so row k is
+    Re((M[k][0] − iM[k][1]/J)·e^{λ(t−t0)}).
+    """
+    if j2 > 0:
+        J = math.sqrt(j2)
+        alpha = np.array([complex(a, -b / J) for a, b in M])
+        _exp_rows(alpha, complex(-D, J), t, t0, out, start)
+    else:
+        c, s = _free_basis(t - t0, D, j2)
+        np.matmul(np.array(M), np.stack([c, s]), out=out)
+
+
+#: Row i of the product table in :func:`_sine_onset` is prim[_LEFT[i]]·prim[_RIGHT[i]].
+_LEFT = np.array([1, 5, 0, 3, 4, 6, 6, 8])
+_RIGHT = np.array([2, 7, 7, 7, 2, 0, 3, 3])
+
+
+def _sine_onset(t, D: float, wq2: float, Om: float, scale: float = 1.0):
+    """(x₁, x₂, ẋ₂)·m/(ZΩ)·``scale`` for the force Z·sin(Ωt) applied at t = 0 to
+    ẍ + 2Dẋ + ω_q²x = f/m (``scale`` = ZΩ/m gives the state itself).
 
     Inverse Laplace transform of (4·1) without the delayed term; the
     acceleration is the corrected (4·3). Valid for t >= 0.
@@ -192,68 +253,96 @@ def _sine_onset(t, D: float, wq2: float, Om: float):
     j2 = wq2 - D * D
     Delta = wq2 - Om * Om
     E = Delta * Delta + 4.0 * D * D * Om * Om
-    if j2 > 0:
-        J = math.sqrt(j2)
-        n = t.size
-        # one call per transcendental: arguments Ωt, (Ω+J)t/2, (Ω−J)t/2, Jt
-        args = np.multiply.outer([Om, 0.5 * (Om + J), 0.5 * (Om - J), J], t).ravel()
-        sn, cs = np.sin(args), np.cos(args[n:])
-        sincs = np.divide(sn[2 * n:], args[2 * n:], out=np.ones(2 * n), where=args[2 * n:] != 0)
-        sinO, sin_hs, sin_hd, sinJ = sn[:n], sn[n:2 * n], sn[2 * n:3 * n], sn[3 * n:]
-        cos_hs, cosJ = cs[:n], cs[2 * n:]
-        sinc_hd, sincJ = sincs[:n], sincs[n:]
-        # divided difference of x·sin(xt) between x = J and x = Ω
-        DD = sinO + args[3 * n:] * cos_hs * sinc_hd
-        if D == 0.0:   # undamped: E may vanish at resonance; use the limits directly
-            x1 = (cos_hs * sinc_hd - sincJ) * t * (-1.0 / Om)
-            x2 = sin_hs * sinc_hd * t
-            return np.stack([x1, x2, DD]) / (J + Om)
-        mdt = -D * t
-        em1, e = np.expm1(mdt), np.exp(mdt)
-        tsJ = sinJ * (1.0 / J)                                      # sin(Jt)/J
-        s = e * tsJ
-        J_minus_Om = (Delta - D * D) / (J + Om)
-        Cdiff = sin_hs * sin_hd * -2.0 - cosJ * em1                  # cos Ωt − c
-        Sdiff = e * (J_minus_Om * DD + D * D * tsJ) + Om * sinO * em1  # ω_q² s − Ω sin Ωt
-        S1 = (cos_hs * sinc_hd - sincJ) * t * (-J_minus_Om / Om) - tsJ * em1  # sin(Ωt)/Ω − s
-    else:
+    # x₁, x₂, ẋ₂ = rows of M·(cos Ωt − c, ω_q² s − Ω sin Ωt, sin(Ωt)/Ω − s, s)/E: the
+    # partial fractions of (4·1)
+    M = ((-2.0 * D, 0.0, Delta, 2.0 * D * D),
+         (Delta, -D, D * Om * Om, 0.0),
+         (2.0 * D * Om * Om, Delta, 0.0, 2.0 * D * D * Om * Om))
+    if j2 <= 0:
         c, s = _free_basis(t, D, j2)
         sinO, cosO = np.sin(Om * t), np.cos(Om * t)
-        Cdiff = cosO - c
-        Sdiff = wq2 * s - Om * sinO
-        S1 = sinO / Om - s
-    # x₁, x₂, ẋ₂ = rows of M·(Cdiff, Sdiff, S1, s)/E: the partial fractions of (4·1)
-    M = np.array([[-2.0 * D, 0.0, Delta, 2.0 * D * D],
-                  [Delta, -D, D * Om * Om, 0.0],
-                  [2.0 * D * Om * Om, Delta, 0.0, 2.0 * D * D * Om * Om]]) / E
-    return M @ np.stack([Cdiff, Sdiff, S1, s])
+        return (np.array(M) * (scale / E)) @ np.stack(
+            [cosO - c, wq2 * s - Om * sinO, sinO / Om - s, s])
+    # With c = e^{−Dt}cos Jt, s = e^{−Dt}sin(Jt)/J, h = ½(Ω − J), g = sin(ht) and
+    # γ = 1/h (g = t, γ = 1 at h = 0), so that γg = t·sinc(ht), the product forms
+    #   cos Ωt − c        = −2 sin(½(Ω+J)t)·sin(ht) − cos(Jt)·expm1(−Dt)
+    #   ω_q² s − Ω sin Ωt = e^{−Dt}((J − Ω)·DD + D² sin(Jt)/J) + Ω sin(Ωt)·expm1(−Dt)
+    #   sin(Ωt)/Ω − s     = (J − Ω)/Ω·(sin(Jt)/J − γ cos(½(Ω+J)t)·g) − sin(Jt)/J·expm1(−Dt)
+    # with DD = sin Ωt + Jγ cos(½(Ω+J)t)·g (the divided difference of x·sin(xt) between
+    # J and Ω) and J − Ω = (Δ − D²)/(J + Ω) leave nothing to cancel near resonance
+    # (J → Ω, D → 0). Each is a fixed combination of nine products of the primitives
+    #   0 sin Ωt, 1 sin ½(Ω+J)t, 2 g, 3 sin Jt, 4 cos ½(Ω+J)t, 5 cos Jt, 6 e^{−Dt},
+    #   7 expm1(−Dt), 8 one,
+    # so the rows are one coefficient matrix times the products.
+    J = math.sqrt(j2)
+    h = 0.5 * (Om - J)
+    resonant = abs(h) < 1e-300
+    gam = 1.0 if resonant else 1.0 / h
+    n = t.size
+    args = np.multiply.outer(np.array([Om, 0.5 * (Om + J), h, J, -D]), t)
+    prim = np.empty((9, n))
+    np.sin(args[:4], out=prim[:4])
+    np.cos(args[1:4:2], out=prim[4:6])
+    np.exp(args[4], out=prim[6])
+    np.expm1(args[4], out=prim[7])
+    prim[8] = 1.0
+    if resonant:
+        prim[2] = t
+    prod = np.empty((9, n))
+    np.multiply(prim[_LEFT], prim[_RIGHT], out=prod[:8])
+    np.multiply(prim[6], prod[4], out=prod[8])
+    # products: 0 sin_hs·g, 1 cos_J·em1, 2 sin_Ω·em1, 3 sin_J·em1, 4 cos_hs·g,
+    # 5 e·sin_Ω, 6 e·sin_J, 7 sin_J, 8 e·cos_hs·g
+    if D == 0.0:   # undamped: E may vanish at resonance; the limits directly
+        r = scale / (J + Om)
+        C = [[0.0, 0.0, 0.0, 0.0, -gam * r / Om, 0.0, 0.0, r / (J * Om), 0.0],   # x₁
+             [gam * r, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],                  # x₂
+             [0.0, 0.0, 0.0, 0.0, J * gam * r, r, 0.0, 0.0, 0.0]]                # ẋ₂
+        return np.array(C) @ prod
+    # row k of M times the map products → (cos Ωt − c, ω_q² s − Ω sin Ωt, sin(Ωt)/Ω − s, s)
+    JmO = (Delta - D * D) / (J + Om)                        # J − Ω
+    f = scale / E
+    sig = 0.0 if resonant else -2.0 * f                     # sin ½(Ω+J)t·sin(ht) = 0 at h = 0
+    a1, a2, a3 = -f / J, -JmO * gam / Om * f, JmO / (Om * J) * f
+    b5, b6, b8 = JmO * f, D * D / J * f, JmO * J * gam * f
+    C = [[sig * M0, -f * M0, Om * f * M1, a1 * M2, a2 * M2, b5 * M1,
+          b6 * M1 + f * M3 / J, a3 * M2, b8 * M1] for M0, M1, M2, M3 in M]
+    return np.array(C) @ prod
 
 
-def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Rows x₁, x₂, ẋ₂ at times t (any order, any sign), and the state x(τ)."""
-    out = np.zeros((3, t.size))
-    if t.size > 1 and np.all(t[1:] >= t[:-1]):      # sorted: contiguous pieces
-        i0, i1 = np.searchsorted(t, [0.0, loop.tau], side="left")
-        i1 = int(np.searchsorted(t, loop.tau, side="right"))
-        during, after = slice(int(i0), i1), slice(i1, None)
-        n_after = t.size - i1
+def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, object]:
+    """Rows x₁, x₂, ẋ₂ at times t (any order, any sign), the state x(τ), and where the
+    pulse's samples are (a slice when t is sorted, else a mask)."""
+    n, tau = t.size, loop.tau
+    uniform = n > _BLOCK and _is_uniform(t)
+    if uniform or (n > 1 and not (t[1:] < t[:-1]).any()):      # sorted: contiguous pieces
+        i0 = 0 if t[0] >= 0 else int(np.searchsorted(t, 0.0, side="left"))
+        i1 = int(np.searchsorted(t, tau, side="right"))
+        during, after = slice(i0, i1), slice(i1, None)
+        out = np.empty((3, n))
+        out[:, :i0] = 0.0
     else:
-        during, after = (t >= 0) & (t <= loop.tau), t > loop.tau
-        n_after = int(np.count_nonzero(after))
+        during, after = (t >= 0) & (t <= tau), t > tau
+        out = np.zeros((3, n))
+    t_after = t[after]
     # the pulse's samples and τ itself in one evaluation of the closed form
-    onset = loop.pref * _sine_onset(np.append(t[during], loop.tau), loop.D, loop.wq2, loop.Om)
+    onset = _sine_onset(np.append(t[during], tau), loop.D, loop.wq2, loop.Om, loop.pref)
     out[:, during] = onset[:, :-1]
-    y1, y2 = onset[0, -1], onset[1, -1]
-    if n_after:
+    y1, y2 = float(onset[0, -1]), float(onset[1, -1])
+    if t_after.size:
         # free motion from x(τ), S = 1 in (4·4): x = Φ(t − τ)x(τ) with
         # Φ = c·I + s·(A_q + D·I); ẋ₂ = [A_qΦ x(τ)]₂ = (c − Ds)·ẋ₂(τ) − ω_q² s·x₂(τ)
-        c, s = _free_basis(t[after] - loop.tau, loop.D, loop.j2)
         D, wq2 = loop.D, loop.wq2
         a_tau = -wq2 * y1 - 2.0 * D * y2             # f(τ) = 0
-        M = np.array([[y1, D * y1 + y2], [y2, -(wq2 * y1 + D * y2)],
-                      [a_tau, -D * a_tau - wq2 * y2]])
-        out[:, after] = M @ np.stack([c, s])
-    return out, np.array([y1, y2])
+        M = [[y1, D * y1 + y2], [y2, -(wq2 * y1 + D * y2)], [a_tau, -D * a_tau - wq2 * y2]]
+        if isinstance(after, slice):
+            start = (0 if t_after.size > _BLOCK else t_after.size) if uniform else None
+            _free_rows(M, t_after, tau, D, loop.j2, out[:, after], start)
+        else:
+            rows = np.empty((3, t_after.size))
+            _free_rows(M, t_after, tau, D, loop.j2, rows, t_after.size)   # unsorted
+            out[:, after] = rows
+    return out, np.array([y1, y2]), during
 
 
 def default_duration(s: Suspension, ba: float, f_in: float) -> float:
@@ -370,31 +459,35 @@ def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
         t = check_array(t, "t", "s")
         t = np.atleast_1d(t)
     loop = _make_loop(reg, f_in, Z)
-    (x1, x2, acc), _ = _states(loop, t)
+    (x1, x2, acc), _, pulse = _states(loop, t)
     k1, k2 = loop.k1, loop.k2
+    control = x1 * -k1          # −(k₁x₁ + k₂x₂), the same rounding
+    control -= k2 * x2
     return HalfSineResponse(
         suspension=s, ba=float(reg.ba), f_in=f_in, Z=Z, tau=loop.tau, k1=k1, k2=k2,
-        t=t, force=_force(t, loop.Om, loop.tau, Z), control=-(k1 * x1 + k2 * x2),
+        t=t, force=_force(t, loop.Om, loop.tau, Z, pulse), control=control,
         displacement=x1, velocity=x2, acceleration=acc, regulator=reg, _loop=loop,
     )
 
 
-def _lyapunov_companion(wq2: float, D: float, Q: np.ndarray) -> np.ndarray:
-    """X with A_qᵀX + XA_q + Q = 0 for A_q = [[0, 1], [−ω_q², −2D]]; inf entries if D = 0."""
-    if D <= 0:
-        return np.full((2, 2), math.inf)
-    y = Q[0, 0] / (2.0 * wq2)
-    z = (2.0 * y + Q[1, 1]) / (4.0 * D)
-    x = wq2 * z + 2.0 * D * y - Q[0, 1]
-    return np.array([[x, y], [y, z]])
+def _lyapunov_companion(wq2: float, D: float, q00: float, q01: float,
+                        q11: float) -> tuple[float, float, float]:
+    """(x, y, z) of X = [[x, y], [y, z]] with A_qᵀX + XA_q + Q = 0 for
+    A_q = [[0, 1], [−ω_q², −2D]], Q = [[q00, q01], [q01, q11]], D > 0."""
+    y = q00 / (2.0 * wq2)
+    z = (2.0 * y + q11) / (4.0 * D)
+    return wq2 * z + 2.0 * D * y - q01, y, z
 
 
 #: 8-point Gauss–Legendre nodes and weights on [−1, 1].
 _GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(8)
+#: 1, 3, 5, …: panel centres over the half width in :func:`_cost_nodes`.
+_ODD = 2.0 * np.arange(256) + 1.0
 
 
-def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, np.ndarray]:
-    """Composite 8-point Gauss–Legendre nodes and weights on [0, τ].
+def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, float]:
+    """Composite 8-point Gauss–Legendre nodes on [0, τ] and the half width of a panel (the
+    weights are half·_GL_WEIGHTS on each panel).
 
     Panels are no wider than 2 over the fastest rate, so the quadrature of the
     smooth integrand is exact to rounding.
@@ -402,12 +495,14 @@ def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, np.ndarray]:
     fastest = max(math.sqrt(loop.wq2) + loop.D, loop.Om)
     panels = max(1, math.ceil(loop.tau * fastest / 2.0))
     half = 0.5 * loop.tau / panels
-    centres = half * (2.0 * np.arange(panels) + 1.0)
-    return (centres[:, None] + half * _GL_NODES).ravel(), np.tile(half * _GL_WEIGHTS, panels)
+    odd = _ODD[:panels] if panels <= _ODD.size else 2.0 * np.arange(panels) + 1.0
+    nodes = np.add.outer(odd, _GL_NODES)
+    nodes *= half
+    return nodes.ravel(), half
 
 
 def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
-          weights: np.ndarray, x_tau: np.ndarray) -> float:
+          half: float, x_tau: tuple[float, float]) -> float:
     """J = ∫₀^∞ (b·y₂² + a·u²) dt of (2·4) along the response, b = (b/a)·a.
 
     [0, τ]: the quadrature of :func:`_cost_nodes` over the states ``x_nodes``;
@@ -419,18 +514,18 @@ def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
     b = ba * a
     c0, c1 = -om * om, -2.0 * z * om               # C's second row (2·2)
     k1, k2 = loop.k1, loop.k2
-    y2 = c0 * x_nodes[0] + c1 * x_nodes[1]
-    u = k1 * x_nodes[0] + k2 * x_nodes[1]           # −u; squared below
-    during = float(np.dot(weights, b * y2 * y2 + a * u * u))
-    x1, x2 = float(x_tau[0]), float(x_tau[1])
+    rb, ra = math.sqrt(b), math.sqrt(a)
+    r = np.array([[rb * c0, rb * c1], [ra * k1, ra * k2]]) @ x_nodes   # √b·y₂, −√a·u
+    r *= r
+    during = half * float((r.reshape(-1, _GL_WEIGHTS.size) @ _GL_WEIGHTS).sum())
+    x1, x2 = x_tau
     if (x1 == 0 and x2 == 0) or (b == 0 and k1 == 0 and k2 == 0):  # nothing left or priced
         return during
     if loop.D <= 0:              # undamped: the motion after the pulse never decays
         return math.inf
-    Q = np.array([[b * c0 * c0 + a * k1 * k1, b * c0 * c1 + a * k1 * k2],
-                  [b * c0 * c1 + a * k1 * k2, b * c1 * c1 + a * k2 * k2]])
-    X = _lyapunov_companion(loop.wq2, loop.D, Q)
-    return during + float(X[0, 0] * x1 * x1 + 2.0 * X[0, 1] * x1 * x2 + X[1, 1] * x2 * x2)
+    X = _lyapunov_companion(loop.wq2, loop.D, b * c0 * c0 + a * k1 * k1,
+                            b * c0 * c1 + a * k1 * k2, b * c1 * c1 + a * k2 * k2)
+    return during + (X[0] * x1 * x1 + 2.0 * X[1] * x1 * x2 + X[2] * x2 * x2)
 
 
 def _vertex(t0, t1, t2, y0, y1, y2):
@@ -444,48 +539,83 @@ def _vertex(t0, t1, t2, y0, y1, y2):
     return None
 
 
-def _peak_probes(t: np.ndarray, w: np.ndarray, tau: float, lobes: int = 3) -> np.ndarray:
+def _maxima(w: np.ndarray, lobes: int) -> list[int]:
+    """Indices of up to ``lobes`` largest local maxima of ``w`` within 2 % of its largest
+    value; the largest sample if there is none or ``lobes`` is 1."""
+    i = int(w.argmax())
+    if lobes == 1 or w.size < 3:
+        return [i]
+    bound = np.maximum(w[:-2], w[2:])
+    np.maximum(bound, 0.98 * float(w[i]), out=bound)
+    cand = np.flatnonzero(w[1:-1] >= bound)
+    if cand.size == 0:
+        return [i]
+    if cand.size > lobes:
+        cand = cand[np.argsort(w[cand + 1])[::-1][:lobes]]
+    return (cand + 1).tolist()
+
+
+def _peak_probes(t: np.ndarray, w: np.ndarray, tau: float, lobes: int = 3) -> list[float]:
     """Three times closely bracketing each local maximum of |v| within 2 % of the largest.
 
     The first guess of each is the parabola through the sample and its neighbours; near
-    the kink τ the bracket stays on one side of it. Up to three maxima, 9 times.
+    the kink τ the bracket stays on one side of it. Up to ``lobes`` maxima, 3·lobes times.
     ``w`` is |v| on the samples.
     """
-    if lobes == 1:
-        cand = [int(np.argmax(w))]
-    else:
-        top = float(np.max(w))
-        inner = w[1:-1]
-        cand = np.flatnonzero((inner >= w[:-2]) & (inner >= w[2:]) & (inner >= 0.98 * top)) + 1
-        if cand.size == 0:
-            cand = np.array([int(np.argmax(w))])
-        cand = cand[np.argsort(w[cand])[::-1][:lobes]]
     out = []
-    for i in cand:
-        if not 0 < i < t.size - 1:
-            out.append(np.full(3, t[i]))
+    last = t.size - 1
+    for i in _maxima(w, lobes):
+        if not 0 < i < last:
+            ti = float(t[i])
+            out += (ti, ti, ti)
             continue
-        guess = _vertex(t[i - 1], t[i], t[i + 1], w[i - 1], w[i], w[i + 1])
-        ts = guess[0] if guess else t[i]
-        lo, hi = t[i - 1], t[i + 1]
+        lo, ti, hi = t[i - 1:i + 2].tolist()
+        guess = _vertex(lo, ti, hi, *w[i - 1:i + 2].tolist())
+        ts = guess[0] if guess else ti
         if lo < tau < hi:
             lo, hi = (lo, tau) if ts <= tau else (tau, hi)
         delta = 0.05 * min(ts - lo, hi - ts) if lo < ts < hi else 0.0
-        out.append(np.array([ts - delta, ts, ts + delta]))
-    return np.concatenate(out)
+        out += (ts - delta, ts, ts + delta)
+    return out
 
 
-def _peak(top: float, probes: np.ndarray, at_probes: np.ndarray, at_tau: float) -> float:
+def _peak(top: float, probes: list[float], at_probes: list[float], at_tau: float) -> float:
     """max of the samples' largest |v| (``top``), |v(τ)| and the parabolas through each
     probe triple."""
-    best = max(top, abs(at_tau), float(np.max(np.abs(at_probes))))
-    y = np.abs(at_probes)
-    for k in range(0, probes.size, 3):
+    y = [abs(v) for v in at_probes]
+    best = max(top, abs(at_tau), *y)
+    for k in range(0, len(probes), 3):
         if probes[k + 2] - probes[k] > 1e-12 * abs(probes[k + 1]):
             vert = _vertex(*probes[k:k + 3], *y[k:k + 3])
             if vert:
-                best = max(best, float(vert[1]))
+                best = max(best, vert[1])
     return best
+
+
+def _at(loop: _Loop, nodes: np.ndarray, probes: list[float]):
+    """States at the cost nodes (in [0, τ]) and at the probes, and x(τ), from one
+    evaluation of the pulse's closed form and one of the free motion.
+
+    Returns the rows x₁, x₂ at the nodes, the lists x₁, x₂, ẋ₂ at the probes and x(τ).
+    """
+    tau = loop.tau
+    pulse = [p for p in probes if 0.0 <= p <= tau]
+    free = [p for p in probes if p > tau]
+    nc, npl = nodes.size, len(pulse)
+    onset = _sine_onset(np.concatenate([nodes, pulse, (tau,)]), loop.D, loop.wq2, loop.Om,
+                        loop.pref)
+    y1, y2 = float(onset[0, -1]), float(onset[1, -1])
+    at = dict(zip(pulse, zip(*onset[:, nc:nc + npl].tolist(), strict=True), strict=True))
+    if free:
+        D, wq2 = loop.D, loop.wq2
+        a_tau = -wq2 * y1 - 2.0 * D * y2
+        M = [[y1, D * y1 + y2], [y2, -(wq2 * y1 + D * y2)], [a_tau, -D * a_tau - wq2 * y2]]
+        rows = np.empty((3, len(free)))
+        _free_rows(M, np.array(free), tau, D, loop.j2, rows, len(free))
+        at.update(zip(free, zip(*rows.tolist(), strict=True), strict=True))
+    zero = (0.0, 0.0, 0.0)
+    x1p, x2p, accp = zip(*(at.get(p, zero) for p in probes), strict=True)
+    return onset[:2, :nc], (x1p, x2p, accp), (y1, y2)
 
 
 def response_metrics(resp: HalfSineResponse, ba: float | None = None,
@@ -525,47 +655,58 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
     t, acc = resp.t, resp.acceleration
     loop = resp._loop
-    tau_seen = bool(t[0] <= loop.tau <= t[-1]) if t.size else False
+    n, tau = t.size, loop.tau
+    controlled = bool(resp.k1 or resp.k2)
     # one evaluation of the closed form: the cost quadrature's nodes and three probes
     # around each sampled maximum (the true peak lies between samples)
-    t_cost, weights = _cost_nodes(loop)
-    w_acc, w_x1, w_u = np.abs(acc), np.abs(resp.displacement), np.abs(resp.control)
-    probes = (_peak_probes(t, w_acc, loop.tau), _peak_probes(t, w_x1, loop.tau, 1),
-              _peak_probes(t, w_u, loop.tau, 1))
-    tt = np.concatenate([t_cost, *probes])
-    order = np.argsort(tt, kind="stable")       # sorted times take the fast path
-    x_sorted, x_tau = _states(loop, tt[order])
-    x = np.empty_like(x_sorted)
-    x[:, order] = x_sorted
-    nc, na, ns = t_cost.size, probes[0].size, probes[1].size
-    x1p, x2p = x[0, nc + na + ns:], x[1, nc + na + ns:]
-    seen = 1.0 if tau_seen else 0.0            # the kink counts only inside the window
-    peak = _peak(float(w_acc.max()), probes[0], x[2, nc:nc + na],
-                 seen * (-loop.wq2 * x_tau[0] - 2.0 * loop.D * x_tau[1]))
-    stroke = _peak(float(w_x1.max()), probes[1], x[0, nc + na:nc + na + ns], seen * x_tau[0])
-    control = _peak(float(w_u.max()), probes[2], -(loop.k1 * x1p + loop.k2 * x2p),
-                    -seen * (loop.k1 * x_tau[0] + loop.k2 * x_tau[1]))
-    span = float(t[-1] - t[0]) if t.size > 1 else 0.0
-    sq = acc * acc
-    rms = (math.sqrt(0.5 * float(np.dot(np.diff(t), sq[1:] + sq[:-1])) / span) if span > 0
-           else float(abs(acc[0])))
-    outside = w_acc > SETTLING_FRACTION * peak
-    if peak == 0 or not outside.any():
-        settling = float(t[0])
+    t_cost, half = _cost_nodes(loop)
+    w_acc, w_x1 = np.abs(acc), np.abs(resp.displacement)
+    p_acc = _peak_probes(t, w_acc, tau)
+    p_x1 = _peak_probes(t, w_x1, tau, 1)
+    if controlled:
+        w_u = np.abs(resp.control)
+        p_u = _peak_probes(t, w_u, tau, 1)
     else:
-        last = int(np.flatnonzero(outside)[-1])
-        if last == t.size - 1:
-            settling = math.inf
-        else:
-            a0, a1 = abs(acc[last]), abs(acc[last + 1])
-            thr = SETTLING_FRACTION * peak
-            frac = (a0 - thr) / (a0 - a1) if a0 != a1 else 0.0
-            settling = float(t[last] + frac * (t[last + 1] - t[last]))
+        p_u = []
+    na, ns = len(p_acc), len(p_x1)
+    x_nodes, (x1p, x2p, accp), (x1_tau, x2_tau) = _at(loop, t_cost, p_acc + p_x1 + p_u)
+    seen = 1.0 if n and t[0] <= tau <= t[-1] else 0.0     # the kink counts only in the window
+    peak = _peak(float(w_acc[w_acc.argmax()]), p_acc, accp[:na],
+                 seen * (-loop.wq2 * x1_tau - 2.0 * loop.D * x2_tau))
+    stroke = _peak(float(w_x1[w_x1.argmax()]), p_x1, x1p[na:na + ns], seen * x1_tau)
+    control = 0.0
+    if controlled:
+        k1, k2 = loop.k1, loop.k2
+        control = _peak(float(w_u[w_u.argmax()]), p_u,
+                        [-(k1 * u1 + k2 * u2) for u1, u2 in
+                         zip(x1p[na + ns:], x2p[na + ns:], strict=True)],
+                        -seen * (k1 * x1_tau + k2 * x2_tau))
+    span = float(t[-1] - t[0]) if n > 1 else 0.0
+    if span > 0:
+        # trapezoidal rule: Σ ẋ₂ᵢ²·(t_{i+1} − t_{i−1})/2, one-sided at the ends
+        sq = acc * acc
+        inner = float(np.dot(sq[1:-1], t[2:] - t[:-2]))
+        ends = float(sq[0]) * float(t[1] - t[0]) + float(sq[-1]) * float(t[-1] - t[-2])
+        rms = math.sqrt(0.5 * (inner + ends) / span)
+    else:
+        rms = float(abs(acc[0]))
+    thr = SETTLING_FRACTION * peak
+    outside = w_acc > thr
+    back = int(outside[::-1].argmax())          # from the end: the last sample outside
+    if peak == 0 or not outside[n - 1 - back]:
+        settling = float(t[0])
+    elif back == 0:
+        settling = math.inf
+    else:
+        last = n - 1 - back
+        a0, a1 = float(w_acc[last]), float(w_acc[last + 1])
+        frac = (a0 - thr) / (a0 - a1) if a0 != a1 else 0.0
+        settling = float(t[last] + frac * (t[last + 1] - t[last]))
     return ResponseMetrics(
         peak_acceleration=peak,
         rms_acceleration=rms,
         peak_stroke=stroke,
-        peak_control=control if (resp.k1 or resp.k2) else 0.0,
+        peak_control=control,
         settling_time=settling,
-        cost=_cost(resp, ba, a, x[:2, :nc], weights, x_tau),
+        cost=_cost(resp, ba, a, x_nodes, half, (x1_tau, x2_tau)),
     )

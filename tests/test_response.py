@@ -167,6 +167,100 @@ def test_waveform_matches_ode_property(m, f_n, zeta, beta, ratio):
     assert rel_to_peak(resp.acceleration, ref["acc_aug"]) <= 1e-9
 
 
+def exact_damped_resonance(s, ba):
+    """f_in with Ω = 2πf_in equal to the damped frequency J = √(ω_q² − D²) to the last bit,
+    computed as the response does (D = ωζR₂, ω_q² from regulate): the h = ½(Ω − J) = 0 limit
+    of the product forms, sinc(ht)·t = t."""
+    r = sd.regulate(s, ba)
+    D = float(s.omega * r.zeta_R2)
+    J = math.sqrt(float(r.omega_q) ** 2 - D * D)
+    f_in = J / (2.0 * math.pi)
+    for _ in range(64):
+        if 2.0 * math.pi * f_in == J:
+            return f_in
+        f_in = math.nextafter(f_in, math.inf if 2.0 * math.pi * f_in < J else -math.inf)
+    raise AssertionError("no f_in with 2π·f_in == J")
+
+
+@pytest.mark.parametrize(("s", "ba"), [(TABLE_4_1, 1e5), (TABLE_4_1, 1e4), (TABLE_4_1, 0.0)],
+                         ids=["table4-1-ba1e5", "table4-1-ba1e4", "table4-1-passive"])
+def test_waveform_at_exact_damped_resonance(s, ba):
+    """Ω equal to the damped frequency J exactly (D > 0): the h = 0 branch of the product
+    forms against the ODE to 1e-9 of each peak, and against f_in one ulp away (the h ≠ 0
+    branch, which must agree to 1e-12 of the peak: the two are the same function)."""
+    f_in = exact_damped_resonance(s, ba)
+    t = sample_times(s, ba, f_in)
+    ref = ode_reference(s, ba, f_in, Z_TABLE, t)
+    resp = sd.half_sine_response(s, ba, f_in, Z=Z_TABLE, t=t)
+    assert rel_to_peak(resp.displacement, ref["x1"]) <= 1e-9
+    assert rel_to_peak(resp.velocity, ref["x2"]) <= 1e-9
+    assert rel_to_peak(resp.acceleration, ref["acc_state"]) <= 1e-9
+    near = sd.half_sine_response(s, ba, math.nextafter(f_in, math.inf), Z=Z_TABLE, t=t)
+    for name in ("displacement", "velocity", "acceleration"):
+        assert rel_to_peak(getattr(near, name), getattr(resp, name)) <= 1e-12, name
+
+
+def shuffled(resp, seed=0):
+    """The same response evaluated at the same times in a random order (no sorted grid, so
+    every free-motion sample takes its own complex exponential), put back in order."""
+    order = np.random.default_rng(seed).permutation(resp.t.size)
+    other = sd.half_sine_response(resp.suspension, resp.ba, resp.f_in, Z=resp.Z,
+                                  t=resp.t[order])
+    back = np.empty_like(order)
+    back[order] = np.arange(order.size)
+    return {name: getattr(other, name)[back]
+            for name in ("force", "control", "displacement", "velocity", "acceleration")}
+
+
+def drifting_grid(s, ba, f_in):
+    """A sorted grid that is uniform except for a drift of 1e-12 of the window in its
+    middle: not uniform to rounding, so it must not be treated as uniform."""
+    t = np.linspace(0.0, sd.default_duration(s, ba, f_in), 2001)
+    return t + 1e-12 * t[-1] * np.sin(np.pi * t / t[-1])
+
+
+def stepped_grid(s, ba, f_in):
+    """Uniform, with one step 1e-6 of the window longer than the rest in the middle: only
+    the part after it is a uniform tail."""
+    t = np.linspace(0.0, sd.default_duration(s, ba, f_in), 2001)
+    t[1000:] += 1e-6 * t[-1]
+    return t
+
+
+GRID_CASES = [   # (id, suspension, b/a, f_in)
+    ("table4-1-ba1e5", TABLE_4_1, 1e5, 2.0),
+    ("table4-1-passive", TABLE_4_1, 0.0, 2.0),
+    ("table4-1-ba1e6-fin0.5", TABLE_4_1, 1e6, 0.5),
+    ("zeta0-uncontrolled-resonance-fin=fn", UNDAMPED, 0.0, 1.0),
+    ("eq3-7-critical-minus-1e-9", TABLE_4_1, CRIT * (1 - 1e-9), 2.0),
+    ("overdamped-zeta2-ba1e5", OVERDAMPED, 1e5, 2.0),
+]
+
+
+@pytest.mark.parametrize("grid", ["linspace", "response_grid", "drifting", "stepped"])
+@pytest.mark.parametrize(("s", "ba", "f_in"), [c[1:] for c in GRID_CASES],
+                         ids=[c[0] for c in GRID_CASES])
+def test_uniform_tail_matches_pointwise_evaluation(s, ba, f_in, grid):
+    """Where the samples after τ are uniformly spaced, the free motion comes from products
+    of powers of e^{λh} at the ideal times of the grid; that agrees with the closed form
+    evaluated sample by sample to 1e-13 of each peak (measured worst 1.4e-14), on a linspace,
+    on response_grid's clustered head + uniform tail, and on grids that are uniform only in
+    part (a 1e-6 step) or not to rounding (a 1e-12 drift)."""
+    if grid == "linspace":
+        t = np.linspace(0.0, sd.default_duration(s, ba, f_in), 2001)
+    elif grid == "response_grid":
+        t = sd.response_grid(sd.regulate(s, np.array([0.0, ba, 1e9])), f_in)
+    else:
+        t = (drifting_grid if grid == "drifting" else stepped_grid)(s, ba, f_in)
+    resp = sd.half_sine_response(s, ba, f_in, Z=Z_TABLE, t=t)
+    want = shuffled(resp)
+    for name, ref in want.items():
+        got = getattr(resp, name)
+        if not np.any(ref):
+            assert not np.any(got), name
+            continue
+        assert rel_to_peak(got, ref) <= 1e-13, name
+
 # ------------------------------------------------------------------ 2. laws
 @settings(max_examples=200)
 @given(masses, frequencies, zetas, bas_over_m2, f_ratio,
