@@ -65,6 +65,22 @@ PAPER_OR_EQUATIONS_SHOWN_JS = """
 """
 
 
+# The tab redrawn in Japanese: every paper figure's title, or the equations' first paragraph.
+JAPANESE_TAB_JS = """
+(view) => {
+  const ja = /[\u3040-\u30ff\u4e00-\u9fff]/;
+  if (view === 'equations') {
+    const p = document.querySelector('#equations p');
+    return !!p && ja.test(p.innerText) && !!document.querySelector('#equations mjx-container');
+  }
+  const gds = Array.from(document.querySelectorAll('.paper .js-plotly-plot'));
+  return gds.length === 14 && gds.every((gd) => gd._fullData && gd._fullData.length
+    && gd._fullLayout && ja.test(gd._fullLayout.title.text)
+    && gd.querySelector('.gtitle') && ja.test(gd.querySelector('.gtitle').textContent));
+}
+"""
+
+
 def visible_text(pg) -> list[str]:
     return pg.evaluate(_VISIBLE_TEXT_JS)
 
@@ -86,7 +102,8 @@ def choose_language(pg, lang: str) -> None:
 
 
 def wait_for_heading(pg, part: str) -> None:
-    pg.wait_for_function("(p) => document.querySelector('h1').innerText.includes(p)", arg=part)
+    pg.wait_for_function("(p) => { const h = document.querySelector('h1');"
+                         " return !!h && h.innerText.includes(p); }", arg=part)
 
 
 def show_tab(pg, tab_id: str, label: str) -> None:
@@ -138,6 +155,27 @@ def test_switching_language_translates_every_visible_string_and_keeps_every_numb
     assert search(page) == LINK
     wait_for_heading(page, "suspension")
     expect(page).to_have_title(tr("en", "page_title"))
+    assert_console_clean(page)
+
+
+@pytest.mark.parametrize(("view", "tab"), [("paper", "tab_paper"),
+                                         ("equations", "tab_equations")])
+def test_the_paper_and_equations_tabs_keep_their_numbers_in_japanese(page, live_server, view,
+                                                                      tab):
+    page.goto(live_server + "/" + LINK + f"&view={view}")
+    page.wait_for_function(PAPER_OR_EQUATIONS_SHOWN_JS, arg=tab)
+    wait_for_idle(page)
+    en = visible_text(page)
+    maths_en = page.evaluate("() => document.querySelectorAll('mjx-container').length")
+    choose_language(page, "ja")
+    assert search(page) == LINK + f"&lang=ja&view={view}"
+    wait_for_heading(page, "サスペンション")
+    page.wait_for_function(JAPANESE_TAB_JS, arg=view)
+    wait_for_idle(page)
+    ja = visible_text(page)
+    assert not english_words(ja), english_words(ja)
+    assert numbers(ja) == numbers(en), (numbers(ja) - numbers(en), numbers(en) - numbers(ja))
+    assert page.evaluate("() => document.querySelectorAll('mjx-container').length") == maths_en
     assert_console_clean(page)
 
 

@@ -113,3 +113,20 @@ def test_both_languages_hold_the_same_numbers(key):
     en, ja = TEXT[key]
     numbers = lambda s: sorted(re.findall(r"\d+(?:\.\d+)?", s))  # noqa: E731
     assert numbers(en) == numbers(ja), key
+
+
+def _all_pairs():
+    from suspdash.ui import equations, paper
+    yield from (("i18n", k, en, ja) for k, (en, ja) in TEXT.items())
+    yield from (("paper", k, paper.TEXT["en"][k], paper.TEXT["ja"][k]) for k in paper.TEXT["en"])
+    yield from (("equations", k, en, ja) for k, (en, ja) in equations.TEXT.items())
+    for k, e in equations.ERRATA.items():
+        yield ("errata", k + " label", *e.label)
+        yield ("errata", k + " why", *e.why)
+
+
+def test_every_module_states_the_same_numbers_in_both_languages():
+    """A number in only one language would change what a class reads when it switches."""
+    numbers = lambda s: sorted(re.findall(r"\d+(?:\.\d+)?", s))  # noqa: E731
+    bad = [(where, key) for where, key, en, ja in _all_pairs() if numbers(en) != numbers(ja)]
+    assert not bad, bad

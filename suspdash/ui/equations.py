@@ -81,7 +81,7 @@ TEXT: dict[str, tuple[str, str]] = {
     "n_critdamped": ("critically damped: a double real pole", "臨界減衰: 実の重根"),
     "n_over": ("overdamped: two real poles; the slow one from λ₁λ₂ = ω²R₁, without "
                "cancellation",
-               "過減衰: 相異なる 2 実根。遅い根は λ₁λ₂ = ω²R₁ から桁落ちなく求める"),
+               "過減衰: 相異なる二つの実根。遅い根は λ₁λ₂ = ω²R₁ から桁落ちなく求める"),
     "n_never": ("ζ = 0: the poles never turn real (ζ_q stays below 1/√2, (3·12))",
                 "ζ = 0: 特性根は実根にならない (ζ_q は 1/√2 未満, (3·12))"),
     "n_already": ("ζ ≥ 1: the passive poles are already real", "ζ ≥ 1: 原系の根が既に実根"),
@@ -102,8 +102,8 @@ TEXT: dict[str, tuple[str, str]] = {
             "underdamped loop",
             "S はパルス終了 (t ≤ τ) まで 0、その後 1 (4·4)。(4·3) は不足減衰の場合の式"),
     "n_coef13": ("the coefficient of the first and the third term of (4·3)",
-                 "(4·3) の第 1 項と第 3 項の係数"),
-    "n_coef2": ("the coefficient of the second term of (4·3)", "(4·3) の第 2 項の係数"),
+                 "(4·3) の第一項と第三項の係数"),
+    "n_coef2": ("the coefficient of the second term of (4·3)", "(4·3) の第二項の係数"),
     # erratum notes: {label}, {printed}, {correct}, {why}
     "erratum_md": ("**Erratum {label}.** Printed: {printed}; correct: {correct}. {why}",
                    "**正誤 {label}** 印刷: {printed}、正しくは {correct}。{why}"),
@@ -190,7 +190,7 @@ ERRATA: dict[str, Erratum] = {
         "A_q = [[0, 1], [−ω² − v/(am²), −2ζω − w/(am²)]]",
         ("A_q = A − BR⁻¹BᵀP with BᵀP = (v, w)/m: the first row (0, 1) is lost and v, w are "
          "misread as 0, 1.",
-         "A_q = A − BR⁻¹BᵀP, BᵀP = (v, w)/m。第 1 行 (0, 1) が欠け、v, w が 0, 1 と"
+         "A_q = A − BR⁻¹BᵀP, BᵀP = (v, w)/m。第一行 (0, 1) が欠け、v, w が 0, 1 と"
          "誤読されている。")),
     "(3·9), last form": Erratum(
         ("(3·9), last form", "(3·9) 最後の形"),
@@ -237,7 +237,7 @@ ERRATA: dict[str, Erratum] = {
         "J = √(−(ζω + w/(2am²))² + ω² + v/(am²)) = √(ω²R₁ − D²)",
         ("The characteristic polynomial is s² + (2ζω + w/(am²))s + ω² + v/(am²) (3·4); the "
          "printed second form √(ω²R₁ − (ζωR₂)²) is right.",
-         "特性多項式は s² + (2ζω + w/(am²))s + ω² + v/(am²) (3·4)。印刷の第 2 の形 "
+         "特性多項式は s² + (2ζω + w/(am²))s + ω² + v/(am²) (3·4)。印刷の二番目の形 "
          "√(ω²R₁ − (ζωR₂)²) は正しい。")),
     "(4·2), K": Erratum(
         ("(4·2), K", "(4·2) K"),
