@@ -331,3 +331,19 @@ def test_report_numbers_are_the_live_numbers(page, live_server, tmp_path):
             assert cell in text, cell
     assert text[:15].lower() == "<!doctype html>"
     assert_console_clean(page)
+
+
+def test_the_toolbar_saves_png_of_a_live_plot_and_svg_of_a_paper_figure(page, live_server):
+    for query, graph, suffix in ((LINK, "graph-locus", ".png"),
+                                 (LINK + "&view=paper", "graph-paper-3-4", ".svg")):
+        page.goto(live_server + "/" + query)
+        page.wait_for_function(
+            "(id) => { const gd = document.querySelector('#' + id + ' .js-plotly-plot');"
+            " return !!gd && !!gd._fullData && gd._fullData.length > 0; }", arg=graph)
+        page.locator(f"#{graph}").hover()
+        with page.expect_download() as info:
+            page.locator(f"#{graph} .modebar-btn[data-title^='Download plot']").click()
+        assert info.value.suggested_filename.endswith(suffix), info.value.suggested_filename
+        assert info.value.failure() is None
+        assert page.locator(f"#{graph} .modebar-btn[data-title^='Share']").count() == 0
+    assert_console_clean(page)

@@ -202,6 +202,9 @@ def _component_html(node) -> str:
     return f"<{tag}{attrs}>{_component_html(getattr(node, 'children', None))}</{tag}>"
 
 
+#: The report's plots: no logo, no upload to an outside service.
+REPORT_CONFIG = '{"displaylogo": false, "modeBarButtonsToRemove": ["sendChartToCloud"]}'
+
 REPORT_CSS = """
 body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,sans-serif;color:#1a1a1a;
 max-width:1100px;margin:0 auto;padding:12px}
@@ -243,7 +246,7 @@ def report_html(params: dict, lang: str = "en") -> str:
         plots.append(f"<figure><div class='plot' id='{name}'></div>"
                      f"<figcaption>{_html.escape(caption)}</figcaption></figure>")
         scripts.append(f"Plotly.newPlot({json.dumps(name)}, {to_json_plotly(fig['data'])}, "
-                       f"{to_json_plotly(fig['layout'])}, {{displaylogo: false}});")
+                       f"{to_json_plotly(fig['layout'])}, {REPORT_CONFIG});")
     title = tr(lang, "title")
     return (
         f"<!DOCTYPE html><html lang='{lang}'><head><meta charset='utf-8'>"

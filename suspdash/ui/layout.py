@@ -10,8 +10,12 @@ from .i18n import LANG_NAMES, tr
 from .urlstate import BY_NAME, PRESETS, defaults, format_number
 
 _SUP = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
+#: No "Share chart…": it would upload the figure to an outside service.
 GRAPH_CONFIG = {"displaylogo": False, "responsive": True,
+                "modeBarButtonsToRemove": ["sendChartToCloud"],
                 "toImageButtonOptions": {"format": "png", "scale": 2}}
+#: The paper figures' camera button saves SVG: vector figures for a handout.
+PAPER_GRAPH_CONFIG = {**GRAPH_CONFIG, "toImageButtonOptions": {"format": "svg"}}
 
 # (parameter, slider id, min, max, step, marks)
 SLIDER_SPECS = (
@@ -133,11 +137,11 @@ def _controls() -> html.Section:
     ])
 
 
-def graph(gid: str, figure: dict) -> html.Div:
+def graph(gid: str, figure: dict, config: dict = GRAPH_CONFIG) -> html.Div:
     """A graph in a box of fixed height: a responsive dcc.Graph fills its parent
     (``height: 100%``), so the box, not the graph, sets the height (assets/style.css)."""
     return html.Div(className="graph-box", children=[
-        dcc.Graph(id=gid, figure=figure, config=GRAPH_CONFIG, className="graph")])
+        dcc.Graph(id=gid, figure=figure, config=config, className="graph")])
 
 
 def _live_tab() -> list:
@@ -154,7 +158,7 @@ def _paper_tab() -> list:
     """One panel per paper figure; the paper callback fills them while the tab is shown."""
     return [html.Div(className="plots paper", children=[
         html.Figure(className="panel", children=[
-            graph(ids.paper_graph(key), {"data": [], "layout": {}}),
+            graph(ids.paper_graph(key), {"data": [], "layout": {}}, PAPER_GRAPH_CONFIG),
             html.Figcaption(id=ids.paper_graph(key) + "-caption", className="caption"),
         ]) for key in ids.PAPER_KEYS])]
 

@@ -21,7 +21,7 @@ __all__ = ["CSP_BASE", "Settings", "SettingsError", "harden", "load_users"]
 CSP_BASE = {
     "default-src": "'self'",
     "style-src": "'self' 'unsafe-inline'",   # Dash and Plotly set inline styles
-    "img-src": "'self' data:",
+    "img-src": "'self' data: blob:",       # the toolbar's PNG download draws from a blob
     "connect-src": "'self'",
     "font-src": "'self' data:",
     "object-src": "'none'",
