@@ -8,14 +8,19 @@ from __future__ import annotations
 
 import functools
 import hmac
+import json
+import math
 import os
 import secrets
+import sys
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from werkzeug.security import check_password_hash
 
-__all__ = ["CSP_BASE", "Settings", "SettingsError", "harden", "load_users"]
+__all__ = ["CSP_BASE", "MAX_BODY_BYTES", "MAX_BODY_DEPTH", "Settings", "SettingsError",
+           "callback_body_problem", "harden", "load_users"]
 
 #: The Content-Security-Policy, less the script hashes of Dash's inline bootstrap.
 CSP_BASE = {
@@ -29,8 +34,12 @@ CSP_BASE = {
     "form-action": "'self'",
     "frame-ancestors": "'none'",
 }
-#: Largest request body accepted; a larger one gets 413.
+#: Largest request body accepted; a larger one gets 413. [bytes]
 MAX_BODY_BYTES = 256 * 1024
+#: Deepest nesting of arrays and objects accepted in a callback request (the browser's
+#: bodies nest about 5 deep); deeper ones get 400 before any code recurses into them.
+MAX_BODY_DEPTH = 64
+_MAX_INT = int(sys.float_info.max)   # a JSON integer a browser could have sent
 
 
 class SettingsError(RuntimeError):
@@ -104,8 +113,215 @@ def load_users(settings: Settings):
     return check
 
 
+# ------------------------------------------------------------------ callback requests
+
+def _kind(value) -> str:
+    """The JSON type of a parsed value, for messages."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, (int, float)):
+        return "a number"
+    if isinstance(value, str):
+        return "a string"
+    return "an array" if isinstance(value, list) else "an object"
+
+
+def _scan(body) -> str | None:
+    """What Python's json accepts but a browser never sends: deep nesting (later code
+    would recurse into it), NaN/Infinity, integers beyond a double. None if clean."""
+    stack = [(body, 1)]
+    while stack:   # iterative: the depth is what is being checked
+        value, depth = stack.pop()
+        if isinstance(value, (list, dict)):
+            if depth > MAX_BODY_DEPTH:
+                return f"the body nests arrays/objects deeper than {MAX_BODY_DEPTH} levels"
+            items = value.values() if isinstance(value, dict) else value
+            stack.extend((v, depth + 1) for v in items)
+        elif isinstance(value, float) and not math.isfinite(value):
+            return "NaN and Infinity are not JSON numbers"
+        elif isinstance(value, int) and not isinstance(value, bool) and abs(value) > _MAX_INT:
+            return "a number is outside the range of a double"
+    return None
+
+
+@functools.lru_cache(maxsize=256)
+def _pattern(component_id: str) -> dict | None:
+    """The parsed pattern of a pattern-matching id ('{"index":["ALL"],...}'), else None."""
+    return json.loads(component_id) if component_id.startswith("{") else None
+
+
+def _matches(cid, pattern: dict) -> bool:
+    """A concrete id ({"index": "Fig. 4-2", "type": "preset"}) against its pattern."""
+    if not isinstance(cid, dict) or cid.keys() != pattern.keys():
+        return False
+    for key, want in pattern.items():
+        got = cid[key]
+        if want in (["ALL"], ["MATCH"], ["ALLSMALLER"]):
+            if not isinstance(got, (str, int, float)):
+                return False
+        elif got != want:
+            return False
+    return True
+
+
+def _item_problem(item, spec: dict) -> str | None:
+    """One entry of inputs/state/outputs against the registered {"id", "property"}."""
+    sid, prop = spec["id"], spec["property"]
+    pattern = _pattern(sid)
+    if pattern is None:
+        if isinstance(item, dict) and item.get("id") == sid and item.get("property") == prop:
+            return None
+        return f"must be {{\"id\": \"{sid}\", \"property\": \"{prop}\", ...}}"
+    entries = item if isinstance(item, list) else [item]
+    if all(isinstance(e, dict) and e.get("property") == prop and _matches(e.get("id"), pattern)
+           for e in entries):
+        return None
+    return f"must list the components matching {sid} with \"property\": \"{prop}\""
+
+
+def _list_problem(key: str, items, specs: list) -> str | None:
+    if not isinstance(items, list):
+        return f"'{key}' must be an array of {len(specs)} entries, got {_kind(items)}"
+    if len(items) != len(specs):
+        return f"'{key}' must hold {len(specs)} entr{'y' if len(specs) == 1 else 'ies'}, " \
+            f"got {len(items)}"
+    for i, (item, spec) in enumerate(zip(items, specs, strict=True)):
+        problem = _item_problem(item, spec)
+        if problem:
+            return f"'{key}'[{i}] {problem}"
+    return None
+
+
+def _changed_problem(changed, specs: list) -> str | None:
+    if not isinstance(changed, list):
+        return f"'changedPropIds' must be an array of strings, got {_kind(changed)}"
+    names = {f"{s['id']}.{s['property']}" for s in specs if _pattern(s["id"]) is None}
+    patterns = [(_pattern(s["id"]), s["property"]) for s in specs if _pattern(s["id"])]
+    for i, name in enumerate(changed):
+        if not isinstance(name, str):
+            return f"'changedPropIds'[{i}] must be a string, got {_kind(name)}"
+        if name in names:
+            continue
+        cid, _, prop = name.rpartition(".")
+        try:
+            parsed = json.loads(cid) if cid.startswith("{") else None
+        except (ValueError, RecursionError):
+            parsed = None
+        if not any(prop == p and _matches(parsed, pat) for pat, p in patterns):
+            return f"'changedPropIds'[{i}] names no input of this callback"
+    return None
+
+
+def callback_body_problem(body, callback_map: dict) -> str | None:
+    """Why ``body`` (parsed JSON) is no request for one of the app's callbacks, or None.
+
+    The shape is checked against the registered callback ``callback_map[output]``:
+    the outputs, inputs and state the browser sends for it, each naming the
+    registered component id and property, and ``changedPropIds`` naming inputs.
+    Input *values* are not judged here: that is the callback's job (it answers a
+    bad value with a message).
+    """
+    problem = _scan(body)
+    if problem:
+        return problem
+    if not isinstance(body, dict):
+        return f"the body must be a JSON object, got {_kind(body)}"
+    output = body.get("output")
+    if not isinstance(output, str):
+        return f"'output' must be a string naming a callback, got {_kind(output)}"
+    cb = callback_map.get(output)
+    if cb is None:
+        return "'output' names no callback of this app"
+    if not cb.get("no_output"):
+        registered = cb["output"]
+        if isinstance(registered, list):
+            problem = _list_problem("outputs", body.get("outputs"),
+                                    [o.to_dict() for o in registered])
+        else:
+            problem = _item_problem(body.get("outputs"), registered.to_dict())
+            problem = problem and f"'outputs' {problem}"
+        if problem:
+            return problem
+    inputs = cb.get("inputs", [])
+    for key, specs in (("inputs", inputs), ("state", cb.get("state", []))):
+        problem = _list_problem(key, body.get(key, [] if not specs else None), specs)
+        if problem:
+            return problem
+    return _changed_problem(body.get("changedPropIds", []), inputs)
+
+
+def _gunzip_json(data: bytes):
+    """A gzip-compressed JSON body, inflated to at most MAX_BODY_BYTES (a small body must
+    not inflate to megabytes), or raise ValueError / RequestEntityTooLarge."""
+    from werkzeug.exceptions import RequestEntityTooLarge
+
+    inflater = zlib.decompressobj(zlib.MAX_WBITS | 16)
+    try:
+        text = inflater.decompress(data, MAX_BODY_BYTES + 1)
+    except zlib.error as err:
+        raise ValueError(f"the gzip body cannot be inflated ({err})") from None
+    if len(text) > MAX_BODY_BYTES:
+        raise RequestEntityTooLarge(f"the gzip body inflates to more than {MAX_BODY_BYTES} "
+                                    "bytes")
+    if not inflater.eof:
+        raise ValueError("the gzip body is truncated")
+    try:
+        return json.loads(text)
+    except ValueError:
+        raise ValueError("the inflated body is not JSON") from None
+
+
+def _guard_callbacks(app) -> None:
+    """Answer a malformed callback request with 4xx and a short plain-text reason.
+
+    Without this Dash answers most of them with 500 (an AttributeError or KeyError
+    on the body), which logs a traceback per request and reads as a server fault.
+    """
+    from flask import Response, request
+    from werkzeug.exceptions import RequestEntityTooLarge
+
+    path = app.config.routes_pathname_prefix + "_dash-update-component"
+
+    def refuse(status: int, reason: str) -> Response:
+        return Response(f"callback request refused: {reason}\n", status=status,
+                        mimetype="text/plain")
+
+    @app.server.before_request
+    def _check_callback_request():
+        if request.path != path or request.method != "POST":
+            return None
+        if not request.is_json:
+            return refuse(415, "Content-Type must be application/json")
+        encoding = request.headers.get("Content-Encoding", "").strip().lower()
+        if request.content_length is None and len(request.get_data()) >= MAX_BODY_BYTES:
+            # chunked: werkzeug stops reading at the limit and returns what it has; the
+            # rest is still unread, so the body is at least too large
+            raise RequestEntityTooLarge(f"the body reaches {MAX_BODY_BYTES} bytes")
+        try:
+            if encoding in ("", "identity"):
+                body = request.get_json(silent=True)   # cached: Dash reuses the parse
+                if body is None:
+                    return refuse(400, "the body is not JSON (or is null)")
+            elif encoding == "gzip":                   # Dash's compressed payloads
+                body = _gunzip_json(request.get_data())
+            else:
+                return refuse(415, "Content-Encoding must be gzip or none")
+        except ValueError as err:
+            return refuse(400, str(err))
+        except RecursionError:
+            return refuse(400, "the body nests arrays/objects too deeply")
+        if isinstance(body, dict) and (body.get("streamDownlink") is not None
+                                       or body.get("streamCancel") is not None):
+            return None   # Dash's stream control messages: Dash answers them (403 here)
+        problem = callback_body_problem(body, app.callback_map)
+        return refuse(400, problem) if problem else None
+
+
 def harden(app, settings: Settings) -> None:
-    """Security headers, request size limit and (when users are set) Basic auth.
+    """Security headers, request size limit, (when users are set) Basic auth and a
+    4xx answer naming what is wrong for a malformed callback request.
 
     Call after every clientside callback is defined: the CSP lists the hashes
     of Dash's inline scripts.
@@ -141,3 +357,6 @@ def harden(app, settings: Settings) -> None:
 
         dash_auth.BasicAuth(app, auth_func=load_users(settings),
                             secret_key=settings.secret_key)
+
+    # after authentication: a stranger learns nothing about the callbacks' shape
+    _guard_callbacks(app)
