@@ -1,0 +1,934 @@
+"""Benchmark: a classroom of simulated users against the production server, and two faults.
+
+The server is the production configuration, ``python -m gunicorn -c gunicorn.conf.py
+app:server`` from the repository root, on a free 127.0.0.1 port (as the Dockerfile and
+the README run it; its access log on, to a temporary file). Environment variables that
+would change the app (URL prefix, authentication, GUNICORN_CMD_ARGS) are left out;
+``--workers``/``--threads`` set SUSPDASH_WORKERS/SUSPDASH_THREADS (default: the
+configuration's own, 2 × 4).
+
+Each simulated user is a thread with one keep-alive HTTP/1.1 connection and Chromium's
+``Accept-Encoding: gzip, deflate, br, zstd``. It opens the page as the browser does:
+``GET /`` (the page carries the signed ``end_id`` the browser echoes as ``?endId=``),
+``GET /_dash-layout``, ``GET /_dash-dependencies``, the first-render callback (the
+link's ``url.search`` changed, no view store yet) and the sliders' mount-time sync
+(every ``drag_value`` set to its value: the server answers 204). Then, every
+``--interval`` (200 ms), it sends the request a slider gesture makes: a few
+``drag_value`` moves of one slider, then the commit of its ``value``. Bodies are built
+from the app's registered callback (``/_dash-dependencies``) and the component values
+(``/_dash-layout``), exactly in the browser's format (``output``, ``outputs``,
+``inputs`` with pattern-matching lists, ``changedPropIds``, ``parsedChangedPropsIds``,
+``state``); a value the browser has not set yet is left out, as the browser does. Every
+answer is decoded and applied to the user's own copy of the inputs (the link, the view
+store, the controls), so the next request carries what a browser would send. A user
+whose previous request is still out when its next tick comes sends right after it
+(no burst to catch up): such ticks are counted as "late".
+
+A request that fails without an HTTP answer (connection reset, closed, refused) is
+retried once on a new connection; a timeout (10 s) or an HTTP status other than the
+expected one (200; 204 for the sync, and for a drag back onto the committed value, where
+the app has nothing to redraw) is an error and never retried. The starts of the
+users are spread over ``--ramp`` seconds; latencies are measured from sending the
+request to having read the whole response (decoding and parsing excluded), over the
+requests sent after the ramp.
+
+Printed per run: requests/s, median/p95/p99/max latency of the slider callbacks (and of
+the page opens), errors and retries, late ticks, CPU seconds of the server and of this
+load generator (it shares the machine's cores with the server), and the server's
+memory from /proc — RSS (and PSS, shared pages counted once) of the master and every
+worker — at the start, after the ramp and at the end. The memory of all runs together
+is judged over the requests after the first run's ramp.
+
+Targets (PASS/MISS; a MISS does not change the exit status): at 50 users, callback
+p95 ≤ 50 ms and no errors; memory flat: the servers' total RSS at the end within
+max(3 MB, 3 %) of its value after the first ramp, across at least 20 000 requests. The
+machine may be shared: read the load average printed before and after the runs.
+
+``--fault`` runs the fault test instead (exit status 1 if a check fails): --users
+(default 50) users as above; --kill-after seconds after the ramp one worker gets
+SIGKILL. gunicorn's master starts a replacement; the requests the kill hits are retried
+once or counted as failed; after the replacement is up (plus 1 s), no request may fail.
+--term-after seconds after the kill the master gets SIGTERM: every request in flight at
+that moment must finish with its normal answer, the master must exit with status 0
+(within its graceful timeout). Requests sent after SIGTERM are counted apart: during
+the workers' short linger they may still be answered (with ``Connection: close``),
+after that they are refused, which is what a stopped server does.
+
+gunicorn is stopped at the end in every case (also on Ctrl-C, SIGTERM, or an error; it
+gets SIGTERM if this script dies).
+
+Run::
+
+    cd /work/main && .venv/bin/python bench/load.py              # 10, 50, 100 users, 30 s each
+    cd /work/main && .venv/bin/python bench/load.py --users 50 --duration 90
+    cd /work/main && .venv/bin/python bench/load.py --fault      # SIGKILL a worker, SIGTERM
+    cd /work/main && .venv/bin/python bench/load.py --users 50 --workers 2 --threads 8
+"""
+
+from __future__ import annotations
+
+import argparse
+import gzip
+import http.client
+import json
+import os
+import platform
+import random
+import re
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import zlib
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from suspdash.ui import ids  # noqa: E402  (the component ids are a contract)
+
+UPDATE_PATH = "/_dash-update-component"
+CHROMIUM_ENCODING = "gzip, deflate, br, zstd"
+CHROMIUM_UA = ("Mozilla/5.0 (X11; Linux x86_64) AppleWebKit/537.36 (KHTML, like Gecko) "
+               "HeadlessChrome/156.0.0.0 Safari/537.36")
+REQUEST_TIMEOUT = 10.0      # [s] a request that takes longer is an error
+TARGET_USERS = 50
+TARGET_P95_MS = 50.0
+TARGET_REQUESTS = 20_000
+MEMORY_TOLERANCE = (3.0, 0.03)   # [MB], [fraction]: "flat" means within the larger
+RETRYABLE = (ConnectionError, http.client.RemoteDisconnected, http.client.BadStatusLine,
+             http.client.IncompleteRead, BrokenPipeError)
+
+
+class Failure(RuntimeError):
+    """The benchmark cannot measure what it claims (no server, an unusable page, ...)."""
+
+
+def _terminate(signum, frame):
+    raise SystemExit(128 + signum)   # runs every `finally`: gunicorn is stopped
+
+
+def _die_with_parent() -> None:
+    """In the child before exec (Linux): SIGTERM when this script dies, even by SIGKILL."""
+    try:
+        import ctypes
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)   # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def percentile(xs: list[float], q: float) -> float:
+    """The q-th percentile (0–100) by linear interpolation; nan for no data."""
+    if not xs:
+        return float("nan")
+    xs = sorted(xs)
+    k = (len(xs) - 1) * q / 100.0
+    lo = int(k)
+    hi = min(lo + 1, len(xs) - 1)
+    return xs[lo] + (xs[hi] - xs[lo]) * (k - lo)
+
+
+def verdict(ok: bool) -> str:
+    return "PASS" if ok else "MISS"
+
+
+def version(dist: str) -> str:
+    try:
+        return metadata.version(dist)
+    except metadata.PackageNotFoundError:
+        return "not installed"
+
+
+def load_average() -> str:
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+# -------------------------------------------------------------------------------- the server
+
+def _read(path: str) -> str:
+    try:
+        with open(path) as f:
+            return f.read()
+    except OSError:
+        return ""
+
+
+def _children(pid: int) -> list[int]:
+    """Processes whose parent is ``pid`` (gunicorn's workers), from /proc."""
+    out = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            stat = _read(f"/proc/{entry}/stat")
+            # the command may hold spaces and parentheses: fields follow the last ')'
+            fields = stat.rpartition(")")[2].split()
+            if len(fields) > 1 and fields[1] == str(pid):
+                out.append(int(entry))
+    return sorted(out)
+
+
+def _rss_pss_kb(pid: int) -> tuple[int, int]:
+    """(RSS, PSS) of a process [kB]; 0 when it is gone or unreadable."""
+    rss = re.search(r"^VmRSS:\s+(\d+)", _read(f"/proc/{pid}/status"), re.M)
+    pss = re.search(r"^Pss:\s+(\d+)", _read(f"/proc/{pid}/smaps_rollup"), re.M)
+    return (int(rss.group(1)) if rss else 0, int(pss.group(1)) if pss else 0)
+
+
+def _cpu_seconds(pid: int, reaped: bool = False) -> float:
+    """User + system CPU time of a process [s] (with ``reaped``: and of its reaped
+    children, e.g. a killed worker)."""
+    fields = _read(f"/proc/{pid}/stat").rpartition(")")[2].split()
+    if len(fields) < 15:
+        return 0.0
+    ticks = int(fields[11]) + int(fields[12])
+    if reaped:
+        ticks += int(fields[13]) + int(fields[14])
+    return ticks / os.sysconf("SC_CLK_TCK")
+
+
+@dataclass
+class Memory:
+    """The server's memory at one moment: master and workers. [kB]"""
+
+    t: float
+    requests: int
+    per_pid: dict
+
+    @property
+    def rss_mb(self) -> float:
+        return sum(r for r, _ in self.per_pid.values()) / 1024
+
+    @property
+    def pss_mb(self) -> float:
+        return sum(p for _, p in self.per_pid.values()) / 1024
+
+    def text(self) -> str:
+        workers = len(self.per_pid) - 1
+        return (f"RSS {self.rss_mb:6.1f} MB (PSS {self.pss_mb:5.1f} MB), master + "
+                f"{workers} workers")
+
+
+class Server:
+    """The production server, in its own process group, with its log in a temporary file."""
+
+    def __init__(self, workers: int | None, threads: int | None) -> None:
+        self.port = free_port()
+        self.cmd = [sys.executable, "-m", "gunicorn", "-c", "gunicorn.conf.py", "app:server"]
+        self.env = {k: v for k, v in os.environ.items()
+                    if not k.startswith("SUSPDASH_") and k not in ("DASH_DEBUG",
+                                                                   "GUNICORN_CMD_ARGS")}
+        self.env.update(SUSPDASH_BIND_HOST="127.0.0.1", SUSPDASH_PORT=str(self.port))
+        if workers is not None:
+            self.env["SUSPDASH_WORKERS"] = str(workers)
+        if threads is not None:
+            self.env["SUSPDASH_THREADS"] = str(threads)
+        self.log = tempfile.NamedTemporaryFile(prefix="load-gunicorn-", suffix=".log")
+        self.final_log = ""
+        self.proc: subprocess.Popen | None = None
+
+    def start(self, timeout: float = 60.0) -> None:
+        self.proc = subprocess.Popen(self.cmd, cwd=ROOT, env=self.env, stdout=self.log,
+                                     stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                     start_new_session=True, preexec_fn=_die_with_parent)
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise Failure(f"gunicorn exited with status {self.proc.returncode}:\n"
+                              + self.tail())
+            try:
+                conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=2)
+                conn.request("GET", "/health")
+                status = conn.getresponse().status
+                conn.close()
+                if status == 200 and len(self.workers()) >= self.expected_workers():
+                    return
+            except OSError:
+                pass
+            time.sleep(0.1)
+        raise Failure(f"GET /health did not answer 200 within {timeout:.0f} s:\n" + self.tail())
+
+    def expected_workers(self) -> int:
+        return int(self.env.get("SUSPDASH_WORKERS", "2"))
+
+    def workers(self) -> list[int]:
+        return _children(self.proc.pid) if self.proc else []
+
+    def memory(self, requests: int = 0) -> Memory:
+        pids = [self.proc.pid, *self.workers()]
+        return Memory(time.monotonic(), requests, {p: _rss_pss_kb(p) for p in pids})
+
+    def cpu_seconds(self) -> float:
+        return _cpu_seconds(self.proc.pid, reaped=True) + sum(
+            _cpu_seconds(p) for p in self.workers())
+
+    def settings(self) -> str:
+        w = self.env.get("SUSPDASH_WORKERS", "2 (gunicorn.conf.py default)")
+        t = self.env.get("SUSPDASH_THREADS", "4 (gunicorn.conf.py default)")
+        return f"workers {w}, threads {t}"
+
+    def tail(self, n: int = 30) -> str:
+        self.log.flush()
+        lines = Path(self.log.name).read_text(errors="replace").splitlines()
+        return "\n".join(lines[-n:])
+
+    def log_text(self) -> str:
+        self.log.flush()
+        return Path(self.log.name).read_text(errors="replace")
+
+    def stop(self) -> None:
+        """SIGTERM to the process group (master and workers), SIGKILL if it lingers.
+
+        The group is the one this script created (start_new_session): its id is the
+        master's pid, and a group id is not reused while any of its members lives.
+        """
+        proc = self.proc
+        if proc is not None:
+            try:
+                if proc.poll() is not None:
+                    os.killpg(proc.pid, signal.SIGKILL)   # workers of a master that died
+                else:
+                    os.killpg(proc.pid, signal.SIGTERM)
+                    try:
+                        proc.wait(timeout=15)
+                    except subprocess.TimeoutExpired:
+                        os.killpg(proc.pid, signal.SIGKILL)
+                        proc.wait(timeout=5)
+            except (ProcessLookupError, PermissionError):
+                pass
+        if not self.log.closed:
+            self.final_log = self.log_text()   # the whole log, shutdown included
+            self.log.close()
+
+
+# ------------------------------------------------------------------ what the browser sends
+
+UNSET = object()   # a property the browser has no value for yet ("value" left out)
+
+
+def decode(data: bytes, encoding: str | None) -> bytes:
+    """A response body without its Content-Encoding."""
+    encoding = (encoding or "identity").strip().lower()
+    if encoding == "identity":
+        return data
+    if encoding == "gzip":
+        return gzip.decompress(data)
+    if encoding == "deflate":
+        return zlib.decompress(data)
+    if encoding == "br":
+        import brotli
+        return brotli.decompress(data)
+    if encoding == "zstd":
+        try:
+            from compression import zstd
+        except ImportError:
+            from backports import zstd
+        return zstd.decompress(data)
+    raise Failure(f"unexpected Content-Encoding {encoding!r}")
+
+
+def _accept_encoding() -> str:
+    """Chromium's Accept-Encoding, less what this Python cannot decode."""
+    names = ["gzip", "deflate"]
+    for name, modules in (("br", ("brotli",)), ("zstd", ("compression.zstd", "backports.zstd"))):
+        for module in modules:
+            try:
+                __import__(module)
+            except ImportError:
+                continue
+            names.append(name)
+            break
+    return ", ".join(names)
+
+
+def _components(node, out: dict) -> dict:
+    """id (a string; pattern ids as dict) → props, for every component of a layout."""
+    if isinstance(node, dict):
+        props = node.get("props")
+        if isinstance(props, dict) and "id" in props:
+            key = props["id"] if isinstance(props["id"], str) else json.dumps(
+                props["id"], sort_keys=True)
+            out[key] = props
+        for v in node.values():
+            _components(v, out)
+    elif isinstance(node, list):
+        for v in node:
+            _components(v, out)
+    return out
+
+
+def _matches(cid, pattern: dict) -> bool:
+    return isinstance(cid, dict) and cid.keys() == pattern.keys() and all(
+        v in (["ALL"], ["MATCH"], ["ALLSMALLER"]) or cid[k] == v for k, v in pattern.items())
+
+
+@dataclass(frozen=True)
+class Page:
+    """What a browser knows after opening the page: the slider callback and the components.
+
+    ``spec``: the callback's entry of /_dash-dependencies; ``props``: component id →
+    its props in /_dash-layout; ``end_id``: the signed page token of ``_dash-config``.
+    """
+
+    spec: dict
+    props: dict
+    end_id: str | None
+
+    @classmethod
+    def from_responses(cls, html: str, layout, deps) -> Page:
+        config = re.search(r'<script id="_dash-config" type="application/json">(.*?)</script>',
+                           html, re.S)
+        end_id = json.loads(config.group(1)).get("end_id") if config else None
+        wanted = {f"{sid}.drag_value" for sid in ids.SLIDERS.values()}
+        for spec in deps:
+            names = {f"{i['id']}.{i['property']}" for i in spec.get("inputs", [])}
+            if wanted <= names:
+                return cls(spec, _components(layout, {}), end_id)
+        raise Failure("no callback in /_dash-dependencies takes the sliders' drag_value")
+
+    @property
+    def path(self) -> str:
+        if not self.end_id:
+            return UPDATE_PATH
+        return f"{UPDATE_PATH}?endId={self.end_id}"   # urlsafe already (signed token)
+
+    def outputs(self) -> list[dict]:
+        out = self.spec["output"]
+        parts = out[2:-2].split("...") if out.startswith("..") else [out]
+        return [dict(zip(("id", "property"), p.rsplit(".", 1), strict=True)) for p in parts]
+
+    def initial(self, search: str) -> dict:
+        """'id.prop' → value the browser starts with (UNSET: none yet)."""
+        values = {}
+        for item in self.spec.get("inputs", []) + self.spec.get("state", []):
+            sid, prop = item["id"], item["property"]
+            if sid.startswith("{"):
+                continue
+            if (sid, prop) == (ids.URL, "search"):
+                values[f"{sid}.{prop}"] = search
+            else:
+                values[f"{sid}.{prop}"] = self.props.get(sid, {}).get(prop, UNSET)
+        return values
+
+    def _items(self, specs: list, values: dict) -> list:
+        items = []
+        for spec in specs:
+            sid, prop = spec["id"], spec["property"]
+            if sid.startswith("{"):    # pattern-matching: every matching component
+                pattern = json.loads(sid)
+                items.append([_item(p["id"], prop, p.get(prop, UNSET))
+                              for p in self.props.values() if _matches(p["id"], pattern)])
+            else:
+                items.append(_item(sid, prop, values.get(f"{sid}.{prop}", UNSET)))
+        return items
+
+    def body(self, values: dict, changed: list[str]) -> dict:
+        """The request body Dash's renderer sends, with the inputs holding ``values``."""
+        return {"output": self.spec["output"], "outputs": self.outputs(),
+                "inputs": self._items(self.spec["inputs"], values),
+                "changedPropIds": list(changed), "parsedChangedPropsIds": list(changed),
+                "state": self._items(self.spec.get("state", []), values)}
+
+    def slider_ranges(self) -> dict:
+        """slider id → (min, max, step) from the layout."""
+        out = {}
+        for sid in ids.SLIDERS.values():
+            p = self.props.get(sid, {})
+            out[sid] = (float(p.get("min", 0)), float(p.get("max", 1)),
+                        float(p.get("step") or 0.01))
+        return out
+
+
+def _item(cid, prop: str, value) -> dict:
+    item = {"id": cid, "property": prop}
+    if value is not UNSET:
+        item["value"] = value
+    return item
+
+
+def apply_response(values: dict, reply: dict) -> None:
+    """Copy what a callback answer set into the browser's input values."""
+    for cid, props in (reply.get("response") or {}).items():
+        for prop, value in props.items():
+            key = f"{cid}.{prop}"
+            if key in values:
+                values[key] = value
+
+
+# ---------------------------------------------------------------------------- the users
+
+@dataclass
+class Sample:
+    """One request: what for, when [s, monotonic], the answer or the error."""
+
+    kind: str          # "page" (the four page-open requests), "callback", "sync"
+    t0: float
+    t1: float
+    status: int | None
+    error: str | None = None
+    retried: bool = False
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None
+
+    @property
+    def ms(self) -> float:
+        return (self.t1 - self.t0) * 1000
+
+
+@dataclass
+class User:
+    """One simulated student: a thread, one connection, its own samples."""
+
+    n: int
+    port: int
+    page_link: str
+    interval: float
+    start_at: float
+    stop: threading.Event
+    accept_encoding: str
+    samples: list = field(default_factory=list)
+    ticks: int = 0
+    late: int = 0
+    failure: str | None = None
+    conn: http.client.HTTPConnection | None = None
+
+    def _connect(self) -> None:
+        if self.conn is not None:
+            self.conn.close()
+        self.conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=REQUEST_TIMEOUT)
+
+    def request(self, kind: str, method: str, path: str, body: bytes | None,
+                headers: dict, expect: tuple[int, ...]) -> tuple[Sample, bytes]:
+        """One request, retried once on a new connection if it got no HTTP answer."""
+        data = b""
+        retried = False
+        t0 = time.monotonic()
+        for attempt in (1, 2):
+            try:
+                if self.conn is None:
+                    self._connect()
+                self.conn.request(method, path, body=body, headers=headers)
+                resp = self.conn.getresponse()
+                data = resp.read()
+                sample = Sample(kind, t0, time.monotonic(), resp.status, retried=retried)
+                if resp.status not in expect:
+                    sample.error = f"HTTP {resp.status}"
+                else:
+                    data = decode(data, resp.getheader("Content-Encoding"))
+                if resp.will_close:
+                    self.conn.close()
+                    self.conn = None
+                break
+            except TimeoutError:
+                sample = Sample(kind, t0, time.monotonic(), None, "timeout", retried)
+                self._connect()
+                break
+            except OSError as err:   # ConnectionError, and http.client's (OSError too)
+                self.conn.close()
+                self.conn = None
+                if attempt == 1 and isinstance(err, RETRYABLE):
+                    retried = True
+                    continue
+                sample = Sample(kind, t0, time.monotonic(), None, type(err).__name__, retried)
+        self.samples.append(sample)
+        return sample, data
+
+    def get(self, path: str, accept: str) -> tuple[Sample, bytes]:
+        return self.request("page", "GET", path, None,
+                            {"Accept": accept, "Accept-Encoding": self.accept_encoding,
+                             "User-Agent": CHROMIUM_UA}, (200,))
+
+    def post(self, kind: str, page: Page, values: dict, changed: list[str],
+             expect: tuple[int, ...] = (200,)) -> dict | None:
+        body = json.dumps(page.body(values, changed), separators=(",", ":")).encode()
+        sample, data = self.request(kind, "POST", page.path, body, {
+            "Content-Type": "application/json", "Accept": "application/json",
+            "Accept-Encoding": self.accept_encoding, "User-Agent": CHROMIUM_UA}, expect)
+        if not sample.ok or sample.status != 200:
+            return None
+        try:
+            reply = json.loads(data)
+        except ValueError:
+            sample.error = "not JSON"
+            return None
+        if not isinstance(reply, dict) or ids.READOUTS not in (reply.get("response") or {}):
+            sample.error = "no readouts in the answer"
+            return None
+        apply_response(values, reply)
+        return reply
+
+    def open_page(self) -> tuple[Page, dict] | None:
+        s1, html = self.get(self.page_link or "/", "text/html,application/xhtml+xml")
+        s2, layout = self.get("/_dash-layout", "application/json")
+        s3, deps = self.get("/_dash-dependencies", "application/json")
+        if not (s1.ok and s2.ok and s3.ok):
+            return None
+        page = Page.from_responses(html.decode(), json.loads(layout), json.loads(deps))
+        search = self.page_link.partition("?")[2]
+        values = page.initial("?" + search if search else "")
+        # the first render: the link changed; no view store yet
+        self.post("page", page, values, [f"{ids.URL}.search"])
+        # the sliders copy value into drag_value when they mount: PreventUpdate, 204
+        sync = []
+        for sid in ids.SLIDERS.values():
+            values[f"{sid}.drag_value"] = values.get(f"{sid}.value")
+            sync.append(f"{sid}.drag_value")
+        self.post("sync", page, values, sync, expect=(204,))
+        return page, values
+
+    def run(self) -> None:
+        rng = random.Random(self.n)
+        try:
+            while time.monotonic() < self.start_at:
+                if self.stop.wait(min(0.05, max(0.0, self.start_at - time.monotonic()))):
+                    return
+            opened = self.open_page()
+            if opened is None:
+                return
+            page, values = opened
+            ranges = page.slider_ranges()
+            sliders = list(ranges)
+            sid, steps, delta = sliders[0], 0, 0.0
+            next_tick = time.monotonic()
+            while not self.stop.is_set():
+                next_tick += self.interval
+                now = time.monotonic()
+                if now > next_tick:
+                    self.late += 1
+                    next_tick = now
+                elif self.stop.wait(next_tick - now):
+                    break
+                self.ticks += 1
+                if steps == 0:   # a new gesture: which slider, how far, which way
+                    sid = rng.choice(sliders)
+                    lo, hi, step = ranges[sid]
+                    steps = rng.randint(3, 8)
+                    delta = rng.choice((-1, 1)) * step * rng.randint(1, 5)
+                lo, hi, step = ranges[sid]
+                current = values.get(f"{sid}.drag_value")
+                current = values.get(f"{sid}.value") if current in (None, UNSET) else current
+                steps -= 1
+                if steps > 0:    # pointer moving: drag_value only
+                    if not lo <= float(current) + delta <= hi:
+                        delta = -delta   # bounce off the end: a move always moves
+                    new = round(round((float(current) + delta) / step) * step, 6)
+                    values[f"{sid}.drag_value"] = min(hi, max(lo, new))
+                    # back on the committed value: the app answers 204 (nothing to redraw)
+                    self.post("callback", page, values, [f"{sid}.drag_value"], (200, 204))
+                else:            # pointer released: the value commits
+                    values[f"{sid}.value"] = values[f"{sid}.drag_value"]
+                    self.post("callback", page, values, [f"{sid}.value"])
+        except (Failure, ValueError, KeyError) as err:   # an unusable page: say so
+            self.failure = f"{type(err).__name__}: {err}"
+        finally:
+            if self.conn is not None:
+                self.conn.close()
+
+
+class Crowd:
+    """N users on threads, started over ``ramp`` seconds, stopped together."""
+
+    def __init__(self, port: int, n: int, interval: float, ramp: float,
+                 link: str = "/", first_user: int = 0) -> None:
+        self.stop = threading.Event()
+        self.t_start = time.monotonic()
+        self.ramp = ramp
+        encoding = _accept_encoding()
+        self.users = [User(first_user + i, port, link, interval,
+                           self.t_start + ramp * i / max(n, 1), self.stop, encoding)
+                      for i in range(n)]
+        self.threads = [threading.Thread(target=u.run, name=f"user-{u.n}", daemon=True)
+                        for u in self.users]
+
+    def start(self) -> None:
+        for t in self.threads:
+            t.start()
+
+    def finish(self) -> None:
+        self.stop.set()
+        for t in self.threads:
+            t.join(timeout=REQUEST_TIMEOUT * 3)
+
+    def requests(self) -> int:
+        return sum(len(u.samples) for u in self.users)
+
+    def samples(self) -> list[Sample]:
+        return [s for u in self.users for s in list(u.samples)]
+
+    def failures(self) -> list[str]:
+        return [f"user {u.n}: {u.failure}" for u in self.users if u.failure]
+
+
+# -------------------------------------------------------------------------------- load runs
+
+@dataclass
+class Run:
+    users: int
+    seconds: float
+    samples: list
+    ticks: int
+    late: int
+    memory: list           # Memory samples: start, after the ramp, ..., end
+    t_end: float           # [s, monotonic] when the users were told to stop
+    server_cpu: float      # [s]
+    client_cpu: float      # [s]
+    failures: list
+
+    @property
+    def span(self) -> float:
+        """Length of the measurement window, from the ramp's end to the stop. [s]"""
+        return self.t_end - self.memory[1].t
+
+    def window(self) -> list[Sample]:
+        """The slider callbacks sent after the ramp."""
+        t_ramp = self.memory[1].t
+        return [s for s in self.samples
+                if s.kind == "callback" and t_ramp <= s.t0 < self.t_end]
+
+
+def sample_memory(server: Server, crowd: Crowd, stop: threading.Event, out: list,
+                  every: float) -> None:
+    while not stop.wait(every):
+        out.append(server.memory(crowd.requests()))
+
+
+def run_load(server: Server, n: int, seconds: float, interval: float, ramp: float,
+             first_user: int) -> Run:
+    cpu0, client0 = server.cpu_seconds(), time.process_time()
+    crowd = Crowd(server.port, n, interval, ramp, first_user=first_user)
+    memory = [server.memory(0)]
+    crowd.start()
+    time.sleep(ramp + 1.0)   # every user has opened its page
+    memory.append(server.memory(crowd.requests()))
+    stop = threading.Event()
+    sampler = threading.Thread(target=sample_memory, args=(server, crowd, stop, memory, 5.0),
+                               daemon=True)
+    sampler.start()
+    time.sleep(max(0.0, seconds - 1.0))
+    stop.set()
+    sampler.join()
+    t_end = time.monotonic()
+    crowd.finish()
+    memory.append(server.memory(crowd.requests()))
+    return Run(n, seconds, crowd.samples(), sum(u.ticks for u in crowd.users),
+               sum(u.late for u in crowd.users), memory, t_end, server.cpu_seconds() - cpu0,
+               time.process_time() - client0, crowd.failures())
+
+
+def print_run(run: Run) -> None:
+    window = run.window()
+    ok = [s.ms for s in window if s.ok]
+    errors = [s for s in run.samples if not s.ok]
+    retried = sum(s.retried for s in run.samples)
+    span = run.span
+    pages = [s.ms for s in run.samples if s.kind == "page" and s.ok]
+    kinds: dict[str, int] = {}
+    for s in errors:
+        kinds[s.error] = kinds.get(s.error, 0) + 1
+    print(f"  {run.users} users, {span:.1f} s measured after the ramp: {len(run.samples)} "
+          f"requests in all, {len(window)} slider callbacks in the window")
+    print(f"    callbacks: {len(window) / span:6.1f} req/s   median {percentile(ok, 50):6.2f} ms"
+          f"   p95 {percentile(ok, 95):6.2f} ms   p99 {percentile(ok, 99):6.2f} ms"
+          f"   max {max(ok, default=float('nan')):6.1f} ms")
+    print(f"    page opens (GET /, layout, dependencies, first render): median "
+          f"{percentile(pages, 50):.1f} ms, p95 {percentile(pages, 95):.1f} ms")
+    late = 100 * run.late / max(run.ticks, 1)
+    print(f"    errors {len(errors)}" + (f" ({kinds})" if kinds else "")
+          + f", retried {retried}, late ticks {run.late} of {run.ticks} ({late:.1f} %)")
+    print(f"    CPU: server {run.server_cpu:.1f} s ({100 * run.server_cpu / span:.0f} % of one "
+          f"core), load generator {run.client_cpu:.1f} s "
+          f"({100 * run.client_cpu / span:.0f} % of one core)")
+    print(f"    memory at start  {run.memory[0].text()}")
+    print(f"    after the ramp   {run.memory[1].text()}  ({run.memory[1].requests} requests)")
+    print(f"    at the end       {run.memory[-1].text()}  ({run.memory[-1].requests} requests)")
+    for f in run.failures[:5]:
+        print(f"    user failure: {f}")
+
+
+def load_main(args) -> int:
+    server = Server(args.workers, args.threads)
+    runs = []
+    try:
+        server.start()
+        print("suspdash load benchmark (bench/load.py)")
+        print_environment(server)
+        print(f"  each user: page open, then one slider request every "
+              f"{args.interval * 1000:g} ms; ramp {args.ramp:g} s; Accept-Encoding "
+              f"{_accept_encoding()}")
+        print()
+        first_user = 0
+        for n in args.users:
+            run = run_load(server, n, args.duration, args.interval, args.ramp, first_user)
+            first_user += n
+            runs.append(run)
+            print_run(run)
+            print()
+    except Failure as err:
+        print(f"\nFAILED: {err}\nlast lines of the gunicorn log:\n{server.tail(15)}",
+              file=sys.stderr)
+        return 1
+    finally:
+        server.stop()
+    print(f"  load average after: {load_average()}")
+    for run in runs:
+        if run.users == TARGET_USERS:
+            p95 = percentile([s.ms for s in run.window() if s.ok], 95)
+            errors = sum(not s.ok for s in run.samples)
+            print(f"  target: {TARGET_USERS} users, callback p95 ≤ {TARGET_P95_MS:g} ms and no "
+                  f"errors: {verdict(p95 <= TARGET_P95_MS and errors == 0)} (p95 {p95:.1f} ms,"
+                  f" {errors} errors)")
+    warm, end = runs[0].memory[1], runs[-1].memory[-1]
+    served = sum(len(r.samples) for r in runs) - warm.requests
+    growth = end.rss_mb - warm.rss_mb
+    allowed = max(MEMORY_TOLERANCE[0], MEMORY_TOLERANCE[1] * warm.rss_mb)
+    enough = served >= TARGET_REQUESTS
+    print(f"  target: memory flat (RSS within {allowed:.1f} MB) across ≥ {TARGET_REQUESTS} "
+          f"requests: {verdict(abs(growth) <= allowed and enough)} ({served} requests after the"
+          f" first ramp: RSS {warm.rss_mb:.1f} → {end.rss_mb:.1f} MB ({growth:+.1f} MB), "
+          f"PSS {warm.pss_mb:.1f} → {end.pss_mb:.1f} MB)"
+          + ("" if enough else "; too few requests: run longer (--duration)"))
+    return 0
+
+
+# ------------------------------------------------------------------------------- the faults
+
+def _in_window(samples: list[Sample], t0: float, t1: float) -> list[Sample]:
+    return [s for s in samples if t0 <= s.t0 < t1]
+
+
+def fault_main(args) -> int:
+    server = Server(args.workers, args.threads)
+    try:
+        server.start()
+        print("suspdash fault test (bench/load.py --fault)")
+        print_environment(server)
+        n = args.users[0] if args.users else TARGET_USERS
+        crowd = Crowd(server.port, n, args.interval, args.ramp)
+        crowd.start()
+        time.sleep(args.ramp + 1.0 + args.kill_after)
+        # --- SIGKILL one worker
+        before = server.workers()
+        victim = before[0]
+        t_kill = time.monotonic()
+        os.kill(victim, signal.SIGKILL)
+        t_replaced = None
+        while time.monotonic() < t_kill + 30:
+            now = server.workers()
+            if victim not in now and len(now) >= len(before):
+                t_replaced = time.monotonic()
+                break
+            time.sleep(0.01)
+        replacement = sorted(set(server.workers()) - set(before))
+        time.sleep(args.term_after)
+        # --- SIGTERM the master
+        t_term = time.monotonic()
+        os.kill(server.proc.pid, signal.SIGTERM)
+        try:
+            code = server.proc.wait(timeout=60)
+        except subprocess.TimeoutExpired:
+            code = None
+        t_exit = time.monotonic()
+        time.sleep(0.5)   # the users see the stopped server too
+        crowd.finish()
+    except Failure as err:
+        print(f"\nFAILED: {err}\nlast lines of the gunicorn log:\n{server.tail(15)}",
+              file=sys.stderr)
+        return 1
+    finally:
+        server.stop()
+        log = server.final_log
+
+    samples = crowd.samples()
+    t_recovered = (t_replaced or t_term) + 1.0
+    hit = _in_window(samples, t_kill - REQUEST_TIMEOUT, t_recovered)
+    hit = [s for s in hit if s.retried or not s.ok]
+    after = [s for s in _in_window(samples, t_recovered, t_term) if not s.ok]
+    steady = _in_window(samples, t_recovered, t_term)
+    in_flight = [s for s in samples if s.t0 < t_term <= s.t1]
+    in_flight_bad = [s for s in in_flight if not s.ok]
+    later = [s for s in samples if s.t0 >= t_term]
+    ok_kill = t_replaced is not None and not after
+    ok_term = code == 0 and not in_flight_bad
+    print(f"  {n} users; load average {load_average()}")
+    print(f"  SIGKILL worker {victim} at t = {t_kill - crowd.t_start:.1f} s: "
+          + (f"replaced by {replacement} after {1000 * (t_replaced - t_kill):.0f} ms"
+             if t_replaced else "NOT replaced within 30 s"))
+    print(f"    requests the kill hit: {len(hit)}; retried once and then answered "
+          f"{sum(s.ok for s in hit)}; failed after the retry {sum(not s.ok for s in hit)}"
+          + (f" ({sorted({s.error for s in hit if not s.ok})})" if any(not s.ok for s in hit)
+             else ""))
+    print(f"    from 1 s after the replacement to SIGTERM: {len(steady)} requests, "
+          f"{len(after)} errors: {'PASS' if ok_kill else 'FAIL'}")
+    print(f"  SIGTERM master at t = {t_term - crowd.t_start:.1f} s: exit status {code} after "
+          f"{t_exit - t_term:.2f} s; in flight at SIGTERM {len(in_flight)}, finished with their "
+          f"answer {len(in_flight) - len(in_flight_bad)}, failed {len(in_flight_bad)}: "
+          f"{'PASS' if ok_term else 'FAIL'}")
+    kinds: dict[str, int] = {}
+    for s in later:
+        key = "answered" if s.ok else s.error
+        kinds[key] = kinds.get(key, 0) + 1
+    print(f"    sent after SIGTERM (a stopping server): {len(later)} requests: {kinds}")
+    print(f"    gunicorn log: {len(re.findall('Traceback', log))} tracebacks; "
+          + "; ".join(line.split("] ", 2)[-1] for line in log.splitlines()
+                      if re.search(r"Handling signal|Worker \(pid|Booting worker|Shutting down"
+                                   r"|exiting|Reason", line))[:600])
+    return 0 if ok_kill and ok_term else 1
+
+
+# -------------------------------------------------------------------------------- reporting
+
+def print_environment(server: Server) -> None:
+    try:
+        usable = len(os.sched_getaffinity(0))
+    except AttributeError:
+        usable = os.cpu_count()
+    print(f"  CPUs: {os.cpu_count()} ({usable} usable), load average {load_average()}; "
+          f"{platform.platform()}; Python {platform.python_version()}")
+    print(f"  gunicorn {version('gunicorn')}, dash {version('dash')}, orjson "
+          f"{version('orjson')}, flask-compress {version('flask-compress')}")
+    print(f"  server: {' '.join(['python', *server.cmd[1:]])} on 127.0.0.1:{server.port}, "
+          f"{server.settings()}")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
+    ap.add_argument("--users", type=int, nargs="+", default=None,
+                    help="user counts, one run each (default 10 50 100; --fault: 50)")
+    ap.add_argument("--duration", type=float, default=30.0,
+                    help="seconds of load per run after the ramp (default 30)")
+    ap.add_argument("--interval", type=float, default=0.2,
+                    help="seconds between a user's slider requests (default 0.2)")
+    ap.add_argument("--ramp", type=float, default=2.0,
+                    help="seconds over which the users arrive (default 2)")
+    ap.add_argument("--workers", type=int, default=None, help="SUSPDASH_WORKERS for the server")
+    ap.add_argument("--threads", type=int, default=None, help="SUSPDASH_THREADS for the server")
+    ap.add_argument("--fault", action="store_true",
+                    help="the fault test: SIGKILL a worker under load, then SIGTERM the master")
+    ap.add_argument("--kill-after", type=float, default=5.0,
+                    help="--fault: seconds of load before the SIGKILL (default 5)")
+    ap.add_argument("--term-after", type=float, default=8.0,
+                    help="--fault: seconds after the SIGKILL before the SIGTERM (default 8)")
+    args = ap.parse_args(argv)
+    if args.users is None:
+        args.users = [TARGET_USERS] if args.fault else [10, 50, 100]
+    if min(args.users) < 1 or args.duration <= 1 or args.interval <= 0 or args.ramp < 0:
+        ap.error("--users ≥ 1, --duration > 1, --interval > 0 and --ramp ≥ 0")
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, _terminate)
+    return fault_main(args) if args.fault else load_main(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
