@@ -1,0 +1,626 @@
+"""Hostile input: mangled links, garbage callback bodies, oversized bodies, extreme sliders.
+
+The production server (``python -m gunicorn -c gunicorn.conf.py app:server``, as the
+Dockerfile runs it) serves this module on a free 127.0.0.1 port; it must stop with
+status 0 on SIGTERM and its log must hold no traceback, so no request here may have
+crashed it. Callback bodies are built as the browser builds them (bench/load.py's
+``Page``, from /_dash-dependencies and /_dash-layout).
+
+- links (Hypothesis): every page load answers 200; the first-render callback names
+  each rejected parameter, agrees with ``parse_query``/``update`` called directly,
+  and sends finite numbers only;
+- callback bodies (Hypothesis): wrong shapes, types, missing fields, huge arrays,
+  deep nesting, non-JSON, wrong Content-Type/-Encoding get 4xx with a one-line
+  reason, never 5xx or a traceback, and the server answers a correct request after
+  each; wrong *values* in a well-formed body get 200 and a message;
+- a body over ``MAX_BODY_BYTES`` gets 413 (also chunked, also gzip-inflated), one
+  of exactly that size is served;
+- every slider's ends and midpoints, through the core and through the callback.
+
+Hypothesis budgets are fixed per test (derandomized), so a run is reproducible and
+takes about 20 s.
+"""
+
+from __future__ import annotations
+
+import base64
+import gzip
+import http.client
+import itertools
+import json
+import math
+import re
+from urllib.parse import parse_qs, quote
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, Phase, example, given, settings
+from hypothesis import strategies as st
+from plotly.io.json import to_json_plotly
+
+import suspdash as sd
+from bench.load import Page, Server
+from suspdash.ui import ids
+from suspdash.ui.callbacks import update
+from suspdash.ui.serving import MAX_BODY_BYTES, MAX_BODY_DEPTH, Settings
+from suspdash.ui.urlstate import PARAMS, encode_query, parse_query
+
+FUZZ = settings(deadline=None, derandomize=True, database=None,
+                suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+TRACE_MARKS = (b"Traceback", b'File "', b"__debugger__", b"Werkzeug Debugger")
+SLIDER_ORDER = ("zeta", "m", "f_n", "ba", "f_in")
+BY_KEY = {p.key: p for p in PARAMS}
+JSON = {"Content-Type": "application/json"}
+
+
+# ------------------------------------------------------------------------------ the server
+
+class Live:
+    """The running server, the browser's view of its page, and a request helper."""
+
+    def __init__(self, server: Server) -> None:
+        self.server = server
+        self.port = server.port
+        _, _, html = self.send("GET", "/")
+        _, _, layout = self.send("GET", "/_dash-layout")
+        _, _, deps = self.send("GET", "/_dash-dependencies")
+        self.page = Page.from_responses(html.decode(), json.loads(layout), json.loads(deps))
+        self.values = self.page.initial("")
+        status, _, raw = self.post(self.page.body(self.values, [f"{ids.URL}.search"]))
+        assert status == 200, raw[:300]
+        self.store = outputs(raw)[f"{ids.VIEW_STORE}.data"]
+
+    def send(self, method: str, path: str, body: bytes | None = None,
+             headers: dict | None = None) -> tuple[int, dict, bytes]:
+        """(status, headers, body) of one request on a new connection."""
+        conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=20)
+        try:
+            conn.request(method, path, body=body, headers=headers or {})
+            resp = conn.getresponse()
+            return resp.status, dict(resp.getheaders()), resp.read()
+        finally:
+            conn.close()
+
+    def post(self, body, headers: dict | None = None, path: str | None = None):
+        data = body if isinstance(body, bytes) else json.dumps(body).encode()
+        return self.send("POST", path or self.page.path, data,
+                         JSON if headers is None else headers)
+
+    def slider_body(self, value: float = 1200.0) -> dict:
+        """A correct request: the m slider committed at ``value``, after the first render."""
+        values = dict(self.values, **{f"{ids.SLIDER_M}.value": value,
+                                      f"{ids.VIEW_STORE}.data": self.store})
+        return self.page.body(values, [f"{ids.SLIDER_M}.value"])
+
+    def assert_serves(self) -> None:
+        status, _, raw = self.post(self.slider_body())
+        assert status == 200, f"a correct request got {status}: {raw[:300]!r}"
+        assert f"{ids.READOUTS}.children" in outputs(raw)
+
+
+@pytest.fixture(scope="module")
+def live():
+    server = Server(workers=2, threads=4)
+    server.start()
+    try:
+        yield Live(server)
+    finally:
+        server.stop()   # SIGTERM: the graceful stop
+        code, log = server.proc.returncode, server.final_log
+    assert code == 0, f"gunicorn exited with {code} on SIGTERM:\n{log[-3000:]}"
+    assert "Traceback" not in log, "a request crashed the server:\n" + log[-5000:]
+
+
+@pytest.fixture(scope="module")
+def client():
+    """The same app in-process (Flask's test client), for bodies that crash it today."""
+    from app import create_app
+
+    return create_app(Settings()).server.test_client()
+
+
+def outputs(raw: bytes) -> dict:
+    """'id.prop' → value of a Dash callback answer."""
+    reply = json.loads(raw)["response"]
+    return {f"{cid}.{prop}": v for cid, props in reply.items() for prop, v in props.items()}
+
+
+def strings(node) -> list[str]:
+    """Every string in a component tree (as JSON), in order."""
+    if isinstance(node, str):
+        return [node]
+    if isinstance(node, dict):
+        return [s for k, v in node.items() if k not in ("type", "namespace") for s in strings(v)]
+    if isinstance(node, list):
+        return [s for v in node for s in strings(v)]
+    return []
+
+
+def as_json(value):
+    """An output of ``update`` as the server sends it."""
+    return json.loads(to_json_plotly(value))
+
+
+def nonfinite(node, path: str = "") -> list[str]:
+    """Paths to NaN/±inf in a figure (typed arrays decoded)."""
+    if isinstance(node, dict):
+        if {"dtype", "bdata"} <= node.keys():
+            arr = np.frombuffer(base64.b64decode(node["bdata"]), dtype=node["dtype"])
+            return [f"{path}[{i}]" for i in np.flatnonzero(~np.isfinite(arr))[:3]]
+        return [p for k, v in node.items() for p in nonfinite(v, f"{path}.{k}")]
+    if isinstance(node, list):
+        return [p for i, v in enumerate(node) for p in nonfinite(v, f"{path}[{i}]")]
+    if isinstance(node, float) and not math.isfinite(node):
+        return [path]
+    return []
+
+
+def assert_clean_refusal(status: int, body: bytes, what: str) -> None:
+    assert status < 500, f"{what}: {status} {body[:300]!r}"
+    assert not any(mark in body for mark in TRACE_MARKS), f"{what}: {body[:500]!r}"
+    if status in (400, 415):     # our guard: one short line naming the problem
+        assert body.startswith(b"callback request refused: ") and len(body) < 400, body[:400]
+
+
+# ----------------------------------------------------------------------------- (1) links
+
+SPECIAL = ("", "nan", "NaN", "-nan", "inf", "-inf", "+inf", "Infinity", "1e999", "-1e999",
+           "1e-999", "1e308", "1.8e308", "0", "-0", "0.0", "00", "1e5", "1E5", "0x10", "1_000",
+           "1,5", "１００", "٣", "½", " 0.5", "0.5 ", "+.5", "5.", ".", "-", "e5", "2e", "--1",
+           "0.3;DROP TABLE users", "<script>alert(1)</script>", "' OR '1'='1", "\"><img src=x>",
+           "../../etc/passwd", "${jndi:ldap://x/a}", "{{7*7}}", "%00", "\x00", "\u202e", "😀",
+           "ζ=0.3", "&", "=", "?", "#", "[]", "{}", "null", "true")
+RAW = ("%zz", "%", "%%", "&&", "=", "==", "m=1=2", "zeta", "ba=%31%65%39%39%39",
+       "Z=%F0%9F%98%80", "fn=%ff%fe", "fin=%C0%AF", "zeta=%E2%80%AE", ";", "zeta=0.5;m=600")
+values_ = st.one_of(
+    st.sampled_from(SPECIAL),
+    st.floats(allow_nan=True, allow_infinity=True).map(repr),
+    st.floats(-3e6, 3e6).map(lambda x: f"{x:g}"),
+    st.integers(-10**30, 10**30).map(str),
+    st.text(max_size=12),
+    st.text(alphabet="0123456789.eE+-", min_size=65, max_size=100),
+)
+keys_ = st.one_of(st.sampled_from(tuple(BY_KEY)), st.sampled_from(tuple(BY_KEY)),
+                  st.sampled_from(("lang", "view", "", "x", "ZETA", "zeta[]", "m ", "fn\x00")),
+                  st.text(max_size=5))
+segment = st.one_of(st.tuples(keys_, values_).map(
+    lambda kv: f"{quote(kv[0], safe='')}={quote(kv[1], safe='')}"), st.sampled_from(RAW))
+links = st.tuples(st.lists(segment, max_size=9), st.booleans()).map(
+    lambda x: "?" + "&".join(x[0] + (["m=" + "9" * 4200] if x[1] else [])))
+links = st.one_of(st.just(""), st.just("?"), links).filter(lambda q: len(q) < 7500)
+
+
+def clearly_bad(p, text: str) -> bool:
+    """A value no reading could accept (an oracle independent of urlstate.validate)."""
+    try:
+        x = float(text)
+    except ValueError:
+        return True
+    if not math.isfinite(x):
+        return True
+    return not (p.zero_ok and x == 0) and not p.lo <= x <= p.hi
+
+
+PLAIN = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
+
+
+@settings(FUZZ, max_examples=80)
+@given(search=links)
+@example(search="?zeta=nan&m=inf&fn=1e999&ba=-1&fin=&Z=1e7")
+@example(search="?zeta=0.5&zeta=0.7&m=%EF%BC%91%EF%BC%90%EF%BC%90&fn=%3Cscript%3E")
+@example(search="?m=" + "9" * 5000)
+@example(search="?ba=0&fin=10&zeta=2&m=2000&fn=5&Z=-1e6")
+def test_a_mangled_link_opens_and_names_every_rejected_parameter(live, search):
+    status, _, html = live.send("GET", "/" + search)
+    assert status == 200 and b"_dash-config" in html, (status, html[:200])
+
+    values = live.page.initial(search)
+    status, _, raw = live.post(live.page.body(values, [f"{ids.URL}.search"]))
+    assert status == 200, raw[:300]
+    got = outputs(raw)
+
+    # the oracle: the callback body called directly, with the layout's control values
+    sliders = [values[f"{ids.SLIDERS[name]}.value"] for name in SLIDER_ORDER]
+    oracle = update(f"{ids.URL}.search", search, sliders, [None] * 5,
+                    values[f"{ids.INPUT_Z}.value"], values[f"{ids.TOGGLE_CONTROL}.value"], None)
+    assert got[f"{ids.MESSAGE}.children"] == as_json(oracle[12])
+    assert got[f"{ids.READOUTS}.children"] == as_json(oracle[11])
+    params, messages = parse_query(search)
+    lines = [s for s in strings(got[f"{ids.MESSAGE}.children"]) if s in messages]
+    assert lines == messages, "the page does not show parse_query's messages"
+    for name in ("zeta", "m", "f_n", "f_in"):    # the link's values reach the controls
+        assert got[f"{ids.SLIDERS[name]}.value"] == params[name], name
+
+    # independently of urlstate: each clearly bad or missing value is named, each plain
+    # in-range value reaches its control
+    query = search.lstrip("?")
+    fields = parse_qs(query, keep_blank_values=True)
+    if len(query) > 4096:
+        assert len(messages) == 1, messages     # "too long": every parameter reset
+    elif any(key in fields for key in BY_KEY):
+        for key, p in BY_KEY.items():
+            given_ = fields.get(key)
+            if given_ is None or clearly_bad(p, given_[-1]):
+                assert any(m.startswith(p.label + " ") for m in messages), (key, messages)
+            elif PLAIN.fullmatch(given_[-1].strip()) and len(given_[-1]) <= 64 and key in (
+                    "zeta", "m", "fn", "fin"):
+                sid = ids.SLIDERS[p.name]
+                assert got[f"{sid}.value"] == float(given_[-1]), (key, given_)
+    for gid in (ids.GRAPH_LOCUS, ids.GRAPH_KAPPA, ids.GRAPH_ACCEL):
+        bad = nonfinite(got[f"{gid}.figure"])
+        assert not bad, f"{gid}: non-finite values at {bad[:5]}"
+    text = " ".join(strings(got[f"{ids.READOUTS}.children"]))
+    assert not re.search(r"\b(nan|inf|infinity)\b", text, re.I), text
+
+
+def test_a_link_longer_than_the_request_line_limit_is_refused_cleanly(live):
+    """gunicorn's limit_request_line (8190) answers 4xx; the server then goes on."""
+    status, _, body = live.send("GET", "/?m=" + "9" * 9000)
+    assert 400 <= status < 500
+    assert not any(mark in body for mark in TRACE_MARKS)
+    live.assert_serves()
+
+
+# ---------------------------------------------------------------------- (2) callback bodies
+
+json_values = st.recursive(
+    st.none() | st.booleans() | st.integers(-10**20, 10**20)
+    | st.floats(allow_nan=False, allow_infinity=False) | st.text(max_size=8),
+    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=6), inner,
+                                                                 max_size=4),
+    max_leaves=12)
+RAW_BODIES = (b"", b"{", b"[", b"null", b"[]", b'"x"', b"1", b"NaN", b"-Infinity",
+              b'{"output": NaN}', b"\xff\xfe{}", b"{}", b'{"output": 1e999}', b"1" * 5000,
+              b'{"a":' * 3000, b"[" * 100_000, b'{"output": "' + b"\\ud800" + b'"}',
+              b'{"output": 1' + b"0" * 400 + b"}")
+TOP_KEYS = ("output", "outputs", "inputs", "state", "changedPropIds")
+
+
+def nest(levels: int):
+    """``levels`` arrays inside each other, around a 0."""
+    node: object = 0
+    for _ in range(levels):
+        node = [node]
+    return node
+
+
+def deep_text(levels: int) -> str:
+    """The JSON of ``nest(levels)``, for depths json.dumps cannot recurse to."""
+    return "[" * levels + "0" + "]" * levels
+
+
+@st.composite
+def malformed(draw, valid: dict, page: Page):
+    """(body bytes, headers, path) of a malformed callback request built from ``valid``."""
+    body = json.loads(json.dumps(valid))
+    headers, path = dict(JSON), page.path
+    kind = draw(st.sampled_from(("raw", "json", "drop", "retype", "entry", "changed",
+                                 "output", "deep", "huge", "content-type", "encoding")))
+    if kind == "raw":
+        data = draw(st.sampled_from(RAW_BODIES) | st.binary(max_size=200))
+        return data, headers, path
+    if kind == "json":
+        return json.dumps(draw(json_values)).encode(), headers, path
+    if kind == "drop":
+        del body[draw(st.sampled_from(TOP_KEYS))]
+    elif kind == "retype":
+        body[draw(st.sampled_from(TOP_KEYS))] = draw(json_values)
+    elif kind == "entry":
+        key = draw(st.sampled_from(("outputs", "inputs", "state")))
+        items = body[key]
+        i = draw(st.integers(0, len(items) - 1))
+        how = draw(st.sampled_from(("remove", "duplicate", "replace", "id", "property")))
+        if how == "remove":
+            del items[i]
+        elif how == "duplicate":
+            items.insert(i, items[i])
+        elif how == "replace":
+            items[i] = draw(json_values)
+        else:
+            target = items[i] if isinstance(items[i], dict) else items[i][0]
+            target[how] = draw(json_values | st.text(max_size=12))
+    elif kind == "changed":
+        body["changedPropIds"] = draw(st.lists(
+            st.text(max_size=20) | st.sampled_from((f"{ids.GRAPH_ACCEL}.figure", "url.hash",
+                                                    '{"index":1}.n_clicks', "slider-m",
+                                                    '{"type":"preset"}.n_clicks', ".")),
+            min_size=1, max_size=3))
+    elif kind == "output":
+        body["output"] = draw(st.text(max_size=30) | st.sampled_from((
+            "graph-accel.figure", body["output"][:-2], body["output"] + "x.y..", "..")))
+    elif kind == "deep":     # beyond MAX_BODY_DEPTH wherever it is
+        levels = draw(st.sampled_from((MAX_BODY_DEPTH, 500, 5000, 60_000)))
+        where = draw(st.sampled_from(("body", "extra key", "value")))
+        if where == "body":
+            body = "DEEP"
+        elif where == "extra key":
+            body["padding"] = "DEEP"
+        else:
+            body["state"][0]["value"] = "DEEP"
+        return json.dumps(body).replace('"DEEP"', deep_text(levels)).encode(), headers, path
+    elif kind == "huge":
+        n = draw(st.sampled_from((1000, 30_000)))
+        where = draw(st.sampled_from(("inputs", "changedPropIds", "outputs")))
+        body[where] = [0] * n
+    elif kind == "content-type":
+        headers["Content-Type"] = draw(st.sampled_from((
+            "text/plain", "application/x-www-form-urlencoded", "multipart/form-data; boundary=x",
+            "application/xml", "", "json")))
+    elif kind == "encoding":  # (Content-Encoding, body)
+        plain = json.dumps(body).encode()
+        encoding, data = draw(st.sampled_from((
+            ("gzip", b"\x1f\x8b\x08garbage"), ("gzip", plain),
+            ("gzip", gzip.compress(b" " * (8 * MAX_BODY_BYTES))),
+            ("gzip", gzip.compress(plain)[:-9]), ("br", plain), ("deflate", plain),
+            ("gzip, gzip", gzip.compress(gzip.compress(plain))))))
+        headers["Content-Encoding"] = encoding
+        return data, headers, path
+    return json.dumps(body).encode(), headers, path
+
+
+@settings(FUZZ, max_examples=150)
+@given(data=st.data())
+def test_a_malformed_callback_request_gets_4xx_and_the_server_goes_on(live, data):
+    valid = live.slider_body(float(data.draw(st.integers(50, 2000), label="m")))
+    body, headers, path = data.draw(malformed(valid, live.page), label="request")
+    status, _, raw = live.post(body, headers, path)
+    assert_clean_refusal(status, raw, f"{headers} {body[:200]!r}")
+    if status == 200:            # still a usable request (e.g. a plain gzip body)
+        assert f"{ids.READOUTS}.children" in outputs(raw)
+    live.assert_serves()
+
+
+@pytest.mark.parametrize(("what", "mutate", "status"), [
+    ("not JSON", lambda b: b"{output:", 400),
+    ("an array", lambda b: b"[]", 400),
+    ("no inputs", lambda b: {k: v for k, v in b.items() if k != "inputs"}, 400),
+    ("an unknown callback", lambda b: dict(b, output="..x.y.."), 400),
+    ("an input of another component", lambda b: dict(b, inputs=[
+        dict(b["inputs"][0], id="nope"), *b["inputs"][1:]]), 400),
+    ("a trigger that is no input", lambda b: dict(b, changedPropIds=["slider-m.min"]), 400),
+    ("NaN", lambda b: json.dumps(b).replace('"value": 1200.0', '"value": NaN').encode(), 400),
+    # the body is level 1, its key "x" level 2: the arrays fill levels 2 … levels + 1
+    ("nested too deep", lambda b: dict(b, x=nest(MAX_BODY_DEPTH)), 400),
+    ("nested to the limit", lambda b: dict(b, x=nest(MAX_BODY_DEPTH - 1)), 200),
+])
+def test_each_refusal_names_its_reason(live, what, mutate, status):
+    body = mutate(live.slider_body())
+    got, _, raw = live.post(body)
+    assert got == status, (what, raw[:300])
+    assert_clean_refusal(got, raw, what)
+
+
+@pytest.mark.parametrize(("headers", "status"), [
+    ({"Content-Type": "text/plain"}, 415),
+    ({}, 415),
+    ({"Content-Type": "application/json", "Content-Encoding": "br"}, 415),
+    ({"Content-Type": "application/json; charset=utf-8"}, 200),
+])
+def test_content_type_and_encoding(live, headers, status):
+    got, _, raw = live.post(live.slider_body(), headers)
+    assert got == status, raw[:300]
+    assert_clean_refusal(got, raw, str(headers))
+
+
+def test_a_gzip_body_is_accepted_as_dash_sends_it(live):
+    body = gzip.compress(json.dumps(live.slider_body()).encode())
+    status, _, raw = live.post(body, dict(JSON, **{"Content-Encoding": "gzip"}))
+    assert status == 200, raw[:300]
+
+
+@pytest.mark.parametrize("method", ["PUT", "DELETE", "PATCH"])   # GET: Dash's page, 200
+def test_other_methods_are_not_allowed(live, method):
+    status, _, raw = live.send(method, live.page.path)
+    assert status == 405 and not any(mark in raw for mark in TRACE_MARKS)
+
+
+# Wrong values in a well-formed body. The callback must answer with a message (200)
+# or nothing to do (204); these still crash in suspdash/ui/callbacks.py (500).
+CRASHES = {
+    "search": "parse_query(search) on a non-string url.search raises (500)",
+    "toggle": "'on' in toggle on a number or boolean raises (500)",
+    "store": "store.get(...) on a view store that is no dict, or falsy but not None (500)",
+    "overflow": "10.0 ** exponent raises OverflowError for a b/a exponent > 308 (500)",
+    "underflow": "a b/a exponent < -323 underflows to b/a = 0: regulator off, no message",
+    "bool": "a boolean b/a exponent is taken as 0 or 1, no message (validate rejects bools)",
+    "string": "a string b/a exponent is read as b/a itself ('5' → 5 kg², not 10⁵)",
+}
+LABELS = {**{ids.SLIDERS[p.name]: p.label for p in PARAMS if p.name in ids.SLIDERS},
+          ids.INPUT_Z: "Z"}
+
+
+def crash(reason: str):
+    return pytest.mark.xfail(reason=f"callbacks.py: {CRASHES[reason]}", strict=True)
+
+
+@pytest.mark.parametrize(("prop", "value", "trigger"), [
+    ("slider-m.value", "abc", "slider-m.value"),
+    ("slider-m.value", None, "slider-m.value"),
+    ("slider-m.value", [1, 2], "slider-m.value"),
+    ("slider-m.value", {"a": 1}, "slider-m.value"),
+    ("slider-m.value", True, "slider-m.value"),
+    ("slider-m.value", 1e308, "slider-m.value"),
+    ("slider-m.drag_value", "abc", "slider-m.drag_value"),
+    ("slider-zeta.value", -1, "slider-m.value"),
+    ("slider-ba.value", "x", "slider-ba.value"),
+    ("slider-ba.value", -5, "slider-ba.value"),
+    ("slider-ba.value", 11, "slider-ba.value"),
+    ("input-Z.value", "abc", "input-Z.value"),
+    ("input-Z.value", [], "input-Z.value"),
+    ("toggle-control.value", None, "slider-m.value"),
+    ("toggle-control.value", {}, "slider-m.value"),
+    ("view-store.data", {}, "slider-m.value"),
+    ("view-store.data", {"curves": "x", "grid": [[[]]]}, "slider-m.value"),
+    ("url.search", None, "url.search"),
+    ("url.search", "x" * 10_000, "url.search"),
+    pytest.param("url.search", 5, "url.search", marks=crash("search")),
+    pytest.param("url.search", ["?m=3"], "url.search", marks=crash("search")),
+    pytest.param("url.search", {"m": 3}, "url.search", marks=crash("search")),
+    pytest.param("toggle-control.value", 5, "slider-m.value", marks=crash("toggle")),
+    pytest.param("toggle-control.value", True, "slider-m.value", marks=crash("toggle")),
+    pytest.param("view-store.data", [1], "slider-m.value", marks=crash("store")),
+    pytest.param("view-store.data", "x", "slider-m.value", marks=crash("store")),
+    pytest.param("view-store.data", 0, "slider-m.value", marks=crash("store")),
+    pytest.param("slider-ba.value", 400, "slider-ba.value", marks=crash("overflow")),
+    pytest.param("slider-ba.value", -400, "slider-ba.value", marks=crash("underflow")),
+    pytest.param("slider-ba.value", True, "slider-ba.value", marks=crash("bool")),
+    pytest.param("slider-ba.value", "5", "slider-ba.value", marks=crash("string")),
+])
+def test_a_wrong_value_gets_a_message_not_a_500(live, client, prop, value, trigger):
+    values = dict(live.values, **{f"{ids.VIEW_STORE}.data": live.store, prop: value})
+    body = live.page.body(values, [trigger])
+    resp = client.post(live.page.path, data=json.dumps(body), headers=JSON)
+    assert resp.status_code in (200, 204), resp.data[:300]
+    assert not any(mark in resp.data for mark in TRACE_MARKS)
+    cid = prop.split(".")[0]
+    if cid in LABELS:   # a slider's or Z's value: the message names it
+        assert resp.status_code == 200, resp.status_code
+        text = " ".join(strings(outputs(resp.data)[f"{ids.MESSAGE}.children"]))
+        assert LABELS[cid] + " = " in text, text
+
+
+@pytest.mark.xfail(reason="callbacks.py crashes on some wrong value types (see the xfails "
+                          "of test_a_wrong_value_gets_a_message_not_a_500)", strict=True)
+@settings(FUZZ, max_examples=200, phases=[Phase.explicit, Phase.generate])  # xfail: no shrink
+@given(data=st.data())
+def test_any_value_in_a_well_formed_body_gets_200_or_204(live, client, data):
+    names = list(live.values)
+    prop = data.draw(st.sampled_from(names), label="input")
+    value = data.draw(json_values | st.floats(-1e300, 1e300), label="value")
+    trigger = data.draw(st.sampled_from([n for n in names if n != f"{ids.VIEW_STORE}.data"]),
+                        label="trigger")
+    values = dict(live.values, **{f"{ids.VIEW_STORE}.data": live.store, prop: value})
+    resp = client.post(live.page.path, data=json.dumps(live.page.body(values, [trigger])),
+                       headers=JSON)
+    assert resp.status_code in (200, 204), (prop, value, trigger, resp.data[:200])
+
+
+# ---------------------------------------------------------------------------- (3) body size
+
+def post_raw(port: int, path: str, size: int, chunked: bool = False):
+    """A POST of ``size`` bytes of JSON whitespace; the status, or what went wrong.
+
+    The server may answer 413 from the Content-Length alone and close before the body
+    is read: the send may fail, the answer still comes."""
+    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=20)
+    try:
+        conn.putrequest("POST", path)
+        conn.putheader("Content-Type", "application/json")
+        if chunked:
+            conn.putheader("Transfer-Encoding", "chunked")
+        else:
+            conn.putheader("Content-Length", str(size))
+        conn.endheaders()
+        try:
+            if chunked:
+                for i in range(0, size, 65536):
+                    n = min(65536, size - i)
+                    conn.send(f"{n:x}\r\n".encode() + b" " * n + b"\r\n")
+                conn.send(b"0\r\n\r\n")
+            else:
+                conn.send(b" " * size)
+        except OSError:
+            pass
+        resp = conn.getresponse()
+        return resp.status, resp.read()
+    finally:
+        conn.close()
+
+
+@pytest.mark.parametrize("chunked", [False, True], ids=["content-length", "chunked"])
+def test_a_body_over_the_limit_gets_413(live, chunked):
+    status, raw = post_raw(live.port, live.page.path, MAX_BODY_BYTES + 1, chunked)
+    assert status == 413, raw[:300]
+    assert not any(mark in raw for mark in TRACE_MARKS)
+    live.assert_serves()
+
+
+def test_a_body_of_exactly_the_limit_is_served(live):
+    body = json.dumps(dict(live.slider_body(), padding="")).encode()
+    body = body.replace(b'"padding": ""', b'"padding": "' + b"x" * (MAX_BODY_BYTES - len(body))
+                        + b'"')
+    assert len(body) == MAX_BODY_BYTES
+    status, _, raw = live.post(body)
+    assert status == 200, raw[:300]
+
+
+def test_a_gzip_body_inflating_over_the_limit_gets_413(live):
+    bomb = gzip.compress(json.dumps(dict(live.slider_body(), padding=" " * MAX_BODY_BYTES))
+                         .encode())
+    assert len(bomb) < MAX_BODY_BYTES // 50
+    status, _, raw = live.post(bomb, dict(JSON, **{"Content-Encoding": "gzip"}))
+    assert status == 413, raw[:300]
+    live.assert_serves()
+
+
+# ------------------------------------------------------------------ (4) slider extremes
+
+ZETA, MASS, FREQ = (0.0, 1.0, 2.0), (50.0, 1025.0, 2000.0), (0.2, 2.6, 5.0)
+BA, F_IN = (0.0, 1.0, 1e5, 1e10), (0.1, 5.05, 10.0)
+GRID = list(itertools.product(ZETA, MASS, FREQ, BA, F_IN))
+SWEEP = np.logspace(0.0, 10.0, 400)    # the b/a slider's range, as the plots sweep it
+
+
+def finite(x) -> bool:
+    return bool(np.all(np.isfinite(np.asarray(x))))
+
+
+@pytest.mark.parametrize(("zeta", "m", "f_n"), list(itertools.product(ZETA, MASS, FREQ)))
+def test_every_slider_end_and_midpoint_is_finite_in_the_core(zeta, m, f_n):
+    s = sd.Suspension(m=m, f_n=f_n, zeta=zeta)
+    unbounded = {"kappa2", "R2"} if zeta == 0 else set()   # c = 0: documented as inf
+    sweep = sd.regulate(s, SWEEP)
+    for name in ("k1", "k2", "kappa1", "f_q", "zeta_q", "f_dq", "poles", "F", "zeta_R2"):
+        assert finite(getattr(sweep, name)), f"sweep.{name}"
+    crit = sd.critical_ba(s)
+    assert crit >= 0 and (math.isfinite(crit) or zeta == 0), crit
+    for ba, f_in in itertools.product(BA, F_IN):
+        where = f"ζ={zeta} m={m} f_n={f_n} b/a={ba:g} f_in={f_in}"
+        r = sd.regulate(s, ba=ba)
+        for name in ("P", "q", "v", "w", "R1", "R2", "zeta_R2", "k1", "k2", "kappa1",
+                     "kappa2", "poles", "omega_q", "f_q", "zeta_q", "f_dq", "F"):
+            if name not in unbounded:
+                assert finite(getattr(r, name)), f"{where}: {name} = {getattr(r, name)}"
+        assert np.all(r.poles.real <= 0), f"{where}: poles {r.poles}"
+        t = sd.response_grid(sweep, f_in)
+        for resp in (sd.half_sine_response(s, ba, f_in), sd.half_sine_response(s, ba, f_in,
+                                                                               29.42, t)):
+            for name in ("t", "force", "control", "displacement", "velocity", "acceleration"):
+                assert finite(getattr(resp, name)), f"{where}: {name}"
+            met = sd.response_metrics(resp)
+            for name in ("peak_acceleration", "rms_acceleration", "peak_stroke",
+                         "peak_control", "cost"):
+                assert finite(getattr(met, name)), f"{where}: {name} = {getattr(met, name)}"
+            assert met.settling_time > 0, f"{where}: settling {met.settling_time}"
+
+
+LAYOUT = [0.3, 300.0, 1.0, 5.0, 2.0]   # the sliders' values as the layout creates them
+
+
+@pytest.fixture(scope="module")
+def default_store():
+    return update(None, "", LAYOUT, [None] * 5, 29.42, ["on"], None)[14]
+
+
+# a stride coprime with 3 and 4: every value of every parameter occurs
+@pytest.mark.parametrize(("zeta", "m", "f_n", "ba", "f_in"), GRID[::5])
+def test_every_slider_end_and_midpoint_is_finite_on_the_page(default_store, zeta, m, f_n, ba,
+                                                             f_in):
+    p = {"zeta": zeta, "m": m, "f_n": f_n, "ba": ba, "f_in": f_in, "Z": 29.42}
+    query = encode_query(p)
+    assert parse_query(query) == (p, []), "the grid point must not fall back to defaults"
+    first = update(f"{ids.URL}.search", query, LAYOUT, [None] * 5, 29.42, ["on"], None)
+    # and moved there by a slider (a Patch), from the first render of the defaults
+    store = default_store
+    values = [zeta, m, f_n, math.log10(ba) if ba > 0 else 5.0, f_in]
+    moved = update("slider-zeta.value", query, values, [None] * 5, 29.42,
+                   ["on"] if ba > 0 else [], store)
+    for out in (first, moved):
+        assert out[14]["grid"] == [m, f_n, zeta, f_in, 29.42]
+        for fig in out[8:11]:
+            bad = nonfinite(as_json(fig))
+            assert not bad, f"non-finite values at {bad[:5]}"
+        text = " ".join(strings(as_json(out[11])))
+        assert not re.search(r"\b(nan|inf|infinity)\b", text, re.I), text
+        assert "∞" not in text or zeta == 0, text    # κ₂ is unbounded only at ζ = 0
+        assert out[12] == [], strings(as_json(out[12]))
