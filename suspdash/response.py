@@ -142,8 +142,13 @@ def _expm1_ratio(x):
 
 #: Step counts 0, 1, 2, … for the uniform-grid test of :func:`_is_uniform`.
 _STEPS = np.arange(4096.0)
-#: Powers of e^{λh} per block in :func:`_exp_rows`.
+#: Samples per block of the uniform tail in :func:`_exp_rows`.
 _BLOCK = 64
+
+
+def _steps(n: int) -> np.ndarray:
+    """0.0, 1.0, …, n − 1."""
+    return _STEPS[:n] if n <= _STEPS.size else np.arange(float(n))
 
 
 def _is_uniform(t: np.ndarray) -> bool:
@@ -153,7 +158,7 @@ def _is_uniform(t: np.ndarray) -> bool:
     h = (t1 - t0) / (n - 1)
     if not h > 0:
         return False
-    dev = _STEPS[:n] * h if n <= _STEPS.size else np.arange(float(n)) * h
+    dev = _steps(n) * h
     dev += t0
     dev -= t
     np.abs(dev, out=dev)
@@ -180,11 +185,10 @@ def _exp_rows(alpha: np.ndarray, lam: complex, t: np.ndarray, t0: float, out: np
     """out[k] = Re(α_k·e^{λ(t − t0)}) for the sorted t >= t0.
 
     The uniformly spaced tail t[start:] (see :func:`_uniform_from`) is taken at its ideal
-    times t_s + (iB + j)h, within 32 ulp of t (below the rounding of λt itself): there
-    e^{λ(t−t0)} = e^{λ(t_s−t0)}·vⁱ·wʲ with w = e^{λh}, v = e^{λhB}, B = _BLOCK, and the
-    rows are one real matrix product of the (row, block) factors α_k e^{λ(t_s−t0)}vⁱ and
-    the powers wʲ. The relative error of the powers grows like (i + j)·ε (about 1e-14 at
-    2000 points), and no complex exponential of the whole grid is taken.
+    times t_s + (iB + j)h, within 32 ulp of t (below the rounding of λt itself):
+    e^{λ(t−t0)} = e^{λ(t_s−t0)}·e^{λhBi}·e^{λhj}, B = _BLOCK, j < B, so the rows are one
+    real matrix product of the factors α_k e^{λ(t_s−t0)} e^{λhBi} and e^{λhj}: about
+    k/B + B complex exponentials instead of k, each of the two as accurate as e^{λt}.
     """
     n = t.size
     if start is None:
@@ -197,16 +201,10 @@ def _exp_rows(alpha: np.ndarray, lam: complex, t: np.ndarray, t0: float, out: np
         ts = float(t[start])
         h = (float(t[-1]) - ts) / (k - 1)
         rows = -(-k // _BLOCK)
-        powers = np.empty(_BLOCK + rows - 1, dtype=complex)   # wʲ for j <= B, then w^B·vⁱ
-        powers.fill(cmath.exp(lam * h))
-        powers[0] = 1.0
-        powers[_BLOCK + 1:] = cmath.exp(lam * (h * _BLOCK))
-        np.cumprod(powers, out=powers)
-        head = alpha * cmath.exp(lam * (ts - t0))
-        A = np.empty((alpha.size, rows), dtype=complex)
-        A[:, 0] = head
-        np.multiply.outer(head, powers[_BLOCK:], out=A[:, 1:])
-        P = np.conj(A).view(float).reshape(-1, 2) @ powers[:_BLOCK].view(float).reshape(-1, 2).T
+        inner = np.exp((lam * h) * _steps(_BLOCK))
+        A = np.multiply.outer(alpha * cmath.exp(lam * (ts - t0)),
+                              np.exp((lam * (h * _BLOCK)) * _steps(rows)))
+        P = np.conj(A).view(float).reshape(-1, 2) @ inner.view(float).reshape(-1, 2).T
         out[:, start:] = P.reshape(alpha.size, rows * _BLOCK)[:, :k]
 
 
@@ -238,11 +236,6 @@ def _free_rows(M: list, t: np.ndarray, t0: float, D: float, j2: float, out: np.n
         np.matmul(np.array(M), np.stack([c, s]), out=out)
 
 
-#: Row i of the product table in :func:`_sine_onset` is prim[_LEFT[i]]·prim[_RIGHT[i]].
-_LEFT = np.array([1, 5, 0, 3, 4, 6, 6, 8])
-_RIGHT = np.array([2, 7, 7, 7, 2, 0, 3, 3])
-
-
 def _sine_onset(t, D: float, wq2: float, Om: float, scale: float = 1.0):
     """(x₁, x₂, ẋ₂)·m/(ZΩ)·``scale`` for the force Z·sin(Ωt) applied at t = 0 to
     ẍ + 2Dẋ + ω_q²x = f/m (``scale`` = ZΩ/m gives the state itself).
@@ -270,44 +263,44 @@ def _sine_onset(t, D: float, wq2: float, Om: float, scale: float = 1.0):
     #   sin(Ωt)/Ω − s     = (J − Ω)/Ω·(sin(Jt)/J − γ cos(½(Ω+J)t)·g) − sin(Jt)/J·expm1(−Dt)
     # with DD = sin Ωt + Jγ cos(½(Ω+J)t)·g (the divided difference of x·sin(xt) between
     # J and Ω) and J − Ω = (Δ − D²)/(J + Ω) leave nothing to cancel near resonance
-    # (J → Ω, D → 0). Each is a fixed combination of nine products of the primitives
-    #   0 sin Ωt, 1 sin ½(Ω+J)t, 2 g, 3 sin Jt, 4 cos ½(Ω+J)t, 5 cos Jt, 6 e^{−Dt},
-    #   7 expm1(−Dt), 8 one,
-    # so the rows are one coefficient matrix times the products.
+    # (J → Ω, D → 0). Each is a fixed combination of sin Jt and eight products of the
+    # primitives, so the rows are one coefficient matrix C times those nine functions.
     J = math.sqrt(j2)
     h = 0.5 * (Om - J)
     resonant = abs(h) < 1e-300
     gam = 1.0 if resonant else 1.0 / h
-    n = t.size
-    args = np.multiply.outer(np.array([Om, 0.5 * (Om + J), h, J, -D]), t)
-    prim = np.empty((9, n))
-    np.sin(args[:4], out=prim[:4])
-    np.cos(args[1:4:2], out=prim[4:6])
-    np.exp(args[4], out=prim[6])
-    np.expm1(args[4], out=prim[7])
-    prim[8] = 1.0
+    # rows of buf: 0 cos Jt·em1, 1 sin Ωt·em1, 2 sin Jt·em1, 3 sin ½(Ω+J)t·g,
+    # 4 cos ½(Ω+J)t·g, 5 e·sin Ωt, 6 e·sin Jt, 7 e·cos ½(Ω+J)t·g, then the primitives
+    # 8 cos Jt, 9 sin Ωt, 10 sin Jt, 11 sin ½(Ω+J)t, 12 g, 13 cos ½(Ω+J)t, 14 e = e^{−Dt},
+    # 15 em1 = expm1(−Dt)
+    buf = np.empty((16, t.size))
+    args = np.multiply.outer(np.array([Om, J, 0.5 * (Om + J), h, -D]), t)
+    np.sin(args[:4], out=buf[9:13])
+    np.cos(args[1:3], out=buf[8:14:5])
+    np.exp(args[4], out=buf[14])
+    np.expm1(args[4], out=buf[15])
     if resonant:
-        prim[2] = t
-    prod = np.empty((9, n))
-    np.multiply(prim[_LEFT], prim[_RIGHT], out=prod[:8])
-    np.multiply(prim[6], prod[4], out=prod[8])
-    # products: 0 sin_hs·g, 1 cos_J·em1, 2 sin_Ω·em1, 3 sin_J·em1, 4 cos_hs·g,
-    # 5 e·sin_Ω, 6 e·sin_J, 7 sin_J, 8 e·cos_hs·g
+        buf[12] = t
+    np.multiply(buf[8:11], buf[15], out=buf[0:3])
+    np.multiply(buf[11:14:2], buf[12], out=buf[3:5])
+    np.multiply(buf[9:11], buf[14], out=buf[5:7])
+    np.multiply(buf[4], buf[14], out=buf[7])
     if D == 0.0:   # undamped: E may vanish at resonance; the limits directly
         r = scale / (J + Om)
-        C = [[0.0, 0.0, 0.0, 0.0, -gam * r / Om, 0.0, 0.0, r / (J * Om), 0.0],   # x₁
-             [gam * r, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],                  # x₂
-             [0.0, 0.0, 0.0, 0.0, J * gam * r, r, 0.0, 0.0, 0.0]]                # ẋ₂
-        return np.array(C) @ prod
-    # row k of M times the map products → (cos Ωt − c, ω_q² s − Ω sin Ωt, sin(Ωt)/Ω − s, s)
+        C = [[0.0, 0.0, 0.0, 0.0, -gam * r / Om, 0.0, 0.0, 0.0, 0.0, 0.0, r / (J * Om)],  # x₁
+             [0.0, 0.0, 0.0, gam * r, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],                 # x₂
+             [0.0, 0.0, 0.0, 0.0, J * gam * r, r, 0.0, 0.0, 0.0, 0.0, 0.0]]               # ẋ₂
+        return np.array(C) @ buf[:11]
+    # row k of M times the map of buf's rows to
+    # (cos Ωt − c, ω_q² s − Ω sin Ωt, sin(Ωt)/Ω − s, s)
     JmO = (Delta - D * D) / (J + Om)                        # J − Ω
     f = scale / E
     sig = 0.0 if resonant else -2.0 * f                     # sin ½(Ω+J)t·sin(ht) = 0 at h = 0
     a1, a2, a3 = -f / J, -JmO * gam / Om * f, JmO / (Om * J) * f
     b5, b6, b8 = JmO * f, D * D / J * f, JmO * J * gam * f
-    C = [[sig * M0, -f * M0, Om * f * M1, a1 * M2, a2 * M2, b5 * M1,
-          b6 * M1 + f * M3 / J, a3 * M2, b8 * M1] for M0, M1, M2, M3 in M]
-    return np.array(C) @ prod
+    C = [[-f * M0, Om * f * M1, a1 * M2, sig * M0, a2 * M2, b5 * M1, b6 * M1 + f * M3 / J,
+          b8 * M1, 0.0, 0.0, a3 * M2] for M0, M1, M2, M3 in M]
+    return np.array(C) @ buf[:11]
 
 
 def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, object]:
@@ -353,14 +346,23 @@ def default_duration(s: Suspension, ba: float, f_in: float) -> float:
     periods of f_q (an undamped system never decays).
     """
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
+    return 0.5 / f_in + _tail(_regulate_one(s, ba))
+
+
+def _regulate_one(s: Suspension, ba) -> RegulatorResult:
+    """:func:`regulate` for a single b/a; ParameterError for an array."""
     reg = regulate(s, ba)
-    if np.ndim(reg.ba) != 0:
+    if reg.poles.ndim != 1:
         raise ParameterError("ba", "kg²", "a single finite number >= 0", ba)
-    slowest = float(-np.max(reg.poles.real))
+    return reg
+
+
+def _tail(reg: RegulatorResult) -> float:
+    """min(6/σ, 10/f_q) of one regulator (the window after the pulse). [s]"""
+    p1, p2 = reg.poles.tolist()
+    slowest = -max(p1.real, p2.real)
     tail = MAX_PERIODS / float(reg.f_q)
-    if slowest > 0:
-        tail = min(tail, DECAY_E_FOLDS / slowest)
-    return 0.5 / f_in + tail
+    return min(tail, DECAY_E_FOLDS / slowest) if slowest > 0 else tail
 
 
 def response_grid(sweep: RegulatorResult, f_in: float, n: int = DEFAULT_SAMPLES) -> np.ndarray:
@@ -448,13 +450,11 @@ def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
     the true ẋ₂, including f/m and u/m. See the module docstring for how
     cancellation is avoided.
     """
-    reg = regulate(s, ba)
-    if np.ndim(reg.ba) != 0:
-        raise ParameterError("ba", "kg²", "a single finite number >= 0", ba)
+    reg = _regulate_one(s, ba)
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
     Z = check_scalar(Z, "Z", "N")
     if t is None:
-        t = np.linspace(0.0, default_duration(s, ba, f_in), DEFAULT_SAMPLES)
+        t = np.linspace(0.0, 0.5 / f_in + _tail(reg), DEFAULT_SAMPLES)
     else:
         t = check_array(t, "t", "s")
         t = np.atleast_1d(t)
