@@ -23,7 +23,7 @@ from plotly.io.json import to_json_plotly
 import suspdash as sd
 from suspdash.ui import ids
 from suspdash.ui.callbacks import _trigger, read_controls, update
-from suspdash.ui.figures import SWEEP_BA, display_index
+from suspdash.ui.figures import SWEEP_BA, compute, display_index, display_step
 from suspdash.ui.format import fmt
 from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_query
 
@@ -110,7 +110,7 @@ def test_first_render_of_a_complete_link_writes_no_url():
 
 def test_store_keys():
     store = first_render()[STORE]
-    assert store == {"curves": [300.0, 1.0, 0.3], "grid": [300.0, 1.0, 0.3, 2.0, 29.42],
+    assert store == {"curves": [300.0, 1.0, 0.3], "grid": [300.0, 1.0, 0.3, 2.0, 29.42, 4],
                      "lang": "en", "params": defaults()}
 
 
@@ -183,7 +183,7 @@ def test_url_trigger_sets_the_controls_and_writes_no_url():
     assert list(out[SLIDERS]) == pytest.approx(slider_values(p), rel=1e-12)
     assert out[Z_OUT] == -5.0 and out[TOGGLE] == ["on"]
     assert all(isinstance(fig, Patch) for fig in out[FIGS])
-    assert out[STORE] == {"curves": [1200.0, 2.5, 0.7], "grid": [1200.0, 2.5, 0.7, 4.0, -5.0],
+    assert out[STORE] == {"curves": [1200.0, 2.5, 0.7], "grid": [1200.0, 2.5, 0.7, 4.0, -5.0, out[STORE]["grid"][-1]],
                           "lang": "en", "params": p}
 
 
@@ -207,7 +207,7 @@ def test_invalid_Z_is_named_and_the_url_keeps_its_Z(Z):
     assert "-1e6 to 1e6 N" in lines[0], lines      # the range and the unit
     assert "keeping the previous value" in lines[0]
     assert out[URL] is no_update                   # the link still says Z = 10
-    assert out[STORE]["grid"][-1] == 10.0
+    assert out[STORE]["grid"][4] == 10.0                # Z in the grid key
 
 
 def test_valid_Z_is_written_to_the_url():
@@ -265,7 +265,7 @@ def test_fig_4_5_plots_the_passive_response_twice():
     accel = operations(out[FIGS][2])
     locus = operations(out[FIGS][0])
     t = sd.response_grid(sd.regulate(sd.Suspension(300.0, 1.0, 0.3), SWEEP_BA), 2.0)
-    t = t[display_index(t, 0.25)]
+    t = t[display_index(t, 0.25, display_step(compute(PRESETS["Fig. 4-5"])))]
     passive = sd.half_sine_response(sd.Suspension(300.0, 1.0, 0.3), 0.0, 2.0, 29.42, t)
     np.testing.assert_allclose(decode(accel[("data", 1, "y")]), passive.acceleration,
                                rtol=1e-6, atol=1e-6 * np.max(np.abs(passive.acceleration)))
@@ -368,3 +368,23 @@ def test_a_ba_that_is_no_exact_power_of_ten_survives_other_changes():
     # moving the b/a slider itself takes the slider's value
     out = update("slider-ba.value", query, [*values[:3], 4.5, 1.5], NO_DRAG, 20.0, ["on"], store)
     assert parse_query(out[URL])[0]["ba"] == 10 ** 4.5
+
+
+@pytest.mark.parametrize(("zeta", "m", "f_n", "ba", "f_in"), list(itertools.product(
+    [0.0, 0.3, 2.0], [50.0, 2000.0], [0.2, 5.0], [0.0, 1e5, 1e10], [0.1, 10.0])))
+def test_the_drawn_waveform_is_within_the_tolerance_of_every_sample(zeta, m, f_n, ba, f_in):
+    """The tail decimation never draws a curve further than DISPLAY_TOL of its peak from
+    the computed samples (straight segments between the samples kept)."""
+    from suspdash.ui.figures import DISPLAY_TOL
+    res = compute({"zeta": zeta, "m": m, "f_n": f_n, "ba": ba, "f_in": f_in, "Z": 1.0})
+    step = display_step(res)
+    idx = display_index(res.controlled.t, res.controlled.tau, step)
+    for r in (res.controlled, res.uncontrolled):
+        drawn = np.interp(r.t, r.t[idx], r.acceleration[idx])
+        assert np.max(np.abs(drawn - r.acceleration)) <= DISPLAY_TOL * np.max(
+            np.abs(r.acceleration))
+
+
+def test_most_states_draw_a_quarter_of_the_tail():
+    assert display_step(compute(defaults())) == 4
+    assert all(display_step(compute(p)) == 4 for p in PRESETS.values())

@@ -32,6 +32,7 @@ from .figures import (
     accel_updates,
     apply_updates,
     compute,
+    display_step,
     kappa_base,
     kappa_updates,
     locus_base,
@@ -151,13 +152,14 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store,
 
     first = store is None or store.get("lang") != lang    # a new language redraws all
     curves_key = [params["m"], params["f_n"], params["zeta"]]
-    grid_key = [*curves_key, params["f_in"], params["Z"]]
+    step = display_step(res)                  # the waveforms' tail decimation
+    grid_key = [*curves_key, params["f_in"], params["Z"], step]
     curves = first or store.get("curves") != curves_key
     grid = first or store.get("grid") != grid_key
     figs = []
     for base, updates in ((locus_base, locus_updates(res, curves, lang)),
                           (kappa_base, kappa_updates(res, curves, lang)),
-                          (accel_base, accel_updates(res, grid, lang))):
+                          (accel_base, accel_updates(res, grid, lang, step))):
         figs.append(apply_updates(base(lang), updates) if first
                     else apply_updates(Patch(), updates))
 

@@ -31,6 +31,7 @@ from .figures import (
     compute,
     critical_point,
     display_index,
+    display_step,
     force_samples,
     kappa_base,
     kappa_updates,
@@ -82,7 +83,7 @@ def live_tables(res: Results, lang: str = "en") -> list[Table]:
         tr(lang, "current_ba") + ": κ [–]":
             np.array(marks) if res.params["ba"] > 0 else np.empty(0),
     }
-    shown = display_index(ctrl.t, ctrl.tau)
+    shown = display_index(ctrl.t, ctrl.tau, display_step(res))
     tf, f = force_samples(res)
     accel = {
         "t [s]": ctrl.t[shown],

@@ -33,8 +33,8 @@ from .format import fmt
 from .i18n import tr
 
 __all__ = ["SWEEP_BA", "Results", "accel_base", "accel_updates", "apply_updates", "compute",
-           "critical_point", "display_index", "force_samples", "kappa_base", "kappa_updates",
-           "locus_base", "locus_updates", "pack"]
+           "critical_point", "display_index", "display_step", "force_samples", "kappa_base",
+           "kappa_updates", "locus_base", "locus_updates", "pack"]
 
 #: b/a sweep of the locus and κ plots [kg²]: the slider's range.
 SWEEP_BA = np.logspace(0.0, 10.0, 400)
@@ -112,9 +112,10 @@ def _layout(title: str, **extra) -> dict:
 
 # -- 1. pole locus ---------------------------------------------------------------------------
 
-LOCUS_HOVER = ("b/a = 10^%{customdata[0]:.2f} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s"
-               "<br>f_q = %{customdata[1]:.4g} Hz<br>ζ_q = %{customdata[2]:.4g}<extra></extra>")
-LOCUS_LINE_HOVER = LOCUS_HOVER
+# b/a comes from the static ``text`` (sent once, with the skeleton); f_q and ζ_q move with
+# m, f_n and ζ, so they are the ``customdata`` the updates resend.
+LOCUS_HOVER = ("b/a = %{text} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s"
+               "<br>f_q = %{customdata[0]:.4g} Hz<br>ζ_q = %{customdata[1]:.4g}<extra></extra>")
 
 
 #: Every MARK_EVERY-th sweep point carries a coloured marker: 800 individually coloured
@@ -124,6 +125,8 @@ MARKED = np.arange(0, SWEEP_BA.size, MARK_EVERY)
 #: Viridis (perceptually uniform, colour-blind safe) by log₁₀ b/a, fixed colours per marker.
 COLORSCALE = "Viridis"
 MARK_COLORS = sample_colorscale(COLORSCALE, list(np.tile(LOG_SWEEP[MARKED], 2) / 10.0))
+#: b/a of each sweep point for the hover, as 10^x.xx.
+BA_TEXT = [f"10^{x:.2f}" for x in LOG_SWEEP]
 
 
 def _color_key(lang: str = "en") -> dict:
@@ -149,7 +152,7 @@ def pack2(values) -> dict:
 
 
 def locus_base(lang: str = "en") -> dict:
-    branch = {"type": "scatter", "mode": "lines", "hovertemplate": LOCUS_LINE_HOVER,
+    branch = {"type": "scatter", "mode": "lines", "hovertemplate": LOCUS_HOVER, "text": BA_TEXT,
               "line": {"color": "#9a9a9a", "width": 2.5}, "showlegend": False}
     return {
         "data": [
@@ -170,6 +173,7 @@ def locus_base(lang: str = "en") -> dict:
              "hovertemplate": "%{text}<extra></extra>"},
             {"type": "scatter", "mode": "markers", "name": tr(lang, "marker_trace"),
              "showlegend": False, "hovertemplate": LOCUS_HOVER,
+             "text": [BA_TEXT[i] for i in MARKED] * 2,
              "marker": {"size": 8, "color": MARK_COLORS,
                         "line": {"width": 0.5, "color": "white"}}},
         ],
@@ -214,7 +218,7 @@ def locus_updates(res: Results, curves: bool, lang: str = "en"):
     xr, yr = _locus_view(res)     # also tells which current pole is off view
     if curves:
         sw = res.sweep
-        custom = np.stack([LOG_SWEEP, sw.f_q, sw.zeta_q], -1)      # b/a, f_q, ζ_q per point
+        custom = np.stack([sw.f_q, sw.zeta_q], -1)                   # f_q, ζ_q per point
         for i in (0, 1):
             out += [(("data", i, "x"), pack(sw.poles[:, i].real)),
                     (("data", i, "y"), pack(sw.poles[:, i].imag)),
@@ -348,15 +352,39 @@ def accel_base(lang: str = "en") -> dict:
     }
 
 
-def display_index(t: np.ndarray, tau: float) -> np.ndarray:
-    """Samples drawn: all of the pulse and its aftermath (t <= 2τ, where the grid clusters),
-    every other one of the uniform tail. Depends on the grid only, so a b/a change resends
-    one y array; about half the bytes for the eye's same curve."""
+#: Largest gap drawn, relative to the peak, between a waveform and the straight segments
+#: through the samples drawn; the readouts are computed from every sample.
+DISPLAY_TOL = 5e-3
+
+
+def display_index(t: np.ndarray, tau: float, step: int = 1) -> np.ndarray:
+    """Samples drawn: all of the pulse and its aftermath (t <= 2τ, where the grid clusters)
+    and every ``step``-th of the uniform tail, with the last sample."""
     head = int(np.searchsorted(t, 2.0 * tau, side="right"))
-    tail = np.arange(head, t.size, 2)
+    tail = np.arange(head, t.size, step)
     if tail.size and tail[-1] != t.size - 1:
         tail = np.append(tail, t.size - 1)
     return np.concatenate([np.arange(head), tail])
+
+
+def display_step(res: Results) -> int:
+    """The coarsest tail step (4, 2 or 1) at which both waveforms, drawn through the kept
+    samples, stay within DISPLAY_TOL of their peak: most states keep every fourth tail
+    sample (a third of the bytes), a fast oscillation in a long window keeps them all."""
+    t, tau = res.controlled.t, res.controlled.tau
+    for step in (4, 2):
+        idx = display_index(t, tau, step)
+        if all(_drawn_error(t, r.acceleration, idx) <= DISPLAY_TOL
+               for r in (res.controlled, res.uncontrolled)):
+            return step
+    return 1
+
+
+def _drawn_error(t: np.ndarray, y: np.ndarray, idx: np.ndarray) -> float:
+    peak = float(np.max(np.abs(y)))
+    if peak == 0:
+        return 0.0
+    return float(np.max(np.abs(np.interp(t, t[idx], y[idx]) - y))) / peak
 
 
 def force_samples(res: Results) -> tuple[np.ndarray, np.ndarray]:
@@ -373,10 +401,12 @@ def critical_point(res: Results) -> list[float]:
     return []
 
 
-def accel_updates(res: Results, passive: bool, lang: str = "en"):
-    """Updates for the waveform plot; ``passive`` when the grid or baseline changed."""
+def accel_updates(res: Results, passive: bool, lang: str = "en", step: int | None = None):
+    """Updates for the waveform plot; ``passive`` when the grid, the baseline or the tail
+    ``step`` (default :func:`display_step`) changed."""
+    step = display_step(res) if step is None else step
     ctrl, unc = res.controlled, res.uncontrolled
-    shown = display_index(ctrl.t, ctrl.tau)
+    shown = display_index(ctrl.t, ctrl.tau, step)
     out = [(("data", 1, "y"), pack(ctrl.acceleration[shown])),
            (("data", 1, "name"), tr(lang, "with_regulator" if res.params["ba"] > 0
                                     else "with_regulator_off"))]
