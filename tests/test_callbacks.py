@@ -388,3 +388,30 @@ def test_the_drawn_waveform_is_within_the_tolerance_of_every_sample(zeta, m, f_n
 def test_most_states_draw_a_quarter_of_the_tail():
     assert display_step(compute(defaults())) == 4
     assert all(display_step(compute(p)) == 4 for p in PRESETS.values())
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_readout_patches_rewrite_every_value_cell(lang):
+    """Applied to the first render's tables, the Patch of a later state gives exactly that
+    state's tables."""
+    import copy
+    first = update(None, DEFAULT_QUERY + ("&lang=ja" if lang == "ja" else ""), LAYOUT_VALUES,
+                   NO_DRAG, 29.42, ["on"], None)
+    p = {"zeta": 0.0, "m": 1200.0, "f_n": 2.5, "ba": 1e9, "f_in": 4.0, "Z": -5.0}
+    out = update("url.search", encode_query(p, lang=lang), LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
+                 first[STORE], lang)
+    patch = out[READOUTS]
+    assert isinstance(patch, Patch)
+    tables = copy.deepcopy(to_json_plotly_tree(first[READOUTS]))
+    for op in patch.to_plotly_json()["operations"]:
+        node = tables
+        for key in op["location"][:-1]:
+            node = node[key]
+        node[op["location"][-1]] = op["params"]["value"]
+    from suspdash.ui.readouts import readouts
+    assert tables == to_json_plotly_tree(readouts(compute(p), lang))
+
+
+def to_json_plotly_tree(components):
+    import json
+    return json.loads(to_json_plotly(components))

@@ -41,7 +41,7 @@ from .figures import (
 from .i18n import LANGS, tr
 from .layout import preset_label, preset_title, speed_options, toggle_options
 from .paper import paper_figures
-from .readouts import fmt, readouts
+from .readouts import fmt, readout_updates, readouts
 from .urlstate import (
     CHOICES,
     PARAMS,
@@ -174,7 +174,8 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store,
             ctrl[6] = ["on"]
     choice_out = [lang, view] if (from_url or store is None) else [no_update, no_update]
     store_out = {"curves": curves_key, "grid": grid_key, "lang": lang, "params": params}
-    return (url_out, *ctrl, *figs, readouts(res, lang), _message(messages, lang),
+    ro = readouts(res, lang) if first else apply_updates(Patch(), readout_updates(res, lang))
+    return (url_out, *ctrl, *figs, ro, _message(messages, lang),
             ba_label(params["ba"], lang), store_out, *choice_out)
 
 

@@ -73,3 +73,26 @@ def readouts(res: Results, lang: str = "en") -> list:
                                 html.Th("")])),
             html.Tbody(cmp_rows)]),
     ]
+
+
+def readout_updates(res: Results, lang: str = "en") -> list[tuple[tuple, str]]:
+    """(location, text) of every value cell of :func:`readouts`, for a ``dash.Patch``.
+
+    The tables' shape depends on the language only, so after the first render a change
+    resends the values (about half the bytes, and React touches only the text).
+    """
+    out: list[tuple[tuple, str]] = []
+
+    def walk(node, path: tuple) -> None:
+        children = getattr(node, "children", None)
+        if isinstance(children, (list, tuple)):
+            for i, child in enumerate(children):
+                walk(child, (*path, "props", "children", i))
+        elif hasattr(children, "to_plotly_json"):
+            walk(children, (*path, "props", "children"))
+        elif type(node).__name__ == "Td" and getattr(node, "className", None) != "unit":
+            out.append(((*path, "props", "children"), children))
+
+    for i, table in enumerate(readouts(res, lang)):
+        walk(table, (i,))
+    return out
