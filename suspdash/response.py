@@ -481,8 +481,8 @@ def _lyapunov_companion(wq2: float, D: float, q00: float, q01: float,
 
 #: 8-point Gauss–Legendre nodes and weights on [−1, 1].
 _GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(8)
-#: 1, 3, 5, …: panel centres over the half width in :func:`_cost_nodes`.
-_ODD = 2.0 * np.arange(256) + 1.0
+#: Nodes of the first 256 panels over the half width of a panel (:func:`_cost_nodes`).
+_UNIT_NODES = np.add.outer(2.0 * np.arange(256) + 1.0, _GL_NODES)
 
 
 def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, float]:
@@ -495,10 +495,9 @@ def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, float]:
     fastest = max(math.sqrt(loop.wq2) + loop.D, loop.Om)
     panels = max(1, math.ceil(loop.tau * fastest / 2.0))
     half = 0.5 * loop.tau / panels
-    odd = _ODD[:panels] if panels <= _ODD.size else 2.0 * np.arange(panels) + 1.0
-    nodes = np.add.outer(odd, _GL_NODES)
-    nodes *= half
-    return nodes.ravel(), half
+    if panels <= _UNIT_NODES.shape[0]:
+        return (_UNIT_NODES[:panels] * half).ravel(), half
+    return (np.add.outer(2.0 * np.arange(panels) + 1.0, _GL_NODES) * half).ravel(), half
 
 
 def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
@@ -543,11 +542,23 @@ def _maxima(w: np.ndarray, lobes: int) -> list[int]:
     """Indices of up to ``lobes`` largest local maxima of ``w`` within 2 % of its largest
     value; the largest sample if there is none or ``lobes`` is 1."""
     i = int(w.argmax())
-    if lobes == 1 or w.size < 3:
+    n = w.size
+    if lobes == 1 or n < 3:
         return [i]
+    top = float(w[i])
+    near = (w >= 0.98 * top).nonzero()[0]          # usually a few samples around each lobe
+    if near.size <= 8:
+        cand = []
+        for j in near.tolist():
+            if 0 < j < n - 1:
+                left, mid, right = w[j - 1:j + 2].tolist()
+                if mid >= left and mid >= right:
+                    cand.append((mid, j))
+        cand.sort(reverse=True)
+        return [j for _, j in cand[:lobes]] or [i]
     bound = np.maximum(w[:-2], w[2:])
-    np.maximum(bound, 0.98 * float(w[i]), out=bound)
-    cand = np.flatnonzero(w[1:-1] >= bound)
+    np.maximum(bound, 0.98 * top, out=bound)
+    cand = (w[1:-1] >= bound).nonzero()[0]
     if cand.size == 0:
         return [i]
     if cand.size > lobes:
@@ -593,28 +604,40 @@ def _peak(top: float, probes: list[float], at_probes: list[float], at_tau: float
 
 
 def _at(loop: _Loop, nodes: np.ndarray, probes: list[float]):
-    """States at the cost nodes (in [0, τ]) and at the probes, and x(τ), from one
-    evaluation of the pulse's closed form and one of the free motion.
+    """States at the cost nodes (in [0, τ]) and at the probes, and x(τ).
 
-    Returns the rows x₁, x₂ at the nodes, the lists x₁, x₂, ẋ₂ at the probes and x(τ).
+    One evaluation of the pulse's closed form takes the nodes, every probe (clipped to
+    [0, τ]; the values of those after τ are discarded) and τ; the free motion from x(τ)
+    then gives the probes after τ. Returns the rows x₁, x₂ at the nodes, the lists x₁, x₂,
+    ẋ₂ at the probes (zero before the pulse) and x(τ).
     """
     tau = loop.tau
-    pulse = [p for p in probes if 0.0 <= p <= tau]
-    free = [p for p in probes if p > tau]
-    nc, npl = nodes.size, len(pulse)
-    onset = _sine_onset(np.concatenate([nodes, pulse, (tau,)]), loop.D, loop.wq2, loop.Om,
+    nc = nodes.size
+    clipped = [min(max(p, 0.0), tau) for p in probes]
+    onset = _sine_onset(np.concatenate([nodes, clipped, (tau,)]), loop.D, loop.wq2, loop.Om,
                         loop.pref)
     y1, y2 = float(onset[0, -1]), float(onset[1, -1])
-    at = dict(zip(pulse, zip(*onset[:, nc:nc + npl].tolist(), strict=True), strict=True))
-    if free:
-        D, wq2 = loop.D, loop.wq2
-        a_tau = -wq2 * y1 - 2.0 * D * y2
+    cols = list(zip(*onset[:, nc:-1].tolist(), strict=True))
+    late = [k for k, p in enumerate(probes) if p > tau]
+    if late:
+        D, wq2, j2 = loop.D, loop.wq2, loop.j2
+        a_tau = -wq2 * y1 - 2.0 * D * y2             # f(τ) = 0
         M = [[y1, D * y1 + y2], [y2, -(wq2 * y1 + D * y2)], [a_tau, -D * a_tau - wq2 * y2]]
-        rows = np.empty((3, len(free)))
-        _free_rows(M, np.array(free), tau, D, loop.j2, rows, len(free))
-        at.update(zip(free, zip(*rows.tolist(), strict=True), strict=True))
+        if j2 > 0:      # as in _free_rows: Re((M[k][0] − iM[k][1]/J)·e^{λ(t−τ)})
+            J = math.sqrt(j2)
+            lam = complex(-D, J)
+            alpha = [complex(m0, -m1 / J) for m0, m1 in M]
+            for k in late:
+                z = cmath.exp(lam * (probes[k] - tau))
+                cols[k] = tuple((al * z).real for al in alpha)
+        else:
+            rows = np.empty((3, len(late)))
+            _free_rows(M, np.array([probes[k] for k in late]), tau, D, j2, rows, len(late))
+            for k, col in zip(late, zip(*rows.tolist(), strict=True), strict=True):
+                cols[k] = col
     zero = (0.0, 0.0, 0.0)
-    x1p, x2p, accp = zip(*(at.get(p, zero) for p in probes), strict=True)
+    x1p, x2p, accp = zip(*(zero if p < 0 else c for p, c in zip(probes, cols, strict=True)),
+                         strict=True) if probes else ((), (), ())
     return onset[:2, :nc], (x1p, x2p, accp), (y1, y2)
 
 
