@@ -303,7 +303,7 @@ def _sine_onset(t, D: float, wq2: float, Om: float, scale: float = 1.0):
     return np.array(C) @ buf[:11]
 
 
-def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, object]:
+def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, tuple[float, float], object]:
     """Rows x₁, x₂, ẋ₂ at times t (any order, any sign), the state x(τ), and where the
     pulse's samples are (a slice when t is sorted, else a mask)."""
     n, tau = t.size, loop.tau
@@ -313,13 +313,15 @@ def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, object]
         i1 = int(np.searchsorted(t, tau, side="right"))
         during, after = slice(i0, i1), slice(i1, None)
         out = np.empty((3, n))
-        out[:, :i0] = 0.0
+        if i0:
+            out[:, :i0] = 0.0
     else:
         during, after = (t >= 0) & (t <= tau), t > tau
         out = np.zeros((3, n))
     t_after = t[after]
     # the pulse's samples and τ itself in one evaluation of the closed form
-    onset = _sine_onset(np.append(t[during], tau), loop.D, loop.wq2, loop.Om, loop.pref)
+    onset = _sine_onset(np.concatenate((t[during], (tau,))), loop.D, loop.wq2, loop.Om,
+                        loop.pref)
     out[:, during] = onset[:, :-1]
     y1, y2 = float(onset[0, -1]), float(onset[1, -1])
     if t_after.size:
@@ -335,7 +337,7 @@ def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, object]
             rows = np.empty((3, t_after.size))
             _free_rows(M, t_after, tau, D, loop.j2, rows, t_after.size)   # unsorted
             out[:, after] = rows
-    return out, np.array([y1, y2]), during
+    return out, (y1, y2), during
 
 
 def default_duration(s: Suspension, ba: float, f_in: float) -> float:
@@ -457,7 +459,8 @@ def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
         t = np.linspace(0.0, 0.5 / f_in + _tail(reg), DEFAULT_SAMPLES)
     else:
         t = check_array(t, "t", "s")
-        t = np.atleast_1d(t)
+        if t.ndim == 0:
+            t = t.reshape(1)
     loop = _make_loop(reg, f_in, Z)
     (x1, x2, acc), _, pulse = _states(loop, t)
     k1, k2 = loop.k1, loop.k2
