@@ -286,7 +286,8 @@ def main(argv: list[str] | None = None) -> int:
           f" zeta={ZETA:g}, b/a={BA:g} kg^2, f_in={F_IN:g} Hz, Z={Z:g} N;"
           f" {SWEEP.size}-point b/a sweep, 2 waveforms x {SAMPLES} samples, 2 metric sets)")
     print(f"numpy {np.__version__}, scipy {scipy.__version__}, Python"
-          f" {platform.python_version()}, os.cpu_count()={os.cpu_count()}")
+          f" {platform.python_version()}, os.cpu_count()={os.cpu_count()},"
+          f" load average {_load()}")
     print("\n".join(check_agreement()))
 
     s = sd.Suspension(m=M, f_n=F_N, zeta=ZETA)
@@ -313,7 +314,18 @@ def main(argv: list[str] | None = None) -> int:
     print(f"(b) scipy script  {t_b:8.3f} ms per update (median of {repeat_b})")
     print(f"ratio (b)/(a)     {ratio:8.0f} x"
           f"   target >= {TARGET_RATIO:g} x: {_verdict(ratio >= TARGET_RATIO)}")
+    # other processes slow both sides, (b) far more (seen: ~10x at load 7 on 2 cores, (a)
+    # ~1.2x), so a loaded machine can even show a better ratio: compare runs near load 0
+    print(f"load average {_load()} at the end")
     return 0
+
+
+def _load() -> str:
+    """The 1-minute load average, or "n/a" where the platform has none."""
+    try:
+        return f"{os.getloadavg()[0]:.2f}"
+    except (AttributeError, OSError):
+        return "n/a"
 
 
 if __name__ == "__main__":
