@@ -140,7 +140,7 @@ def _expm1_ratio(x):
     return np.where(x == 0, 1.0, -np.expm1(-safe) / safe)
 
 
-#: Step counts 0, 1, 2, … for the uniform-grid test of :func:`_is_uniform`.
+#: 0.0, 1.0, 2.0, …: step counts for :func:`_is_uniform` and :func:`_exp_rows`.
 _STEPS = np.arange(4096.0)
 #: Samples per block of the uniform tail in :func:`_exp_rows`.
 _BLOCK = 64
@@ -185,10 +185,11 @@ def _exp_rows(alpha: np.ndarray, lam: complex, t: np.ndarray, t0: float, out: np
     """out[k] = Re(α_k·e^{λ(t − t0)}) for the sorted t >= t0.
 
     The uniformly spaced tail t[start:] (see :func:`_uniform_from`) is taken at its ideal
-    times t_s + (iB + j)h, within 32 ulp of t (below the rounding of λt itself):
+    times t_s + (iB + j)h, within 32 ulp of max |t| of the samples: a relative change of
+    e^{λt} of at most 32ε·|λ|·max |t|, the order of the rounding of λt itself. There
     e^{λ(t−t0)} = e^{λ(t_s−t0)}·e^{λhBi}·e^{λhj}, B = _BLOCK, j < B, so the rows are one
     real matrix product of the factors α_k e^{λ(t_s−t0)} e^{λhBi} and e^{λhj}: about
-    k/B + B complex exponentials instead of k, each of the two as accurate as e^{λt}.
+    k/B + B complex exponentials instead of k, each factor as accurate as e^{λt}.
     """
     n = t.size
     if start is None:
@@ -222,7 +223,8 @@ def _free_basis(t, D: float, j2: float):
 
 def _free_rows(M: list, t: np.ndarray, t0: float, D: float, j2: float, out: np.ndarray,
                start: int | None = None) -> None:
-    """out = M @ (c, s) at the sorted times t − t0 >= 0: the free motion (module docstring).
+    """out = M @ (c, s) at the times t − t0 >= 0 (sorted for the uniform-tail shortcut): the
+    free motion (module docstring).
 
     For an underdamped loop c + iJs = e^{λ(t−t0)}, λ = −D + iJ, so row k is
     Re((M[k][0] − iM[k][1]/J)·e^{λ(t−t0)}).
