@@ -8,6 +8,7 @@
 """
 
 from .errors import ParameterError
+from .lq import FORMS, LQResult, lq_regulate
 from .model import Suspension
 from .regulator import (
     RegulatorResult,
@@ -28,7 +29,9 @@ from .response import (
 )
 
 __all__ = [
+    "FORMS",
     "HalfSineResponse",
+    "LQResult",
     "ParameterError",
     "RegulatorResult",
     "ResponseMetrics",
@@ -38,6 +41,7 @@ __all__ = [
     "default_duration",
     "half_sine_force",
     "half_sine_response",
+    "lq_regulate",
     "regulate",
     "regulate_zeta",
     "response_grid",
