@@ -8,7 +8,7 @@
 """
 
 from .errors import ParameterError
-from .lq import FORMS, LQResult, lq_regulate
+from .lq import LQ_FORMS, LQResult, lq_regulate
 from .model import Suspension
 from .regulator import (
     RegulatorResult,
@@ -29,7 +29,7 @@ from .response import (
 )
 
 __all__ = [
-    "FORMS",
+    "LQ_FORMS",
     "HalfSineResponse",
     "LQResult",
     "ParameterError",

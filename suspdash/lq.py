@@ -30,10 +30,10 @@ from .errors import ParameterError, check_array, check_scalar
 from .model import Suspension
 from .regulator import regulate
 
-__all__ = ["FORMS", "LQResult", "lq_regulate"]
+__all__ = ["LQ_FORMS", "LQResult", "lq_regulate"]
 
 #: The cost formulations :func:`lq_regulate` knows.
-FORMS = ("paper", "true", "stroke")
+LQ_FORMS = ("paper", "true", "stroke")
 
 
 @dataclass(frozen=True)
@@ -177,7 +177,7 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
     """
     if not isinstance(s, Suspension):
         raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
-    if not isinstance(form, str) or form not in FORMS:
+    if not isinstance(form, str) or form not in LQ_FORMS:
         raise ParameterError("form", "-", "one of 'paper', 'true', 'stroke'", form)
     if not isinstance(feedthrough, (bool, np.bool_)):
         raise ParameterError("feedthrough", "-", "True or False", feedthrough)
