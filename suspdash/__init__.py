@@ -7,6 +7,14 @@
 0.452966
 """
 
+from .comfort import (
+    ComfortMetrics,
+    comfort_bands,
+    comfort_metrics,
+    weighted_acceleration,
+    weighted_metrics,
+    wk_response,
+)
 from .errors import ParameterError
 from .lq import LQ_FORMS, LQResult, lq_regulate
 from .model import Suspension
@@ -30,6 +38,7 @@ from .response import (
 
 __all__ = [
     "LQ_FORMS",
+    "ComfortMetrics",
     "HalfSineResponse",
     "LQResult",
     "ParameterError",
@@ -37,6 +46,8 @@ __all__ = [
     "ResponseMetrics",
     "Suspension",
     "ZetaSweep",
+    "comfort_bands",
+    "comfort_metrics",
     "critical_ba",
     "default_duration",
     "half_sine_force",
@@ -47,4 +58,7 @@ __all__ = [
     "response_grid",
     "response_metrics",
     "riccati_F",
+    "weighted_acceleration",
+    "weighted_metrics",
+    "wk_response",
 ]
