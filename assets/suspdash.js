@@ -1,12 +1,6 @@
 // Clientside callbacks: they need no server round trip (see suspdash/ui/callbacks.py).
 window.dash_clientside = Object.assign({}, window.dash_clientside, {
   suspdash: {
-    // Pass the view store on to a tab's own store only while that tab is shown.
-    gate: function (data, tab, storeId) {
-      var wanted = storeId === "paper-store" ? "paper" : "equations";
-      if (tab !== wanted || !data) { return window.dash_clientside.no_update; }
-      return data;
-    },
     // Play/pause: the interval runs while playing.
     sweepToggle: function (nClicks, disabled) {
       var play = disabled !== false;

@@ -58,10 +58,11 @@ _VISIBLE_TEXT_JS = """
 
 
 PAPER_OR_EQUATIONS_SHOWN_JS = """
-(tab) => tab === 'tab_paper'
-  ? Array.from(document.querySelectorAll('.paper .js-plotly-plot'))
-      .every((gd) => gd._fullData && gd._fullData.length > 0)
-  : !!document.querySelector('#equations mjx-container')
+(tab) => {
+  if (tab !== 'tab_paper') return !!document.querySelector('#equations mjx-container');
+  const gds = Array.from(document.querySelectorAll('.paper .js-plotly-plot'));
+  return gds.length === 14 && gds.every((gd) => gd._fullData && gd._fullData.length > 0);
+}
 """
 
 
@@ -82,7 +83,15 @@ JAPANESE_TAB_JS = """
 
 
 def visible_text(pg) -> list[str]:
-    return pg.evaluate(_VISIBLE_TEXT_JS)
+    """The rendered text, once it has stopped changing (Plotly finishes its redraws)."""
+    before = pg.evaluate(_VISIBLE_TEXT_JS)
+    for _ in range(40):
+        pg.wait_for_timeout(250)
+        now = pg.evaluate(_VISIBLE_TEXT_JS)
+        if now == before:
+            return now
+        before = now
+    raise AssertionError("the page text never settled")
 
 
 def english_words(texts: list[str]) -> list[str]:

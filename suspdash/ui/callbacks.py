@@ -125,11 +125,11 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store,
         lang = lang_value if lang_value in LANGS else "en"
         view = view_value if view_value in CHOICES["view"][0] else "live"
     if trigger == ids.TABS + ".value" and store is not None:
-        # only the link changes: the tab's own callback draws it
+        # the link changes, and the tab shown gets the state: its own callback draws it
         params, _ = parse_query(search)
         query = encode_query(params, lang=lang, view=view)
         return (query if query != (search or "") else no_update,
-                *[no_update] * (N_OUTPUTS - 1))
+                *[no_update] * (N_OUTPUTS - 3), *_tab_stores(view, store))
     if from_url:
         params, messages = parse_query(search, lang)
         messages += parse_choices(search, lang)[1]
@@ -176,7 +176,14 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store,
     store_out = {"curves": curves_key, "grid": grid_key, "lang": lang, "params": params}
     ro = readouts(res, lang) if first else apply_updates(Patch(), readout_updates(res, lang))
     return (url_out, *ctrl, *figs, ro, _message(messages, lang),
-            ba_label(params["ba"], lang), store_out, *choice_out)
+            ba_label(params["ba"], lang), store_out, *choice_out, *_tab_stores(view, store_out))
+
+
+def _tab_stores(view: str, store: dict) -> list:
+    """The state for the paper and equations tabs' stores: only the tab shown gets it, so
+    the other tab's callback does not run (a browser-side gate here cost ~25 ms a step)."""
+    return [store if view == "paper" else no_update,
+            store if view == "equations" else no_update]
 
 
 def _message(messages: list[str], lang: str = "en") -> list:
@@ -200,6 +207,7 @@ OUTPUTS = (
     Output(ids.GRAPH_ACCEL, "figure"), Output(ids.READOUTS, "children"),
     Output(ids.MESSAGE, "children"), Output(ids.BA_VALUE, "children"),
     Output(ids.VIEW_STORE, "data"), Output(ids.LANG_SWITCH, "value"), Output(ids.TABS, "value"),
+    Output(ids.PAPER_STORE, "data"), Output(ids.EQUATIONS_STORE, "data"),
 )
 N_OUTPUTS = len(OUTPUTS)
 
@@ -281,14 +289,7 @@ def register(app) -> None:
                          [o["id"]["key"] for o in outs[0]],
                          [o["id"]["index"] for o in outs[1]])
 
-    # The tabs' own callbacks run only while their tab is shown: the browser passes the
-    # view store on to a tab's store then, and not otherwise (assets/suspdash.js).
-    for store in (ids.PAPER_STORE, ids.EQUATIONS_STORE):
-        app.clientside_callback(
-            ClientsideFunction("suspdash", "gate"), Output(store, "data"),
-            Input(ids.VIEW_STORE, "data"), Input(ids.TABS, "value"),
-            State(store, "id"), prevent_initial_call=True)
-
+    # The tabs' own callbacks run only while their tab is shown (see _tab_stores).
     paper_out = [Output(ids.paper_graph(k) + suffix, prop) for k in ids.PAPER_KEYS
                  for suffix, prop in (("", "figure"), ("-caption", "children"))]
     app.callback(*paper_out, Input(ids.PAPER_STORE, "data"),

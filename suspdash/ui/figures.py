@@ -246,7 +246,7 @@ def locus_updates(res: Results, curves: bool, lang: str = "en"):
     if res.params["ba"] > 0:
         cp = res.reg.poles
         out += [(("data", 3, "x"), cp.real.tolist()), (("data", 3, "y"), cp.imag.tolist()),
-                (("data", 3, "name"), tr(lang, "current_ba_is", ba=fmt(res.params["ba"])))]
+                (("data", 3, "name"), tr(lang, "current_ba"))]
         left = xr[0]
         for lam in cp:
             if lam.real < left:   # the fast real pole beyond the view: say where it is
