@@ -16,6 +16,12 @@ from .comfort import (
     wk_response,
 )
 from .errors import ParameterError
+from .frequency import (
+    acceleration_response,
+    acceleration_spectrum,
+    acceleration_state_space,
+    half_sine_spectrum,
+)
 from .lq import LQ_FORMS, LQResult, lq_regulate
 from .model import Suspension
 from .regulator import (
@@ -46,12 +52,16 @@ __all__ = [
     "ResponseMetrics",
     "Suspension",
     "ZetaSweep",
+    "acceleration_response",
+    "acceleration_spectrum",
+    "acceleration_state_space",
     "comfort_bands",
     "comfort_metrics",
     "critical_ba",
     "default_duration",
     "half_sine_force",
     "half_sine_response",
+    "half_sine_spectrum",
     "lq_regulate",
     "regulate",
     "regulate_zeta",

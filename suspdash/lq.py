@@ -152,7 +152,9 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
     |λ| = ω(1 + b/(am²))^{−1/4} (f_q ∝ (b/a)^{−1/4}) while ζ_q → 1/√2 with
     ζ_q² − ½ = −(½ − ζ²)/√(1+β) (rate (b/a)^{−1/2}; from below for ζ < 1/√2, from above
     for ζ > 1/√2, constant at ζ = 1/√2). The static stroke under a constant force grows as
-    √(1+β): unbounded — the reason for ``"stroke"``.
+    √(1+β): unbounded — the reason for ``"stroke"``. Since 1 − 2ζ_q² = (1 − 2ζ²)/√(1+β),
+    the peak of |ẋ₂/f| (:func:`suspdash.acceleration_response`) stays at the passive
+    f_n/√(1 − 2ζ²) for every b/a (ζ < 1/√2) while its height falls towards 1/m.
 
     **Stroke weight**: σ is q_s relative to b, normalised by ω⁴ so it is dimensionless:
     the cost is b[(ẋ₂ − f/m)² + σ(ω²x₁)²] + au², stroke measured as the acceleration the
