@@ -295,8 +295,12 @@ def _vline(x: float, color: str, dash: str) -> dict:
 
 
 def _vlabel(x: float, text: str, color: str, y: float) -> dict:
+    """A label beside a vertical line at b/a = x; left of the line in the right part of
+    the axis, so that it is not cut off at the edge."""
+    right = math.log10(x) > 6.0
     return {"x": math.log10(x), "xref": "x", "y": y, "yref": "paper", "text": text,
-            "showarrow": False, "xanchor": "left", "xshift": 4,
+            "showarrow": False, "xanchor": "right" if right else "left",
+            "xshift": -4 if right else 4,
             "font": {"color": color, "size": 13}, "bgcolor": "rgba(255,255,255,0.85)"}
 
 

@@ -397,7 +397,7 @@ def _note(text: str, x: float, y: float, color: str, *, xref="x", yref="paper",
           xanchor="left", yanchor="middle") -> dict:
     """A label; on a log axis ``x`` or ``y`` is log₁₀ of the value (Plotly's convention)."""
     return {"x": x, "y": y, "xref": xref, "yref": yref, "text": text, "showarrow": False,
-            "xanchor": xanchor, "yanchor": yanchor, "xshift": 4 if xanchor == "left" else 0,
+            "xanchor": xanchor, "yanchor": yanchor, "xshift": {"left": 4, "right": -4}.get(xanchor, 0),
             "font": {"color": color, "size": 13}, "bgcolor": "rgba(255,255,255,0.85)"}
 
 
@@ -415,8 +415,9 @@ def _ba_lines(core: _Core, T: dict, label_y: float = 0.02) -> tuple[list, list]:
                            yanchor="bottom"))
     if SWEEP_BA[0] < crit < SWEEP_BA[-1]:
         shapes.append(_vline(crit, GREEN, "dot"))
+        right = math.log10(crit) > 6.0          # left of the line near the axis' end
         notes.append(_note(f"{T['critical']} {fmt(crit)} kg²", math.log10(crit), 0.98, GREEN,
-                           yanchor="top"))
+                           yanchor="top", xanchor="right" if right else "left"))
     return shapes, notes
 
 
