@@ -397,7 +397,8 @@ def _note(text: str, x: float, y: float, color: str, *, xref="x", yref="paper",
           xanchor="left", yanchor="middle") -> dict:
     """A label; on a log axis ``x`` or ``y`` is log₁₀ of the value (Plotly's convention)."""
     return {"x": x, "y": y, "xref": xref, "yref": yref, "text": text, "showarrow": False,
-            "xanchor": xanchor, "yanchor": yanchor, "xshift": {"left": 4, "right": -4}.get(xanchor, 0),
+            "xanchor": xanchor, "yanchor": yanchor,
+            "xshift": {"left": 4, "right": -4}.get(xanchor, 0),
             "font": {"color": color, "size": 13}, "bgcolor": "rgba(255,255,255,0.85)"}
 
 
