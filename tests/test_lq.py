@@ -212,14 +212,21 @@ def test_lqry_convention_by_hand():
 @example(300.0, 1.0, 0.3, 0.0)
 def test_without_feedthrough_true_is_the_paper(m, f_n, zeta, ba):
     """D = 0 makes N = 0, R = a: (b) reproduces (a) exactly — bit for bit in the gains and
-    everything from the poles on (the same steps as regulate), P to rounding (its (1,1)
-    entry is rationalised differently: measured worst 2 ulp)."""
+    everything from the poles on for a sweep (the same steps as regulate's vectorised body),
+    P to rounding (its (1,1) entry is rationalised differently: measured worst 2 ulp). For
+    one b/a regulate takes its Python-float path (math.hypot), so there: 4 ulp."""
     s = sd.Suspension(m, f_n, zeta)
-    r = lq_regulate(s, ba, "true", feedthrough=False)
-    p = sd.regulate(s, ba)
+    fields = ("k1", "k2", "poles", "omega_q", "f_q", "zeta_q", "f_dq")
+    r = lq_regulate(s, [ba, 2 * ba], "true", feedthrough=False)
+    p = sd.regulate(s, np.array([ba, 2 * ba]))
     assert r.feedthrough is False
-    for name in ("k1", "k2", "poles", "omega_q", "f_q", "zeta_q", "f_dq"):
+    for name in fields:
         np.testing.assert_array_equal(getattr(r, name), getattr(p, name), err_msg=name)
+    np.testing.assert_allclose(r.P, p.P, rtol=8 * EPS, atol=0)
+    r, p = lq_regulate(s, ba, "true", feedthrough=False), sd.regulate(s, ba)
+    for name in fields:
+        np.testing.assert_allclose(getattr(r, name), getattr(p, name), rtol=4 * EPS, atol=0,
+                                   err_msg=name)
     np.testing.assert_allclose(r.P, p.P, rtol=8 * EPS, atol=0)
     assert r.b_eff == pytest.approx(ba) and r.R_eff == 1.0
 
