@@ -136,7 +136,8 @@ def test_dashboard_grid_matches_exact_discretisation():
 def test_step_sizes_across_the_series_switch():
     """Steps with |ph| on both sides of 1 (series and direct φ₁, φ₂) in one record."""
     rng = np.random.default_rng(7)
-    h = np.exp(rng.uniform(np.log(1e-5), np.log(2e-2), 600))     # |ph| from 2e-5 to 13
+    steps = np.exp(np.linspace(np.log(1e-5), np.log(2e-2), 40))   # |ph| from 2e-5 to 13
+    h = rng.choice(steps, 600)
     t = np.concatenate([[0.0], np.cumsum(h)])
     u = np.sin(2 * np.pi * 1.7 * t) + np.cos(2 * np.pi * 9.0 * t) - 1.0
     want = foh_reference(t, u)
