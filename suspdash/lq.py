@@ -50,7 +50,7 @@ class LQResult:
     ba: np.ndarray         #: weight ratio b/a [kg²]
     a: float               #: energy weight a [1/(N²·s)]
     stroke: float          #: stroke weight ratio σ = q_s/(bω⁴) [-]
-    P: np.ndarray          #: stabilising CARE solution, scales with a [1/(m²·s) … as (2·6)]
+    P: np.ndarray          #: stabilising CARE solution: J = x₀ᵀPx₀ for f = 0; scales with a
     K: np.ndarray          #: gain (k₁, k₂), u = −Kx [N/m, N·s/m]
     k1: np.ndarray         #: displacement gain [N/m]
     k2: np.ndarray         #: velocity gain [N·s/m]
@@ -121,7 +121,7 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
     (completing the square: b(C₂x + u/m)² + au² = b_eff(C₂x)² + R(u + (b/(mR))C₂x)²).
     This is the issue's "effective weight": b_eff = b/(1 + b/(am²)), i.e.
     1/b_eff = 1/b + 1/(am²), b in series with am². It saturates at am² because the
-    actuator can cancel the passive acceleration exactly (u = mC₂x, ẋ₂ = f/m) at the energy
+    actuator can cancel the passive acceleration exactly (u = −mC₂x, ẋ₂ = f/m) at the energy
     cost a·u²; a larger b only raises R. Without feedthrough b_eff = b and R = a.
 
     For a companion Ā = [[0, 1], [−ā₀, −ā₁]], B = (0, 1/m)ᵀ, ρ = 1/(m²R) and
