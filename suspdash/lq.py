@@ -61,7 +61,7 @@ class LQResult:
     f_q: np.ndarray        #: controlled natural frequency ω_q/(2π) [Hz]
     zeta_q: np.ndarray     #: −Re(λ₁ + λ₂)/(2ω_q) [-]; > 1 when overdamped
     f_dq: np.ndarray       #: damped frequency |Im λ|/(2π) [Hz]; 0 when not underdamped
-    b_eff: np.ndarray      #: weight on (C₂x)² after the substitution, Q̄ = b_eff CᵀC + q_s e₁e₁ᵀ
+    b_eff: np.ndarray      #: Q̄ = b_eff CᵀC + q_s e₁e₁ᵀ: b/(1 + b/(am²)) with D, b without [s³/m²]
     R_eff: np.ndarray      #: R = a + b/m² with feedthrough, a without [1/(N²·s)]
     q_s: np.ndarray        #: stroke weight σbω⁴ [1/(m²·s)]
 
