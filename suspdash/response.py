@@ -486,27 +486,54 @@ def _lyapunov_companion(wq2: float, D: float, q00: float, q01: float,
 
 #: 8-point Gauss–Legendre nodes and weights on [−1, 1].
 _GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(8)
-#: Nodes of the first 256 panels over the half width of a panel (:func:`_cost_nodes`).
+#: Nodes (over the half width of a panel) and weights of the first 256 panels.
 _UNIT_NODES = np.add.outer(2.0 * np.arange(256) + 1.0, _GL_NODES)
+_UNIT_WEIGHTS = np.tile(_GL_WEIGHTS, 256)
+#: A mode is negligible after this many of its decay times: e^−40 ≈ 4e-18.
+_DECAY_TIMES = 40.0
 
 
-def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, float]:
-    """Composite 8-point Gauss–Legendre nodes on [0, τ] and the half width of a panel (the
-    weights are half·_GL_WEIGHTS on each panel).
-
-    Panels are no wider than 2 over the fastest rate, so the quadrature of the
-    smooth integrand is exact to rounding.
-    """
-    fastest = max(math.sqrt(loop.wq2) + loop.D, loop.Om)
-    panels = max(1, math.ceil(loop.tau * fastest / 2.0))
-    half = 0.5 * loop.tau / panels
+def _panels(t0: float, t1: float, rate: float) -> tuple[np.ndarray, np.ndarray]:
+    """Gauss–Legendre nodes and weights of panels no wider than 2/rate on [t0, t1]."""
+    panels = max(1, math.ceil((t1 - t0) * rate / 2.0))
+    half = 0.5 * (t1 - t0) / panels
     if panels <= _UNIT_NODES.shape[0]:
-        return (_UNIT_NODES[:panels] * half).ravel(), half
-    return (np.add.outer(2.0 * np.arange(panels) + 1.0, _GL_NODES) * half).ravel(), half
+        nodes = _UNIT_NODES[:panels].ravel() * half
+        weights = _UNIT_WEIGHTS[:panels * _GL_WEIGHTS.size] * half
+    else:
+        nodes = np.add.outer(2.0 * np.arange(panels) + 1.0, _GL_NODES).ravel() * half
+        weights = np.tile(_GL_WEIGHTS, panels) * half
+    return (nodes + t0 if t0 else nodes), weights
+
+
+def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, np.ndarray]:
+    """Composite 8-point Gauss–Legendre nodes and weights on [0, τ].
+
+    The integrand is a quadratic form of x(t): products of the closed-loop modes and the
+    forced sinusoid. Panels are no wider than 2 over the fastest rate while the fastest
+    mode lives (40 of its decay times), then no wider than 2 over the rates that remain,
+    so the quadrature is exact to rounding without 10⁶ panels for a fast, strongly damped
+    loop under a long pulse.
+    """
+    D, wq2, Om, tau = loop.D, loop.wq2, loop.Om, loop.tau
+    fastest = max(math.sqrt(wq2) + D, Om)
+    if D <= 0:                                     # undamped: nothing ever decays
+        return _panels(0.0, tau, fastest)
+    j2 = wq2 - D * D
+    if j2 > 0:            # a damped pair: both modes decay at D; the forced part remains
+        t_fast, slow = _DECAY_TIMES / D, Om
+    else:                 # a real pair: the fast mode decays at D + μ, the slow one stays
+        mu = math.sqrt(-j2)
+        t_fast, slow = _DECAY_TIMES / (D + mu), max(Om, wq2 / (D + mu))
+    if t_fast >= tau or slow >= fastest:
+        return _panels(0.0, tau, fastest)
+    n1, w1 = _panels(0.0, t_fast, fastest)
+    n2, w2 = _panels(t_fast, tau, slow)
+    return np.concatenate([n1, n2]), np.concatenate([w1, w2])
 
 
 def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
-          half: float, x_tau: tuple[float, float]) -> float:
+          weights: np.ndarray, x_tau: tuple[float, float]) -> float:
     """J = ∫₀^∞ (b·y₂² + a·u²) dt of (2·4) along the response, b = (b/a)·a.
 
     [0, τ]: the quadrature of :func:`_cost_nodes` over the states ``x_nodes``;
@@ -521,7 +548,7 @@ def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
     rb, ra = math.sqrt(b), math.sqrt(a)
     r = np.array([[rb * c0, rb * c1], [ra * k1, ra * k2]]) @ x_nodes   # √b·y₂, −√a·u
     r *= r
-    during = half * float((r.reshape(-1, _GL_WEIGHTS.size) @ _GL_WEIGHTS).sum())
+    during = float((r[0] + r[1]) @ weights)
     x1, x2 = x_tau
     if (x1 == 0 and x2 == 0) or (b == 0 and k1 == 0 and k2 == 0):  # nothing left or priced
         return during
@@ -687,7 +714,7 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     controlled = bool(resp.k1 or resp.k2)
     # one evaluation of the closed form: the cost quadrature's nodes and three probes
     # around each sampled maximum (the true peak lies between samples)
-    t_cost, half = _cost_nodes(loop)
+    t_cost, w_cost = _cost_nodes(loop)
     w_acc, w_x1 = np.abs(acc), np.abs(resp.displacement)
     p_acc = _peak_probes(t, w_acc, tau)
     p_x1 = _peak_probes(t, w_x1, tau, 1)
@@ -736,5 +763,5 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
         peak_stroke=stroke,
         peak_control=control,
         settling_time=settling,
-        cost=_cost(resp, ba, a, x_nodes, half, (x1_tau, x2_tau)),
+        cost=_cost(resp, ba, a, x_nodes, w_cost, (x1_tau, x2_tau)),
     )

@@ -368,6 +368,11 @@ COST_CASES = [  # (id, suspension, b/a of the loop, b/a of the price, a, f_in)
     ("eq3-7-critical", TABLE_4_1, CRIT, None, 1.0, 2.0),
     ("overdamped-zeta2-ba1e5", OVERDAMPED, 1e5, None, 1.0, 2.0),
     ("zeta0-controlled-ba1e5", UNDAMPED, 1e5, None, 1.0, 2.0),
+    # slider corners where the fast mode dies long before a long pulse ends (graded panels)
+    ("corner-zeta2-m50-fn5-ba1e10-fin0.1", sd.Suspension(50.0, 5.0, 2.0), 1e10, None, 1.0, 0.1),
+    ("corner-zeta0.3-m50-fn5-ba1e10-fin0.1", sd.Suspension(50.0, 5.0, 0.3), 1e10, None, 1.0,
+     0.1),
+    ("corner-zeta0-m50-fn0.2-ba1e8-fin0.1", sd.Suspension(50.0, 0.2, 0.0), 1e8, None, 1.0, 0.1),
 ]
 
 
