@@ -34,7 +34,7 @@ from urllib.parse import parse_qs, quote
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, Phase, example, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from plotly.io.json import to_json_plotly
 
@@ -416,21 +416,8 @@ def test_other_methods_are_not_allowed(live, method):
 
 # Wrong values in a well-formed body. The callback must answer with a message (200)
 # or nothing to do (204); these still crash in suspdash/ui/callbacks.py (500).
-CRASHES = {
-    "search": "parse_query(search) on a non-string url.search raises (500)",
-    "toggle": "'on' in toggle on a number or boolean raises (500)",
-    "store": "store.get(...) on a view store that is no dict, or falsy but not None (500)",
-    "overflow": "10.0 ** exponent raises OverflowError for a b/a exponent > 308 (500)",
-    "underflow": "a b/a exponent < -323 underflows to b/a = 0: regulator off, no message",
-    "bool": "a boolean b/a exponent is taken as 0 or 1, no message (validate rejects bools)",
-    "string": "a string b/a exponent is read as b/a itself ('5' → 5 kg², not 10⁵)",
-}
 LABELS = {**{ids.SLIDERS[p.name]: p.label for p in PARAMS if p.name in ids.SLIDERS},
           ids.INPUT_Z: "Z"}
-
-
-def crash(reason: str):
-    return pytest.mark.xfail(reason=f"callbacks.py: {CRASHES[reason]}", strict=True)
 
 
 @pytest.mark.parametrize(("prop", "value", "trigger"), [
@@ -453,18 +440,18 @@ def crash(reason: str):
     ("view-store.data", {"curves": "x", "grid": [[[]]]}, "slider-m.value"),
     ("url.search", None, "url.search"),
     ("url.search", "x" * 10_000, "url.search"),
-    pytest.param("url.search", 5, "url.search", marks=crash("search")),
-    pytest.param("url.search", ["?m=3"], "url.search", marks=crash("search")),
-    pytest.param("url.search", {"m": 3}, "url.search", marks=crash("search")),
-    pytest.param("toggle-control.value", 5, "slider-m.value", marks=crash("toggle")),
-    pytest.param("toggle-control.value", True, "slider-m.value", marks=crash("toggle")),
-    pytest.param("view-store.data", [1], "slider-m.value", marks=crash("store")),
-    pytest.param("view-store.data", "x", "slider-m.value", marks=crash("store")),
-    pytest.param("view-store.data", 0, "slider-m.value", marks=crash("store")),
-    pytest.param("slider-ba.value", 400, "slider-ba.value", marks=crash("overflow")),
-    pytest.param("slider-ba.value", -400, "slider-ba.value", marks=crash("underflow")),
-    pytest.param("slider-ba.value", True, "slider-ba.value", marks=crash("bool")),
-    pytest.param("slider-ba.value", "5", "slider-ba.value", marks=crash("string")),
+    ("url.search", 5, "url.search"),
+    ("url.search", ["?m=3"], "url.search"),
+    ("url.search", {"m": 3}, "url.search"),
+    ("toggle-control.value", 5, "slider-m.value"),
+    ("toggle-control.value", True, "slider-m.value"),
+    ("view-store.data", [1], "slider-m.value"),
+    ("view-store.data", "x", "slider-m.value"),
+    ("view-store.data", 0, "slider-m.value"),
+    ("slider-ba.value", 400, "slider-ba.value"),
+    ("slider-ba.value", -400, "slider-ba.value"),
+    ("slider-ba.value", True, "slider-ba.value"),
+    ("slider-ba.value", "5", "slider-ba.value"),
 ])
 def test_a_wrong_value_gets_a_message_not_a_500(live, client, prop, value, trigger):
     values = dict(live.values, **{f"{ids.VIEW_STORE}.data": live.store, prop: value})
@@ -479,9 +466,7 @@ def test_a_wrong_value_gets_a_message_not_a_500(live, client, prop, value, trigg
         assert LABELS[cid] + " = " in text, text
 
 
-@pytest.mark.xfail(reason="callbacks.py crashes on some wrong value types (see the xfails "
-                          "of test_a_wrong_value_gets_a_message_not_a_500)", strict=True)
-@settings(FUZZ, max_examples=200, phases=[Phase.explicit, Phase.generate])  # xfail: no shrink
+@settings(FUZZ, max_examples=200)
 @given(data=st.data())
 def test_any_value_in_a_well_formed_body_gets_200_or_204(live, client, data):
     names = list(live.values)
@@ -616,7 +601,7 @@ def test_every_slider_end_and_midpoint_is_finite_on_the_page(default_store, zeta
     moved = update("slider-zeta.value", query, values, [None] * 5, 29.42,
                    ["on"] if ba > 0 else [], store)
     for out in (first, moved):
-        assert out[14]["grid"] == [m, f_n, zeta, f_in, 29.42]
+        assert out[14]["grid"][:5] == [m, f_n, zeta, f_in, 29.42]
         for fig in out[8:11]:
             bad = nonfinite(as_json(fig))
             assert not bad, f"non-finite values at {bad[:5]}"

@@ -70,6 +70,23 @@ def ba_label(ba: float, lang: str = "en") -> str:
     return tr(lang, "ba_off") if ba == 0 else f"= {fmt(ba)} kg²"
 
 
+def _ba_from_slider(exponent, link_ba: float):
+    """b/a [kg²] from the slider's exponent, for :func:`validate` to check.
+
+    The slider still where the link put it keeps the link's exact b/a
+    (10**log10(3e4) is 30000.00000000001). Anything but a plain finite number, or an
+    exponent whose power leaves the floats, comes back as text such as '10^400', so that
+    validate rejects it by name instead of overflowing or reading '5' as 5 kg².
+    """
+    if isinstance(exponent, bool) or not isinstance(exponent, (int, float)):
+        return exponent if exponent is None else f"10^{exponent!s:.40}"
+    if not math.isfinite(exponent) or not -300.0 <= exponent <= 300.0:
+        return f"10^{exponent:g}"
+    if link_ba > 0 and exponent == ba_to_exponent(link_ba):
+        return link_ba
+    return ba_from_exponent(exponent)
+
+
 def read_controls(trigger, search, values, drags, Z, toggle, lang: str = "en"):
     """Parameters from the controls (falling back to the URL's), and messages.
 
@@ -80,17 +97,14 @@ def read_controls(trigger, search, values, drags, Z, toggle, lang: str = "en"):
     params, messages = {}, []
     for name, sid, value, drag in zip(SLIDER_ORDER, SLIDER_IDS, values, drags, strict=True):
         raw = drag if (trigger == sid + ".drag_value" and drag is not None) else value
-        if name == "ba" and isinstance(raw, (int, float)) and math.isfinite(raw):
-            # the slider still where the link put it: keep the link's exact b/a
-            # (10**log10(3e4) is 30000.00000000001)
-            exact = base["ba"] > 0 and raw == ba_to_exponent(base["ba"])
-            raw = base["ba"] if exact else ba_from_exponent(raw)
+        if name == "ba":
+            raw = _ba_from_slider(raw, base["ba"])
         x, msg = validate(name, raw, lang)
         if msg:
             messages.append(msg + tr(lang, "msg_keep"))
         params[name] = base[name] if x is None else x
     if trigger not in (ids.SLIDER_BA + ".value", ids.SLIDER_BA + ".drag_value") \
-            and "on" not in (toggle or []):
+            and "on" not in (toggle if isinstance(toggle, list) else []):
         params["ba"] = 0.0
     x, msg = validate("Z", Z, lang)
     if msg:
@@ -109,6 +123,11 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store,
     messages = []
     set_controls = False
     write_url = True
+    # what comes back from the browser is checked for shape first (a forged request may
+    # send anything): a search that is no string reads as none, a store that is no dict
+    # as a first render
+    search = search if isinstance(search, str) else ""
+    store = store if isinstance(store, dict) else None
     if trigger is not None and trigger.endswith(".drag_value"):
         i = SLIDER_IDS.index(trigger.split(".")[0])
         if drags[i] is None or drags[i] == values[i]:
