@@ -27,6 +27,7 @@ __all__ = [
     "HalfSineResponse",
     "ResponseMetrics",
     "default_duration",
+    "gain_response",
     "half_sine_force",
     "half_sine_response",
     "response_grid",
@@ -473,6 +474,69 @@ def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
         t=t, force=_force(t, loop.Om, loop.tau, Z, pulse), control=control,
         displacement=x1, velocity=x2, acceleration=acc, regulator=reg, _loop=loop,
     )
+
+
+def gain_response(s: Suspension, k1: float, k2: float, f_in: float, Z: float = 29.42,
+                  t=None) -> HalfSineResponse:
+    """Response to the half-sine axle force under any state feedback u = −k₁x₁ − k₂x₂.
+
+    The closed loop is the same second-order system as (3·5) with ω_q² = ω² + k₁/m and
+    2D = 2ζω + k₂/m, so the closed form of :func:`half_sine_response` applies unchanged;
+    this serves regulators that are not the paper's (e.g. :func:`suspdash.lq_regulate`).
+
+    Parameters
+    ----------
+    s : Suspension
+    k1 : float
+        Displacement gain [N/m]; ω² + k₁/m must be > 0.
+    k2 : float
+        Velocity gain [N·s/m]; 2ζω + k₂/m must be > 0.
+    f_in, Z, t
+        As for :func:`half_sine_response`; the default window is τ + min(6/σ, 10/f_q).
+
+    Returns
+    -------
+    HalfSineResponse
+        ``ba`` is NaN and ``regulator`` None: no b/a made these gains. Price it with
+        ``response_metrics(resp, ba=...)``.
+
+    Raises
+    ------
+    ParameterError
+        If a gain is not finite or the closed loop is not asymptotically stable.
+    """
+    if not isinstance(s, Suspension):
+        raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
+    k1 = check_scalar(k1, "k1", "N/m")
+    k2 = check_scalar(k2, "k2", "N·s/m")
+    f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
+    Z = check_scalar(Z, "Z", "N")
+    om = s.omega
+    wq2 = om * om + k1 / s.m
+    D = s.zeta * om + 0.5 * k2 / s.m
+    if not wq2 > 0:
+        raise ParameterError("k1", "N/m", f"> −mω² = {-s.m * om * om:.6g} (a stable loop)", k1)
+    if not D > 0:
+        raise ParameterError("k2", "N·s/m", f"> −2ζmω = {-2 * s.zeta * s.m * om:.6g} "
+                             "(a stable loop)", k2)
+    Om, tau = 2.0 * math.pi * f_in, 0.5 / f_in
+    if t is None:
+        j2 = wq2 - D * D
+        slowest = D if j2 >= 0 else wq2 / (D + math.sqrt(-j2))
+        tail = min(MAX_PERIODS * 2.0 * math.pi / math.sqrt(wq2), DECAY_E_FOLDS / slowest)
+        t = np.linspace(0.0, tau + tail, DEFAULT_SAMPLES)
+    else:
+        t = check_array(t, "t", "s")
+        if t.ndim == 0:
+            t = t.reshape(1)
+    loop = _Loop(D, wq2, Om, tau, Z * Om / s.m, k1, k2)
+    (x1, x2, acc), _, pulse = _states(loop, t)
+    control = x1 * -k1
+    control -= k2 * x2
+    return HalfSineResponse(
+        suspension=s, ba=math.nan, f_in=f_in, Z=Z, tau=tau, k1=k1, k2=k2, t=t,
+        force=_force(t, Om, tau, Z, pulse), control=control, displacement=x1, velocity=x2,
+        acceleration=acc, regulator=None, _loop=loop)
 
 
 def _lyapunov_companion(wq2: float, D: float, q00: float, q01: float,

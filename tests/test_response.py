@@ -562,3 +562,48 @@ def test_rms_acceleration(s, ba, f_in):
     integral = dt * (np.sum(ref**2) - 0.5 * (ref[0] ** 2 + ref[-1] ** 2))
     want = math.sqrt(integral / (t[-1] - t[0]))
     assert sd.response_metrics(resp).rms_acceleration == pytest.approx(want, rel=1e-6)
+
+
+@pytest.mark.parametrize(("s", "k1", "k2", "f_in"), [
+    (TABLE_4_1, 5365.0, 1302.0, 2.0),            # about the paper's gains at b/a = 1e5
+    (TABLE_4_1, -2000.0, -300.0, 1.0),           # softer and less damped, still stable
+    (OVERDAMPED, 4e4, 9e3, 3.0),                 # a real pair
+    (UNDAMPED, 1000.0, 500.0, 0.7),
+])
+def test_gain_response_matches_ode(s, k1, k2, f_in):
+    """Any stable state feedback u = −k₁x₁ − k₂x₂, against an ODE integration in two pieces."""
+    resp = sd.gain_response(s, k1, k2, f_in, Z_TABLE)
+    A_cl = s.A - s.B @ np.array([[k1, k2]])
+    tau = 0.5 / f_in
+    t = resp.t
+    on = t <= tau
+
+    def rhs(tt, x, pulse):
+        f = Z_TABLE * math.sin(math.pi * tt / tau) if pulse else 0.0
+        return A_cl @ x + s.B[:, 0] * f
+
+    kw = {"rtol": 1e-12, "atol": 1e-15, "method": "DOP853"}
+    p1 = solve_ivp(rhs, (0, tau), [0.0, 0.0], t_eval=np.append(t[on], tau), args=(True,), **kw)
+    p2 = solve_ivp(rhs, (tau, t[-1]), p1.y[:, -1], t_eval=t[~on], args=(False,), **kw)
+    x = np.concatenate([p1.y[:, :-1], p2.y], axis=1)
+    acc = A_cl[1] @ x + np.where(on, Z_TABLE * np.sin(math.pi * t / tau), 0.0) / s.m
+    peak = np.max(np.abs(acc))
+    assert np.max(np.abs(resp.acceleration - acc)) <= 1e-9 * peak
+    np.testing.assert_allclose(resp.control, -(k1 * x[0] + k2 * x[1]), rtol=0,
+                               atol=1e-9 * np.max(np.abs(resp.control)))
+    assert math.isnan(resp.ba) and resp.regulator is None
+
+
+def test_gain_response_equals_the_regulators_response():
+    reg = sd.regulate(TABLE_4_1, 1e5)
+    a = sd.half_sine_response(TABLE_4_1, 1e5, 2.0, Z_TABLE)
+    b = sd.gain_response(TABLE_4_1, float(reg.k1), float(reg.k2), 2.0, Z_TABLE, a.t)
+    np.testing.assert_allclose(b.acceleration, a.acceleration, rtol=0,
+                               atol=1e-13 * np.max(np.abs(a.acceleration)))
+
+
+@pytest.mark.parametrize(("k1", "k2", "name"), [(-1e9, 0.0, "k1"), (0.0, -1e9, "k2"),
+                                                (math.nan, 0.0, "k1"), (0.0, math.inf, "k2")])
+def test_gain_response_rejects_unstable_or_bad_gains(k1, k2, name):
+    with pytest.raises(sd.ParameterError, match=name):
+        sd.gain_response(TABLE_4_1, k1, k2, 2.0)
