@@ -36,6 +36,7 @@ LINK = "?zeta=0.45&m=420&fn=1.3&ba=30000&fin=1.5&Z=20"
 
 #: ASCII words that are names, units or symbols in both languages.
 ALLOWED_WORDS = {"suspdash", "English", "CSV", "JSON", "HTML", "zip", "docs", "errata", "RMS",
+                 "ISO", "VDV", "MTVV", "min",
                  "rad", "Hz", "kg", "sin", "cos", "exp"}
 
 # Every text node that is rendered (HTML and SVG), in document order.
@@ -59,6 +60,9 @@ _VISIBLE_TEXT_JS = """
 
 PAPER_OR_EQUATIONS_SHOWN_JS = """
 (tab) => {
+  if (tab === 'tab_design') return !!document.querySelector('#design-readouts table')
+    && Array.from(document.querySelectorAll('.design .js-plotly-plot'))
+      .every((gd) => gd._fullData && gd._fullData.length > 1);
   if (tab !== 'tab_paper') return !!document.querySelector('#equations mjx-container');
   const gds = Array.from(document.querySelectorAll('.paper .js-plotly-plot'));
   return gds.length === 14 && gds.every((gd) => gd._fullData && gd._fullData.length > 0);
@@ -150,7 +154,7 @@ def test_switching_language_translates_every_visible_string_and_keeps_every_numb
     assert row_numbers(readout_cells(page)) == row_numbers(en_cells)
     assert len(en_cells) >= 15
     # the other tabs, in Japanese
-    for tab in ("tab_paper", "tab_equations"):
+    for tab in ("tab_paper", "tab_equations", "tab_design"):
         show_tab(page, tab.replace("_", "-"), tr("ja", tab))
         page.wait_for_function(PAPER_OR_EQUATIONS_SHOWN_JS, arg=tab)
         words = english_words(visible_text(page))

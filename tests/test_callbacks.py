@@ -330,21 +330,21 @@ def test_a_tab_change_only_writes_the_link():
     out = update("tabs.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"], store,
                  "en", "paper")
     assert out[URL] == DEFAULT_QUERY + "&view=paper"
-    assert all(o is no_update for o in out[1:-2])
-    assert out[-2] == store and out[-1] is no_update     # the paper tab gets the state
+    assert all(o is no_update for o in out[1:-3])
+    assert out[-3] == store and out[-2:] == (no_update, no_update)   # the paper tab's state
 
 
 def test_only_the_tab_shown_gets_the_state():
-    for view, shown in (("live", (False, False)), ("paper", (True, False)),
-                        ("equations", (False, True))):
+    for view, shown in (("live", (False, False, False)), ("paper", (True, False, False)),
+                        ("equations", (False, True, False)), ("design", (False, False, True))):
         out = first_render(DEFAULT_QUERY + ("" if view == "live" else f"&view={view}"))
-        assert [o is not no_update for o in out[-2:]] == list(shown), view
+        assert [o is not no_update for o in out[-3:]] == list(shown), view
         if view != "live":
-            assert out[-2 if view == "paper" else -1] == out[STORE]
+            assert out[-3 + ["paper", "equations", "design"].index(view)] == out[STORE]
         moved = update("slider-ba.value", out[URL] if out[URL] is not no_update else
                        DEFAULT_QUERY, [0.3, 300, 1, 6.0, 2], NO_DRAG, 29.42, ["on"], out[STORE],
                        "en", view)
-        assert [o is not no_update for o in moved[-2:]] == list(shown), view
+        assert [o is not no_update for o in moved[-3:]] == list(shown), view
 
 
 def test_a_link_sets_the_language_and_the_tab():

@@ -14,7 +14,8 @@ from suspdash.ui.layout import build_layout
 from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_choices, parse_query
 
 #: ASCII words that are names, units or symbols in both languages.
-ALLOWED_WORDS = {"suspdash", "CSV", "JSON", "HTML", "zip", "Fig", "docs", "errata", "RMS",
+ALLOWED_WORDS = {"suspdash", "CSV", "JSON", "HTML", "zip", "Fig", "docs", "errata", "RMS", "ISO",
+                 "VDV", "MTVV",
                  "rad", "Hz", "kg", "N", "s", "m"}
 ENGLISH_WORD = re.compile(r"[A-Za-z]{3,}")
 
@@ -63,12 +64,12 @@ def test_the_language_callback_translates_every_span_of_the_layout():
     keys = _i18n_keys(build_layout())
     assert len(keys) >= 15 and len(set(keys)) == len(keys)
     for lang in ("en", "ja"):
-        texts, labels, titles, *tabs, toggle, speeds = translate(lang, keys, [*PRESETS,
-                                                                              "defaults"])
+        texts, labels, titles, *tabs, toggle, speeds, forms, wk = translate(
+            lang, keys, [*PRESETS, "defaults"])
         assert texts == [tr(lang, k) for k in keys]
         assert len(labels) == len(titles) == len(PRESETS) + 1
         everything = " ".join([*texts, *labels, *titles, *tabs,
-                               *[o["label"] for o in toggle + speeds]])
+                               *[o["label"] for o in toggle + speeds + forms + wk]])
         if lang == "ja":
             assert not english_words(everything), english_words(everything)
         else:
@@ -81,7 +82,7 @@ def test_choices_in_the_link():
     choices, messages = parse_choices("?lang=fr&view=3d")
     assert choices == {"lang": "en", "view": "live"}
     assert messages == ["lang = 'fr' rejected: allowed en, ja; using en",
-                        "view = '3d' rejected: allowed live, paper, equations; using live"]
+                        "view = '3d' rejected: allowed live, paper, equations, design; using live"]
     _, messages_ja = parse_choices("?lang=ja&view=3d")
     assert messages_ja[0].startswith("view = '3d' は無効です")
     # only the non-default choices are written, after the numbers

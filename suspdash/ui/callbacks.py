@@ -25,6 +25,7 @@ from dash.exceptions import PreventUpdate
 
 from .. import ParameterError
 from . import ids
+from .design import DESIGN_DEFAULTS, FORMS, design_view
 from .equations import equations_markdown
 from .export import export_file
 from .figures import (
@@ -39,7 +40,14 @@ from .figures import (
     locus_updates,
 )
 from .i18n import LANGS, tr
-from .layout import preset_label, preset_title, speed_options, toggle_options
+from .layout import (
+    form_options,
+    preset_label,
+    preset_title,
+    speed_options,
+    toggle_options,
+    wk_options,
+)
 from .paper import paper_figures
 from .readouts import fmt, readout_updates, readouts
 from .urlstate import (
@@ -48,6 +56,7 @@ from .urlstate import (
     PRESETS,
     defaults,
     encode_query,
+    format_number,
     parse_choices,
     parse_query,
     validate,
@@ -148,7 +157,7 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store,
         params, _ = parse_query(search)
         query = encode_query(params, lang=lang, view=view)
         return (query if query != (search or "") else no_update,
-                *[no_update] * (N_OUTPUTS - 3), *_tab_stores(view, store))
+                *[no_update] * (N_OUTPUTS - 1 - len(TAB_VIEWS)), *_tab_stores(view, store))
     if from_url:
         params, messages = parse_query(search, lang)
         messages += parse_choices(search, lang)[1]
@@ -199,10 +208,9 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store,
 
 
 def _tab_stores(view: str, store: dict) -> list:
-    """The state for the paper and equations tabs' stores: only the tab shown gets it, so
-    the other tab's callback does not run (a browser-side gate here cost ~25 ms a step)."""
-    return [store if view == "paper" else no_update,
-            store if view == "equations" else no_update]
+    """The state for the tabs' own stores: only the tab shown gets it, so the other tabs'
+    callbacks do not run (a browser-side gate here cost ~25 ms a step)."""
+    return [store if view == v else no_update for v in TAB_VIEWS]
 
 
 def _message(messages: list[str], lang: str = "en") -> list:
@@ -227,7 +235,10 @@ OUTPUTS = (
     Output(ids.MESSAGE, "children"), Output(ids.BA_VALUE, "children"),
     Output(ids.VIEW_STORE, "data"), Output(ids.LANG_SWITCH, "value"), Output(ids.TABS, "value"),
     Output(ids.PAPER_STORE, "data"), Output(ids.EQUATIONS_STORE, "data"),
+    Output(ids.DESIGN_STORE, "data"),
 )
+#: The views whose tab has a store of its own (see _tab_stores), in OUTPUTS order.
+TAB_VIEWS = ("paper", "equations", "design")
 N_OUTPUTS = len(OUTPUTS)
 
 
@@ -237,7 +248,8 @@ def translate(lang: str, keys: list[str], presets: list[str]) -> tuple:
     return ([tr(lang, k) for k in keys], [preset_label(n, lang) for n in presets],
             [preset_title(n, lang) for n in presets],
             tr(lang, "tab_live"), tr(lang, "tab_paper"), tr(lang, "tab_equations"),
-            toggle_options(lang), speed_options(lang))
+            tr(lang, "tab_design"), toggle_options(lang), speed_options(lang),
+            form_options(lang), wk_options(lang))
 
 
 def params_from_store(data) -> tuple[dict, str]:
@@ -270,6 +282,41 @@ def equations_output(data) -> str:
     return equations_markdown(params, lang)
 
 
+DESIGN_GRAPHS = ("locus", "accel", "weighted", "frequency")
+#: The Design tab's inputs: name, i18n key of the label, unit, range.
+DESIGN_LIMITS = {"sigma": ("σ", "–", 0.0, 4.0), "zeta_min": ("ζ_min", "–", 0.0, 1.0),
+                 "t_s": ("T_s", "s", 0.05, 60.0)}
+
+
+def design_outputs(data, form, sigma, zeta_min, t_s, wk) -> list:
+    """The Design tab: four figures, the readout table, a message for rejected inputs and
+    whether the stroke slider is used."""
+    if not isinstance(data, dict):
+        raise PreventUpdate
+    params, lang = params_from_store(data)
+    values, messages = {}, []
+    for name, raw in (("sigma", sigma), ("zeta_min", zeta_min), ("t_s", t_s)):
+        label, unit, lo, hi = DESIGN_LIMITS[name]
+        ok = isinstance(raw, (int, float)) and not isinstance(raw, bool) \
+            and math.isfinite(raw) and lo <= raw <= hi
+        values[name] = float(raw) if ok else DESIGN_DEFAULTS[name]
+        if not ok:
+            messages.append(tr(lang, "msg_rejected", label=label, shown=repr(raw)[:40],
+                               allowed=tr(lang, "range", lo=format_number(lo),
+                                          hi=format_number(hi), unit=unit))
+                            + tr(lang, "msg_default", fallback=format_number(
+                                DESIGN_DEFAULTS[name])))
+    if form not in FORMS:
+        messages.append(tr(lang, "msg_choice", key="cost", shown=repr(form)[:40],
+                           allowed=", ".join(FORMS), fallback=DESIGN_DEFAULTS["form"]))
+        form = DESIGN_DEFAULTS["form"]
+    show_wk = isinstance(wk, list) and "on" in wk
+    view = design_view(params, form, values["sigma"], values["zeta_min"], values["t_s"],
+                       show_wk, lang)
+    return [*(getattr(view, k) for k in DESIGN_GRAPHS), view.readouts,
+            _message(messages, lang), form != "stroke"]
+
+
 def export_download(kind: str, data) -> dict:
     """The file of one export button, as dcc.Download data."""
     params, lang = params_from_store(data)
@@ -299,8 +346,9 @@ def register(app) -> None:
         Output({"type": ids.PRESET, "index": ALL}, "children"),
         Output({"type": ids.PRESET, "index": ALL}, "title"),
         Output(ids.TAB_LIVE, "label"), Output(ids.TAB_PAPER, "label"),
-        Output(ids.TAB_EQUATIONS, "label"),
+        Output(ids.TAB_EQUATIONS, "label"), Output(ids.TAB_DESIGN, "label"),
         Output(ids.TOGGLE_CONTROL, "options"), Output(ids.SWEEP_SPEED, "options"),
+        Output(ids.DESIGN_FORM, "options"), Output(ids.CHECK_WK, "options"),
         Input(ids.LANG_SWITCH, "value"), prevent_initial_call=True)
     def on_language(lang):
         outs = callback_context.outputs_list
@@ -315,6 +363,15 @@ def register(app) -> None:
                  prevent_initial_call=True)(paper_outputs)
     app.callback(Output(ids.EQUATIONS, "children"), Input(ids.EQUATIONS_STORE, "data"),
                  prevent_initial_call=True)(equations_output)
+
+    app.callback(
+        *[Output(ids.GRAPH_DESIGN[k], "figure") for k in DESIGN_GRAPHS],
+        Output(ids.DESIGN_READOUTS, "children"), Output(ids.DESIGN_MESSAGE, "children"),
+        Output(ids.SLIDER_STROKE, "disabled"),
+        Input(ids.DESIGN_STORE, "data"), Input(ids.DESIGN_FORM, "value"),
+        Input(ids.SLIDER_STROKE, "value"), Input(ids.INPUT_ZETA_MIN, "value"),
+        Input(ids.INPUT_TS, "value"), Input(ids.CHECK_WK, "value"),
+        prevent_initial_call=True)(design_outputs)
 
     @app.callback(Output(ids.DOWNLOAD, "data"),
                   Input({"type": ids.EXPORT, "index": ALL}, "n_clicks"),

@@ -141,6 +141,42 @@ TEXT: dict[str, tuple[str, str]] = {
     "with_regulator": ("with regulator", "レギュレータあり"),
     "with_regulator_off": ("with regulator (off: b/a = 0)", "レギュレータあり (オフ: b/a = 0)"),
     "axle_force": ("axle force f", "車軸力 f"),
+    # design tab (issue 7)
+    "tab_design": ("Design", "設計"),
+    "d_intro": ("Beyond the paper: the paper's cost prices the acceleration the passive "
+                "spring and damper would cause (y = Cx); the passenger feels the true "
+                "acceleration ẋ₂, which includes u/m. Compare the regulators, their comfort "
+                "by ISO 2631-1 and their frequency response.",
+                "論文の範囲を越えて: 論文の評価関数は原系のばねとダンパによる加速度 (y = Cx) "
+                "を評価するが、乗員が感じるのは u/m を含む真の加速度 ẋ₂ である。"
+                "レギュレータ同士を、ISO 2631-1 による乗り心地と周波数応答で比べる。"),
+    "d_form": ("Cost", "評価関数"),
+    "d_form_paper": ("(a) the paper's: y = Cx", "(a) 論文: y = Cx"),
+    "d_form_true": ("(b) true acceleration ẋ₂ (with u/m)", "(b) 真の加速度 ẋ₂ (u/m を含む)"),
+    "d_form_stroke": ("(c) (b) + stroke weight σ", "(c) (b) + ストローク重み σ"),
+    "d_sigma": ("stroke weight ratio, q_s = σ·b·ω⁴; used by (c)",
+                "ストローク重み比, q_s = σ·b·ω⁴; (c) で使用"),
+    "d_zeta_min": ("minimum damping ratio", "最小減衰比"),
+    "d_ts": ("maximum settling time (Re λ ≤ −4.6/T_s)", "最大整定時間 (Re λ ≤ −4.6/T_s)"),
+    "d_wk": (" show the ISO 2631-1 Wk weighting", " ISO 2631-1 の Wk 重みを表示"),
+    "d_passive": ("passive (b/a = 0)", "制御なし (b/a = 0)"),
+    "d_paper": ("(a) the paper's regulator", "(a) 論文のレギュレータ"),
+    "d_chosen_paper": ("(a) the paper's regulator", "(a) 論文のレギュレータ"),
+    "d_chosen_true": ("(b) true-acceleration regulator", "(b) 真の加速度のレギュレータ"),
+    "d_chosen_stroke": ("(c) true acceleration + stroke", "(c) 真の加速度 + ストローク"),
+    "d_locus_title": ("Pole locus of the chosen cost over b/a", "選んだ評価関数の根軌跡 (b/a)"),
+    "d_accel_title": ("Acceleration ẋ₂ under the pulse", "正弦半波入力時の加速度 ẋ₂"),
+    "d_weighted_title": ("Wk-weighted acceleration (ISO 2631-1)",
+                         "Wk 重み付き加速度 (ISO 2631-1)"),
+    "d_freq_title": ("Frequency response |ẍ₂/f| and the pulse's spectrum",
+                     "周波数応答 |ẍ₂/f| と入力パルスのスペクトル"),
+    "d_spectrum": ("half-sine spectrum |F| (right axis)", "正弦半波のスペクトル |F| (右軸)"),
+    "d_settle_note": ("T_s = {ts} s: Re λ = {re} 1/s", "T_s = {ts} s: Re λ = {re} 1/s"),
+    "d_zeta_note": ("shaded: ζ < {z} or too slow", "網掛け: ζ < {z} または遅すぎる"),
+    "d_ro_caption": ("Regulators at b/a = {ba} kg², and comfort over the plotted window",
+                     "b/a = {ba} kg² のレギュレータと表示区間の乗り心地"),
+    "d_crest": ("crest factor", "波高率"),
+    "d_band": ("ISO 2631-1 comfort reaction", "ISO 2631-1 の快適性の目安"),
     # equations panel (headings and words; the mathematics is the same)
     "eq_intro": ("The closed-form solution with the current numbers substituted "
                  "(a = 1). Where the print differs from the derivation, the correction is "

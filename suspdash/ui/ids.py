@@ -42,3 +42,16 @@ PAPER_KEYS = ("2-1", "3-1", "3-2", "3-3", "3-4", "3-5", "3-6", "3-7",
 def paper_graph(key: str) -> str:
     """Graph id of the paper's figure ``key``, e.g. ``graph-paper-3-4``."""
     return f"graph-paper-{key}"
+
+# the Design tab (cost formulation, comfort, frequency response)
+TAB_DESIGN = "tab-design"
+DESIGN_STORE = "design-store"
+DESIGN_FORM = "design-form"
+SLIDER_STROKE = "slider-stroke"
+INPUT_ZETA_MIN = "input-zeta-min"
+INPUT_TS = "input-ts"
+CHECK_WK = "check-wk"
+DESIGN_READOUTS = "design-readouts"
+DESIGN_MESSAGE = "design-message"
+GRAPH_DESIGN = {"locus": "graph-design-locus", "accel": "graph-design-accel",
+                "weighted": "graph-design-weighted", "frequency": "graph-design-frequency"}

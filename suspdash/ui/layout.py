@@ -5,6 +5,7 @@ from __future__ import annotations
 from dash import dcc, html
 
 from . import ids
+from .design import DESIGN_DEFAULTS, FORMS
 from .figures import accel_base, kappa_base, locus_base
 from .i18n import LANG_NAMES, tr
 from .urlstate import BY_NAME, PRESETS, defaults, format_number
@@ -168,6 +169,57 @@ def _equations_tab() -> list:
         dcc.Markdown(id=ids.EQUATIONS, mathjax=True, children="")])]
 
 
+def _design_tab() -> list:
+    """The Design tab: its own controls, four graphs and a readout table (filled by the
+    design callback while the tab is shown)."""
+    d = DESIGN_DEFAULTS
+    empty = {"data": [], "layout": {}}
+    controls = html.Div(className="panel design-controls", children=[
+        html.P(text("d_intro"), className="caption"),
+        html.Div(className="control", children=[
+            html.Label(text("d_form"), htmlFor=ids.DESIGN_FORM),
+            dcc.RadioItems(id=ids.DESIGN_FORM, value=d["form"], options=form_options("en"),
+                           className="form-options")]),
+        html.Div(className="control", children=[
+            html.Label([html.Span("σ", className="sym"), html.Span(" [–]", className="unit"),
+                        " ", text("d_sigma", className="what")], htmlFor=ids.SLIDER_STROKE),
+            dcc.Slider(id=ids.SLIDER_STROKE, min=0.0, max=4.0, step=0.05, value=d["sigma"],
+                       marks={v: f"{v:g}" for v in (0, 1, 2, 3, 4)}, updatemode="mouseup",
+                       included=False, disabled=d["form"] != "stroke",
+                       tooltip={"placement": "bottom", "always_visible": False})]),
+        html.Div(className="control inline", children=[
+            html.Label([html.Span("ζ_min", className="sym"), html.Span(" [–]", className="unit"),
+                        " ", text("d_zeta_min", className="what")], htmlFor=ids.INPUT_ZETA_MIN),
+            dcc.Input(id=ids.INPUT_ZETA_MIN, type="number", value=d["zeta_min"], min=0, max=1,
+                      step=0.05, debounce=True, className="number-input")]),
+        html.Div(className="control inline", children=[
+            html.Label([html.Span("T_s", className="sym"), html.Span(" [s]", className="unit"),
+                        " ", text("d_ts", className="what")], htmlFor=ids.INPUT_TS),
+            dcc.Input(id=ids.INPUT_TS, type="number", value=d["t_s"], min=0.05, max=60,
+                      step="any", debounce=True, className="number-input")]),
+        dcc.Checklist(id=ids.CHECK_WK, options=wk_options("en"),
+                      value=["on"] if d["wk"] else [], className="toggle"),
+        html.Div(id=ids.DESIGN_MESSAGE, className="message", role="alert"),
+    ])
+    return [html.Div(className="plots design", children=[
+        controls,
+        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["locus"], empty)]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["frequency"], empty)]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["accel"], empty)]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["weighted"], empty)]),
+        html.Div(className="panel wide", children=[
+            html.Div(id=ids.DESIGN_READOUTS, className="readouts")]),
+    ])]
+
+
+def form_options(lang: str) -> list[dict]:
+    return [{"label": tr(lang, f"d_form_{f}"), "value": f} for f in FORMS]
+
+
+def wk_options(lang: str) -> list[dict]:
+    return [{"label": tr(lang, "d_wk"), "value": "on"}]
+
+
 def build_layout() -> html.Div:
     """The page: controls on the left; live plots, paper figures and equations in tabs."""
     tabs = dcc.Tabs(id=ids.TABS, value="live", className="tabs", children=[
@@ -177,12 +229,15 @@ def build_layout() -> html.Div:
                 children=_paper_tab()),
         dcc.Tab(label=tr("en", "tab_equations"), value="equations", id=ids.TAB_EQUATIONS,
                 children=_equations_tab()),
+        dcc.Tab(label=tr("en", "tab_design"), value="design", id=ids.TAB_DESIGN,
+                children=_design_tab()),
     ])
     return html.Div(className="page", children=[
         dcc.Location(id=ids.URL, refresh=False),
         dcc.Store(id=ids.VIEW_STORE, storage_type="memory"),
         dcc.Store(id=ids.PAPER_STORE, storage_type="memory"),
         dcc.Store(id=ids.EQUATIONS_STORE, storage_type="memory"),
+        dcc.Store(id=ids.DESIGN_STORE, storage_type="memory"),
         html.Header(className="header", children=[
             html.Div(className="header-text", children=[
                 html.H1(text("title")), html.P(text("intro"))]),

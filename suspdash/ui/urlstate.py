@@ -151,7 +151,7 @@ def encode_query(values: dict[str, float], **choices: str) -> str:
 #: each selects.
 CHOICES: dict[str, tuple[tuple[str, ...], str]] = {
     "lang": (("en", "ja"), "language of every label"),
-    "view": (("live", "paper", "equations"), "the tab shown"),
+    "view": (("live", "paper", "equations", "design"), "the tab shown"),
 }
 
 

@@ -1,0 +1,291 @@
+"""The "Design" tab: the cost formulation, ISO 2631 comfort and the frequency response.
+
+Beyond the paper (issue 7): the regulator that prices the true sprung-mass acceleration
+(with and without a stroke weight) next to the paper's, its pole locus with the design
+requirements shaded, its waveform and Wk-weighted waveform, and |ẍ₂/f| against frequency.
+Plain-dict figures, as in :mod:`suspdash.ui.figures`; the numbers come from
+:func:`suspdash.lq_regulate`, :func:`suspdash.gain_response`,
+:func:`suspdash.comfort_metrics` and :func:`suspdash.acceleration_response`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from dash import html
+
+from .. import (
+    Suspension,
+    acceleration_response,
+    comfort_metrics,
+    default_duration,
+    gain_response,
+    half_sine_response,
+    half_sine_spectrum,
+    lq_regulate,
+    regulate,
+    response_metrics,
+    wk_response,
+)
+from .figures import BLACK, BLUE, GREEN, GREY, ORANGE, SWEEP_BA, VERMILLION, _axis, _layout, pack
+from .format import fmt, fmt_pole
+from .i18n import tr
+
+__all__ = ["DESIGN_DEFAULTS", "FORMS", "FREQS", "DesignView", "design_view", "settle_line"]
+
+#: Cost formulations: (a) the paper's, (b) the true acceleration, (c) (b) plus stroke.
+FORMS = ("paper", "true", "stroke")
+#: The design controls' defaults: formulation, stroke weight ratio σ [-], minimum damping
+#: ratio [-], maximum 2 % settling time [s], Wk curve shown.
+DESIGN_DEFAULTS = {"form": "true", "sigma": 1.0, "zeta_min": 0.5, "t_s": 1.5, "wk": True}
+#: Frequencies of the response plot [Hz]: below the slowest to past the fastest slider f_n.
+FREQS = np.logspace(-1.0, 2.0, 400)
+SAMPLES = 2001
+FAINT = "rgba(140,140,140,0.75)"
+SHADE = "rgba(213,94,0,0.10)"
+
+
+@dataclass(frozen=True)
+class DesignView:
+    """Everything the Design tab shows for one state."""
+
+    locus: dict
+    accel: dict
+    weighted: dict
+    frequency: dict
+    readouts: list
+    chosen: object       # LQResult at the current b/a
+    t: np.ndarray        # the waveforms' time grid [s]
+
+
+def settle_line(t_s: float) -> float:
+    """Re λ = −4.6/T_s: a pole right of it decays by less than 1 % in T_s. [1/s]"""
+    return -4.6 / t_s
+
+
+def _chosen(s: Suspension, ba, form: str, sigma: float):
+    return lq_regulate(s, ba, form=form, stroke=sigma if form == "stroke" else 0.0)
+
+
+def design_view(params: dict, form: str, sigma: float, zeta_min: float, t_s: float,
+                show_wk: bool, lang: str = "en") -> DesignView:
+    """The Design tab for dashboard ``params`` and the tab's own controls."""
+    s = Suspension(params["m"], params["f_n"], params["zeta"])
+    ba, f_in, Z = params["ba"], params["f_in"], params["Z"]
+    sweep = _chosen(s, SWEEP_BA, form, sigma)
+    paper_sweep = regulate(s, SWEEP_BA)
+    now = _chosen(s, ba, form, sigma)
+    paper = regulate(s, ba)
+    k1, k2 = float(now.k1), float(now.k2)
+
+    # one uniform grid long enough for the slowest of the three loops
+    probe = gain_response(s, k1, k2, f_in, Z, t=np.zeros(1))
+    tail_chosen = _window(probe._loop) if ba > 0 else 0.0
+    T = max(default_duration(s, 0.0, f_in), default_duration(s, ba, f_in),
+            0.5 / f_in + tail_chosen)
+    t = np.linspace(0.0, T, SAMPLES)
+    r_chosen = gain_response(s, k1, k2, f_in, Z, t)
+    r_paper = half_sine_response(s, ba, f_in, Z, t)
+    r_passive = half_sine_response(s, 0.0, f_in, Z, t)
+    c_chosen, c_paper, c_passive = (comfort_metrics(t, r.acceleration)
+                                    for r in (r_chosen, r_paper, r_passive))
+    show_paper = form != "paper"
+    return DesignView(
+        locus=_locus(s, sweep, paper_sweep, now, show_paper, zeta_min, t_s, lang),
+        accel=_waves(t, [(r_passive, "d_passive", GREY, 2.5, None),
+                         *([(r_paper, "d_paper", FAINT, 2.5, "dot")] if show_paper else []),
+                         (r_chosen, "d_chosen_" + form, BLUE, 3, None)],
+                     "d_accel_title", "ẋ₂ [m/s²]", lang),
+        weighted=_waves(t, [(c_passive, "d_passive", GREY, 2.5, None),
+                            *([(c_paper, "d_paper", FAINT, 2.5, "dot")] if show_paper else []),
+                            (c_chosen, "d_chosen_" + form, BLUE, 3, None)],
+                        "d_weighted_title", "a_w(t) [m/s²]", lang, weighted=True),
+        frequency=_frequency(s, k1, k2, paper, form, f_in, Z, show_paper, show_wk, lang),
+        readouts=_readouts(now, paper, s, [(r_chosen, c_chosen), (r_paper, c_paper),
+                                           (r_passive, c_passive)], ba, form, lang),
+        chosen=now, t=t)
+
+
+def _window(loop) -> float:
+    """min(6/σ, 10 periods) of a loop, the rule of :func:`suspdash.default_duration`."""
+    j2 = loop.wq2 - loop.D * loop.D
+    slowest = loop.D if j2 >= 0 else loop.wq2 / (loop.D + math.sqrt(-j2))
+    return min(10.0 * 2.0 * math.pi / math.sqrt(loop.wq2), 6.0 / slowest)
+
+
+# -- figures ----------------------------------------------------------------------------
+
+def _line(name, x, y, color, width=3, dash=None, hover="", yaxis="y", customdata=None):
+    """A curve without the points an axis cannot show (|ẍ₂/f| of an undamped passive system
+    is infinite at resonance; nothing is drawn there)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    keep = np.isfinite(x) & np.isfinite(y)
+    if not keep.all():
+        x, y = x[keep], y[keep]
+        customdata = None if customdata is None else np.asarray(customdata)[keep]
+    tr_ = {"type": "scatter", "mode": "lines", "name": name, "x": pack(x), "y": pack(y),
+           "line": {"color": color, "width": width, **({"dash": dash} if dash else {})},
+           "hovertemplate": hover + "<extra></extra>", "yaxis": yaxis}
+    if customdata is not None:
+        tr_["customdata"] = pack(customdata)
+    return tr_
+
+
+def _points(name, x, y, color, symbol, hover):
+    return {"type": "scatter", "mode": "markers", "name": name,
+            "x": [float(v) for v in x], "y": [float(v) for v in y],
+            "marker": {"symbol": symbol, "size": 14, "color": color,
+                       "line": {"width": 3, "color": color}},
+            "hovertemplate": hover + "<extra></extra>"}
+
+
+def _locus(s, sweep, paper_sweep, now, show_paper, zeta_min, t_s, lang) -> dict:
+    hover = ("b/a = %{customdata:.3~g} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s")
+    data = []
+    if show_paper:
+        for i in (0, 1):
+            p = paper_sweep.poles[:, i]
+            data.append({**_line(tr(lang, "d_paper") if i == 0 else "", p.real, p.imag,
+                                 FAINT, 2, "dot", hover, customdata=SWEEP_BA),
+                         "showlegend": i == 0})
+    for i in (0, 1):
+        p = sweep.poles[:, i]
+        data.append({**_line(tr(lang, "d_chosen_" + now.form) if i == 0 else "", p.real,
+                             p.imag, BLUE, 3, None, hover, customdata=SWEEP_BA),
+                     "showlegend": i == 0})
+    passive = regulate(s, 0.0).poles
+    data.append(_points(tr(lang, "passive_poles"), passive.real, passive.imag, BLACK,
+                        "x-thin", "λ = %{x:.4g} %{y:+.4g}i rad/s"))
+    if float(now.ba) > 0:
+        data.append(_points(tr(lang, "current_ba"), now.poles.real, now.poles.imag, VERMILLION,
+                            "circle-open", "λ = %{x:.4g} %{y:+.4g}i rad/s"))
+    pts = np.concatenate([sweep.poles.ravel(), passive, paper_sweep.poles.ravel()
+                          if show_paper else passive])
+    cplx = pts[np.abs(pts.imag) > 0]
+    left = float(np.min((cplx if cplx.size else pts).real)) * 1.3
+    left = min(left, 1.5 * settle_line(t_s), -1e-3)
+    top = max(float(np.max(np.abs(pts.imag))) * 1.15, 0.3 * -left)
+    # requirement regions (shaded where a pole would miss it), as MATLAB's tool draws them
+    theta = math.acos(min(max(zeta_min, 0.0), 1.0))
+    far = 10.0 * max(-left, top)
+    wedge = [(0.0, 0.0), (-far * math.cos(theta), far * math.sin(theta)),
+             (0.0, far * math.sin(theta))]
+    path = lambda pts_: "M " + " L ".join(f"{x:.6g},{y:.6g}" for x, y in pts_) + " Z"  # noqa: E731
+    shapes = [
+        {"type": "path", "path": path(wedge), "fillcolor": SHADE, "line": {"width": 0},
+         "layer": "below"},
+        {"type": "path", "path": path([(x, -y) for x, y in wedge]), "fillcolor": SHADE,
+         "line": {"width": 0}, "layer": "below"},
+        {"type": "line", "x0": 0, "y0": 0, "x1": -far * math.cos(theta),
+         "y1": far * math.sin(theta), "line": {"color": VERMILLION, "width": 1.5, "dash": "dash"}},
+        {"type": "line", "x0": 0, "y0": 0, "x1": -far * math.cos(theta),
+         "y1": -far * math.sin(theta), "line": {"color": VERMILLION, "width": 1.5,
+                                                 "dash": "dash"}},
+        {"type": "rect", "x0": settle_line(t_s), "x1": far, "y0": -far, "y1": far,
+         "fillcolor": SHADE, "line": {"width": 0}, "layer": "below"},
+        {"type": "line", "x0": settle_line(t_s), "x1": settle_line(t_s), "y0": -far, "y1": far,
+         "line": {"color": GREEN, "width": 1.5, "dash": "dash"}},
+    ]
+    notes = [
+        {"x": settle_line(t_s), "y": 0.02, "xref": "x", "yref": "paper", "showarrow": False,
+         "xanchor": "right", "yanchor": "bottom",
+         "text": tr(lang, "d_settle_note", ts=fmt(t_s), re=fmt(settle_line(t_s))),
+         "font": {"color": GREEN, "size": 12}, "bgcolor": "rgba(255,255,255,0.85)"},
+        {"x": 0.01, "y": 0.98, "xref": "paper", "yref": "paper", "showarrow": False,
+         "xanchor": "left", "yanchor": "top", "text": tr(lang, "d_zeta_note", z=fmt(zeta_min)),
+         "font": {"color": VERMILLION, "size": 12}, "bgcolor": "rgba(255,255,255,0.85)"},
+    ]
+    return {"data": data, "layout": _layout(
+        tr(lang, "d_locus_title"), shapes=shapes, annotations=notes,
+        xaxis=_axis("Re λ [rad/s]", range=[left, 0.1 * -left]),
+        yaxis=_axis("Im λ [rad/s]", range=[-top, top], scaleanchor="x", scaleratio=1),
+        legend={"orientation": "h", "y": -0.18, "yanchor": "top", "x": 0},
+        margin={"l": 64, "r": 24, "t": 44, "b": 96})}
+
+
+def _waves(t, rows, title_key, y_title, lang, weighted=False) -> dict:
+    data = []
+    for src, key, color, width, dash in rows:
+        y = src.weighted if weighted else src.acceleration
+        data.append(_line(tr(lang, key), t, y, color, width, dash,
+                          "t = %{x:.3f} s<br>" + y_title.split(" [")[0] + " = %{y:.4g} m/s²"))
+    return {"data": data, "layout": _layout(
+        tr(lang, title_key), xaxis=_axis("t [s]", range=[0.0, float(t[-1])]),
+        yaxis=_axis(y_title), hovermode="x unified")}
+
+
+def _frequency(s, k1, k2, paper, form, f_in, Z, show_paper, show_wk, lang) -> dict:
+    f = FREQS
+    h_passive = np.abs(acceleration_response(s, f))
+    h_chosen = np.abs(acceleration_response(s, f, k1, k2))
+    spectrum = np.abs(half_sine_spectrum(f, f_in, Z))
+    hover = "f = %{x:.4g} Hz<br>|ẍ₂/f| = %{y:.4g} 1/kg"
+    data = [_line(tr(lang, "d_passive"), f, h_passive, GREY, 2.5, None, hover)]
+    if show_paper:
+        data.append(_line(tr(lang, "d_paper"), f, np.abs(acceleration_response(
+            s, f, float(paper.k1), float(paper.k2))), FAINT, 2.5, "dot", hover))
+    data.append(_line(tr(lang, "d_chosen_" + form), f, h_chosen, BLUE, 3, None, hover))
+    data.append(_line(tr(lang, "d_spectrum"), f, spectrum, ORANGE, 2, "dash",
+                      "f = %{x:.4g} Hz<br>|F| = %{y:.4g} N·s", yaxis="y2"))
+    layout = {
+        "xaxis": _axis("f [Hz]", type="log", exponentformat="power", anchor="y3"),
+        "yaxis": _axis("|ẍ₂/f| [1/kg]", type="log", exponentformat="power",
+                       domain=[0.3, 1.0] if show_wk else [0.0, 1.0]),
+        "yaxis2": {**_axis("|F| [N·s]", type="log", exponentformat="power"),
+                   "overlaying": "y", "side": "right", "showgrid": False, "mirror": False},
+        "shapes": [{"type": "line", "xref": "x", "yref": "paper", "x0": f_in, "x1": f_in,
+                    "y0": 0, "y1": 1, "line": {"color": VERMILLION, "width": 2}}],
+        "annotations": [{"x": math.log10(f_in), "y": 1.0, "xref": "x", "yref": "paper",
+                         "text": f"f_in = {fmt(f_in)} Hz", "showarrow": False,
+                         "xanchor": "left", "yanchor": "top", "xshift": 4,
+                         "font": {"color": VERMILLION, "size": 12},
+                         "bgcolor": "rgba(255,255,255,0.85)"}],
+        "margin": {"l": 72, "r": 72, "t": 78, "b": 56},
+    }
+    if show_wk:
+        data.append(_line("|Wk| (ISO 2631-1)", f, np.abs(wk_response(f)), GREEN, 2.5, None,
+                          "f = %{x:.4g} Hz<br>|Wk| = %{y:.3f}", yaxis="y3"))
+        layout["yaxis3"] = _axis("|Wk| [–]", domain=[0.0, 0.22], range=[0, 1.15])
+    else:
+        layout["yaxis3"] = {"visible": False, "domain": [0.0, 0.0]}
+        layout["xaxis"]["anchor"] = "y"
+    return {"data": data, "layout": _layout(tr(lang, "d_freq_title"), **layout)}
+
+
+# -- readouts ---------------------------------------------------------------------------
+
+def _readouts(now, paper, s, rows, ba, form, lang) -> list:
+    (r_c, c_c), (r_p, c_p), (r_0, c_0) = rows
+    m_c, m_p, m_0 = (response_metrics(r, ba=ba) for r in (r_c, r_p, r_0))
+    i = 1 if lang == "ja" else 0
+
+    def row(label, unit, *cells):
+        return html.Tr([html.Th(label, scope="row"), *[html.Td(c) for c in cells],
+                        html.Td(unit, className="unit")])
+
+    poles = [", ".join(fmt_pole(complex(p)) for p in x) for x in
+             (now.poles, paper.poles, regulate(s, 0.0).poles)]
+    return [html.Table(className="readout-table", id="design-readout", children=[
+        html.Caption(tr(lang, "d_ro_caption", ba=fmt(ba))),
+        html.Thead(html.Tr([html.Th(""), html.Th(tr(lang, "d_chosen_" + form)),
+                            html.Th(tr(lang, "d_paper")), html.Th(tr(lang, "d_passive")),
+                            html.Th("")])),
+        html.Tbody([
+            row("k₁", "N/m", fmt(float(now.k1)), fmt(float(paper.k1)), "0"),
+            row("k₂", "N·s/m", fmt(float(now.k2)), fmt(float(paper.k2)), "0"),
+            row("f_q", "Hz", fmt(float(now.f_q)), fmt(float(paper.f_q)), fmt(s.f_n)),
+            row("ζ_q", "–", fmt(float(now.zeta_q)), fmt(float(paper.zeta_q)), fmt(s.zeta)),
+            row("λ₁, λ₂", "rad/s", *poles),
+            row(tr(lang, "ro_peak_acc"), "m/s²", *(fmt(m.peak_acceleration)
+                                                   for m in (m_c, m_p, m_0))),
+            row(tr(lang, "ro_stroke"), "mm", *(fmt(1e3 * m.peak_stroke)
+                                                for m in (m_c, m_p, m_0))),
+            row("a_w (ISO 2631-1)", "m/s²", *(fmt(c.a_w) for c in (c_c, c_p, c_0))),
+            row("VDV", "m/s^1.75", *(fmt(c.vdv) for c in (c_c, c_p, c_0))),
+            row("MTVV (1 s)", "m/s²", *(fmt(c.mtvv) for c in (c_c, c_p, c_0))),
+            row(tr(lang, "d_crest"), "–", *(fmt(c.crest_factor) for c in (c_c, c_p, c_0))),
+            row(tr(lang, "d_band"), "", *(" / ".join(b[i] for b in c.bands)
+                                          for c in (c_c, c_p, c_0))),
+        ])])]

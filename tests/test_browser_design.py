@@ -1,0 +1,127 @@
+"""The Design tab in headless Chromium: the cost selector, the comfort readouts and the
+frequency plot show the core's numbers."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from playwright.sync_api import expect
+
+import suspdash as sd
+from suspdash.ui.design import FREQS, SAMPLES
+from suspdash.ui.figures import SWEEP_BA
+from suspdash.ui.format import fmt
+from suspdash.ui.urlstate import parse_query
+from tests.browser import (
+    assert_close,
+    assert_console_clean,
+    fingerprint,
+    traces,
+    wait_for_idle,
+    wait_for_plots_change,
+)
+
+pytestmark = [pytest.mark.browser]
+
+LINK = "?zeta=0.45&m=420&fn=1.3&ba=30000&fin=1.5&Z=20&view=design"
+P = parse_query(LINK)[0]
+S = sd.Suspension(P["m"], P["f_n"], P["zeta"])
+GRAPHS = ("graph-design-locus", "graph-design-accel", "graph-design-weighted",
+          "graph-design-frequency")
+RTOL = 2e-6
+
+_DRAWN_JS = """
+(ids) => ids.every((id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  return gd && gd._fullData && gd._fullData.length > 1;
+})
+"""
+
+
+def drawn(pg):
+    pg.wait_for_function(_DRAWN_JS, arg=list(GRAPHS))
+    wait_for_idle(pg)
+
+
+def blue(pg, graph):
+    """The chosen regulator's curves (drawn in blue)."""
+    colors = pg.evaluate("(id) => document.querySelector('#' + id + ' .js-plotly-plot')"
+                         "._fullData.map((t) => t.line ? t.line.color : null)", graph)
+    return [t for t, c in zip(traces(pg, graph), colors, strict=True) if c == "#0072B2"]
+
+
+def readout(pg, label: str) -> list[str]:
+    return pg.evaluate("""(label) => {
+      for (const tr of document.querySelectorAll('#design-readouts tr')) {
+        const th = tr.querySelector('th[scope=row]');
+        if (th && th.innerText.trim() === label)
+          return Array.from(tr.querySelectorAll('td')).map((td) => td.innerText.trim());
+      }
+      return null; }""", label)
+
+
+def test_the_cost_selector_moves_locus_waveform_and_comfort(page, live_server):
+    page.goto(live_server + "/" + LINK)
+    drawn(page)
+    for form, sigma in (("true", 0.0), ("stroke", 1.0), ("paper", 0.0)):
+        if form != "true":
+            before = fingerprint(page, GRAPHS)
+            page.locator(f"#design-form input[value={form}]").check()
+            wait_for_plots_change(page, before, graphs=("graph-design-locus",))
+            wait_for_idle(page)
+        chosen = sd.lq_regulate(S, SWEEP_BA, form=form, stroke=sigma)
+        branches = blue(page, "graph-design-locus")
+        assert len(branches) == 2, form
+        for i, tr in enumerate(branches):
+            assert_close(tr.x, chosen.poles[:, i].real, f"{form}: Re λ", RTOL)
+            assert_close(tr.y, chosen.poles[:, i].imag, f"{form}: Im λ", RTOL)
+        # the stroke weight is in use only for (c)
+        disabled = page.locator("#slider-stroke .dash-slider-root").get_attribute("aria-disabled")
+        assert (disabled == "true") == (form != "stroke"), (form, disabled)
+        assert page.locator("#slider-stroke input[type=number]").is_disabled() == (
+            form != "stroke")
+        # waveform and comfort of the chosen regulator, against the core
+        now = sd.lq_regulate(S, P["ba"], form=form, stroke=sigma)
+        acc = blue(page, "graph-design-accel")[0]
+        assert acc.x.size == SAMPLES
+        grid = np.linspace(0.0, float(acc.x[-1]), SAMPLES)
+        resp = sd.gain_response(S, float(now.k1), float(now.k2), P["f_in"], P["Z"], grid)
+        assert_close(acc.y, resp.acceleration, f"{form}: ẋ₂", RTOL)
+        cm = sd.comfort_metrics(grid, resp.acceleration)
+        assert_close(blue(page, "graph-design-weighted")[0].y, cm.weighted, f"{form}: a_w(t)",
+                     RTOL)
+        assert readout(page, "a_w (ISO 2631-1)")[0] == fmt(cm.a_w)
+        assert readout(page, "VDV")[0] == fmt(cm.vdv)
+        assert readout(page, "MTVV (1 s)")[0] == fmt(cm.mtvv)
+        assert readout(page, "k₁")[0] == fmt(float(now.k1))
+        # the frequency response of the chosen gains
+        h = blue(page, "graph-design-frequency")[0]
+        assert_close(h.x, FREQS, "f", RTOL)
+        assert_close(h.y, np.abs(sd.acceleration_response(S, FREQS, float(now.k1),
+                                                          float(now.k2))), f"{form}: |H|", RTOL)
+    assert_console_clean(page)
+
+
+def test_the_frequency_plot_marks_f_in_and_shows_wk_on_request(page, live_server):
+    page.goto(live_server + "/" + LINK)
+    drawn(page)
+    names = lambda: [t.name for t in traces(page, "graph-design-frequency")]  # noqa: E731
+    assert "|Wk| (ISO 2631-1)" in names()
+    wk = next(t for t in traces(page, "graph-design-frequency") if t.name.startswith("|Wk|"))
+    assert_close(wk.y, np.abs(sd.wk_response(FREQS)), "|Wk|", RTOL)
+    spectrum = next(t for t in traces(page, "graph-design-frequency") if "|F|" in t.name)
+    assert_close(spectrum.y, np.abs(sd.half_sine_spectrum(FREQS, P["f_in"], P["Z"])), "|F|",
+                 RTOL)
+    page.locator("#check-wk input").uncheck()
+    page.wait_for_function("() => !Array.from(document.querySelector("
+                           "'#graph-design-frequency .js-plotly-plot')._fullData)"
+                           ".some((t) => t.name.startsWith('|Wk|'))")
+    x0 = page.evaluate("() => document.querySelector('#graph-design-frequency .js-plotly-plot')"
+                       "._fullLayout.shapes[0].x0")
+    assert x0 == P["f_in"]
+    # a bad requirement is named, the default used
+    page.locator("#input-ts").fill("0")
+    page.locator("#input-ts").press("Enter")
+    expect(page.locator("#design-message")).to_contain_text("T_s = ")
+    expect(page.locator("#design-message")).to_contain_text("0.05 to 60 s")
+    assert_console_clean(page)

@@ -1,0 +1,139 @@
+"""The Design tab's callback, called directly: every plotted number is the core's."""
+
+from __future__ import annotations
+
+import base64
+import math
+
+import numpy as np
+import pytest
+from dash.exceptions import PreventUpdate
+
+import suspdash as sd
+from suspdash.ui.callbacks import DESIGN_GRAPHS, design_outputs
+from suspdash.ui.design import FREQS, SAMPLES
+from suspdash.ui.figures import SWEEP_BA
+from suspdash.ui.urlstate import defaults
+
+P = {"zeta": 0.45, "m": 420.0, "f_n": 1.3, "ba": 3e4, "f_in": 1.5, "Z": 20.0}
+S = sd.Suspension(P["m"], P["f_n"], P["zeta"])
+
+
+def decode(v):
+    if isinstance(v, dict):
+        return np.frombuffer(base64.b64decode(v["bdata"]), dtype=v["dtype"]).astype(float)
+    return np.asarray(v, dtype=float)
+
+
+def run(form="true", sigma=1.0, zeta_min=0.5, t_s=1.5, wk=("on",), params=P, lang="en"):
+    out = design_outputs({"params": params, "lang": lang}, form, sigma, zeta_min, t_s,
+                         list(wk))
+    figs = dict(zip(DESIGN_GRAPHS, out[:4], strict=True))
+    return figs, out[4], out[5], out[6]
+
+
+def f32(a):
+    return np.asarray(a, dtype=float).astype(np.float32).astype(float)
+
+
+@pytest.mark.parametrize(("form", "sigma"), [("paper", 0.0), ("true", 0.0), ("stroke", 0.5),
+                                             ("stroke", 2.0)])
+def test_the_locus_is_the_chosen_costs(form, sigma):
+    figs, *_ = run(form, sigma)
+    chosen = sd.lq_regulate(S, SWEEP_BA, form=form, stroke=sigma if form == "stroke" else 0.0)
+    data = figs["locus"]["data"]
+    branches = [t for t in data if t.get("line", {}).get("color") == "#0072B2"]
+    assert len(branches) == 2
+    for i, tr in enumerate(branches):
+        np.testing.assert_array_equal(decode(tr["x"]), f32(chosen.poles[:, i].real))
+        np.testing.assert_array_equal(decode(tr["y"]), f32(chosen.poles[:, i].imag))
+    faint = [t for t in data if t.get("line", {}).get("dash") == "dot"]
+    assert len(faint) == (0 if form == "paper" else 2)          # the paper's, faintly
+    if faint:
+        paper = sd.regulate(S, SWEEP_BA)
+        np.testing.assert_array_equal(decode(faint[0]["x"]), f32(paper.poles[:, 0].real))
+
+
+def test_the_requirement_regions_follow_the_inputs():
+    figs, *_ = run(zeta_min=0.6, t_s=2.0)
+    shapes = figs["locus"]["layout"]["shapes"]
+    rect = next(s for s in shapes if s["type"] == "rect")
+    assert rect["x0"] == pytest.approx(-4.6 / 2.0)                # Re λ = −4.6/T_s
+    ray = next(s for s in shapes if s["type"] == "line" and s["y1"] > 0 and s["x0"] == 0)
+    assert -ray["x1"] / math.hypot(ray["x1"], ray["y1"]) == pytest.approx(0.6)   # cos θ = ζ
+
+
+def test_the_waveforms_and_the_weighted_ones_are_the_cores():
+    figs, readouts, message, disabled = run("true")
+    r = sd.lq_regulate(S, P["ba"], form="true")
+    acc = figs["accel"]["data"]
+    t = decode(acc[0]["x"])
+    assert t.size == SAMPLES
+    T = float(figs["accel"]["layout"]["xaxis"]["range"][1])
+    grid = np.linspace(0.0, T, SAMPLES)
+    chosen = sd.gain_response(S, float(r.k1), float(r.k2), P["f_in"], P["Z"], grid)
+    passive = sd.half_sine_response(S, 0.0, P["f_in"], P["Z"], grid)
+    np.testing.assert_array_equal(decode(acc[-1]["y"]), f32(chosen.acceleration))
+    np.testing.assert_array_equal(decode(acc[0]["y"]), f32(passive.acceleration))
+    cm = sd.comfort_metrics(grid, chosen.acceleration)
+    np.testing.assert_array_equal(decode(figs["weighted"]["data"][-1]["y"]), f32(cm.weighted))
+    text = str(readouts)
+    from suspdash.ui.format import fmt
+    for value in (cm.a_w, cm.vdv, cm.mtvv, cm.crest_factor):
+        assert fmt(value) in text
+    assert cm.bands[0][0] in text
+    assert message == [] and disabled is True
+
+
+@pytest.mark.parametrize("wk", [(), ("on",)])
+def test_the_frequency_response_is_the_cores(wk):
+    figs, *_ = run("stroke", 1.5, wk=wk)
+    r = sd.lq_regulate(S, P["ba"], form="stroke", stroke=1.5)
+    data = {t["name"]: t for t in figs["frequency"]["data"]}
+    np.testing.assert_array_equal(decode(data["passive (b/a = 0)"]["y"]),
+                                  f32(np.abs(sd.acceleration_response(S, FREQS))))
+    np.testing.assert_array_equal(
+        decode(data["(c) true acceleration + stroke"]["y"]),
+        f32(np.abs(sd.acceleration_response(S, FREQS, float(r.k1), float(r.k2)))))
+    np.testing.assert_array_equal(
+        decode(data["half-sine spectrum |F| (right axis)"]["y"]),
+        f32(np.abs(sd.half_sine_spectrum(FREQS, P["f_in"], P["Z"]))))
+    assert ("|Wk| (ISO 2631-1)" in data) == bool(wk)
+    shape = figs["frequency"]["layout"]["shapes"][0]
+    assert shape["x0"] == P["f_in"]                                # f_in marked
+
+
+@pytest.mark.parametrize(("field", "value"), [("sigma", -1.0), ("sigma", "x"), ("zeta_min", 2),
+                                              ("t_s", 0.0), ("t_s", math.nan), ("t_s", None)])
+def test_a_bad_design_input_is_named_and_replaced_by_its_default(field, value):
+    kw = {"form": "stroke", "sigma": 1.0, "zeta_min": 0.5, "t_s": 1.5}
+    kw[field] = value
+    figs, _, message, disabled = run(**kw)
+    text = str(message)
+    label = {"sigma": "σ", "zeta_min": "ζ_min", "t_s": "T_s"}[field]
+    assert f"{label} = " in text and "rejected" in text and "default" in text
+    assert disabled is False
+    assert all(figs[k]["data"] for k in DESIGN_GRAPHS)
+
+
+def test_an_unknown_cost_falls_back():
+    _, _, message, _ = run(form="lqr")
+    assert "cost = 'lqr' rejected" in str(message)
+
+
+def test_no_store_no_update():
+    with pytest.raises(PreventUpdate):
+        design_outputs(None, "true", 1.0, 0.5, 1.5, [])
+
+
+@pytest.mark.parametrize("params", [defaults(), {**defaults(), "ba": 0.0},
+                                    {**defaults(), "zeta": 0.0, "ba": 1e10, "m": 50.0},
+                                    {**defaults(), "zeta": 2.0, "f_n": 5.0, "f_in": 0.1}])
+def test_finite_everywhere(params):
+    figs, readouts, *_ = run(params=params)
+    for fig in figs.values():
+        for tr in fig["data"]:
+            for key in ("x", "y"):
+                if key in tr:
+                    assert np.all(np.isfinite(decode(tr[key]))), (tr["name"], key)
+    assert "nan" not in str(readouts).lower()
