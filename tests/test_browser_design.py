@@ -125,3 +125,29 @@ def test_the_frequency_plot_marks_f_in_and_shows_wk_on_request(page, live_server
     expect(page.locator("#design-message")).to_contain_text("T_s = ")
     expect(page.locator("#design-message")).to_contain_text("0.05 to 60 s")
     assert_console_clean(page)
+
+
+def test_the_design_settings_live_in_the_link(page, live_server):
+    link = LINK + "&cost=stroke&sigma=2&zmin=0.6&ts=3&wk=0"
+    page.goto(live_server + "/" + link)
+    drawn(page)
+    assert page.locator("#design-form input[value=stroke]").is_checked()
+    expect(page.locator("#input-zeta-min")).to_have_value("0.6")
+    expect(page.locator("#input-ts")).to_have_value("3")
+    assert not page.locator("#check-wk input").is_checked()
+    chosen = sd.lq_regulate(S, SWEEP_BA, form="stroke", stroke=2.0)
+    assert_close(blue(page, "graph-design-locus")[0].x, chosen.poles[:, 0].real, "Re λ", RTOL)
+    # a control writes the link; Back brings the previous settings back
+    before = fingerprint(page, GRAPHS)
+    page.locator("#design-form input[value=paper]").check()
+    page.wait_for_function("() => window.location.search.includes('cost=paper')")
+    wait_for_plots_change(page, before, graphs=("graph-design-locus",))
+    assert "sigma=2" in page.evaluate("window.location.search")
+    page.go_back()
+    page.wait_for_function("() => window.location.search.includes('cost=stroke')")
+    page.wait_for_function("() => document.querySelector("
+                           "'#design-form input[value=stroke]').checked")
+    wait_for_idle(page)
+    assert_close(blue(page, "graph-design-locus")[0].x, chosen.poles[:, 0].real,
+                 "Re λ after Back", RTOL)
+    assert_console_clean(page)

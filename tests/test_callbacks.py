@@ -430,3 +430,14 @@ def test_readout_patches_rewrite_every_value_cell(lang):
 def to_json_plotly_tree(components):
     import json
     return json.loads(to_json_plotly(components))
+
+
+def test_slider_moves_keep_the_design_settings_in_the_link():
+    query = DEFAULT_QUERY + "&view=design&cost=stroke&sigma=2&wk=0"
+    out = first_render(query)
+    assert out[URL] is no_update                       # a complete link is left alone
+    moved = update("slider-ba.value", query, [0.3, 300, 1, 6.0, 2], NO_DRAG, 29.42, ["on"],
+                   out[STORE], "en", "design")
+    assert moved[URL] == ("?zeta=0.3&m=300&fn=1&ba=1e6&fin=2&Z=29.42&view=design"
+                          "&cost=stroke&sigma=2&wk=0")
+    assert moved[-1] == moved[STORE]                  # the design tab gets the state

@@ -7,13 +7,14 @@ import math
 
 import numpy as np
 import pytest
+from dash import no_update
 from dash.exceptions import PreventUpdate
 
 import suspdash as sd
 from suspdash.ui.callbacks import DESIGN_GRAPHS, design_outputs
 from suspdash.ui.design import FREQS, SAMPLES
 from suspdash.ui.figures import SWEEP_BA
-from suspdash.ui.urlstate import defaults
+from suspdash.ui.urlstate import defaults, encode_query, parse_design
 
 P = {"zeta": 0.45, "m": 420.0, "f_n": 1.3, "ba": 3e4, "f_in": 1.5, "Z": 20.0}
 S = sd.Suspension(P["m"], P["f_n"], P["zeta"])
@@ -25,11 +26,16 @@ def decode(v):
     return np.asarray(v, dtype=float)
 
 
-def run(form="true", sigma=1.0, zeta_min=0.5, t_s=1.5, wk=("on",), params=P, lang="en"):
+QUERY = encode_query(P)
+
+
+def run(form="true", sigma=1.0, zeta_min=0.5, t_s=1.5, wk=("on",), params=P, lang="en",
+        trigger="design-form.value", search=QUERY, full=False):
     out = design_outputs({"params": params, "lang": lang}, form, sigma, zeta_min, t_s,
-                         list(wk))
+                         list(wk), search, trigger)
     figs = dict(zip(DESIGN_GRAPHS, out[:4], strict=True))
-    return figs, out[4], out[5], out[6]
+    return (figs, out[4], out[5], out[6], out[7], out[8:]) if full else \
+        (figs, out[4], out[5], out[6])
 
 
 def f32(a):
@@ -119,6 +125,38 @@ def test_a_bad_design_input_is_named_and_replaced_by_its_default(field, value):
 def test_an_unknown_cost_falls_back():
     _, _, message, _ = run(form="lqr")
     assert "cost = 'lqr' rejected" in str(message)
+
+
+def test_a_control_writes_its_settings_to_the_link():
+    *_, url, controls = run("stroke", 2.0, 0.6, 3.0, (), full=True)
+    assert url == QUERY + "&cost=stroke&sigma=2&zmin=0.6&ts=3&wk=0"
+    assert controls == [no_update] * 5
+    assert parse_design(url)[0] == {"form": "stroke", "sigma": 2.0, "zeta_min": 0.6, "t_s": 3.0,
+                                    "wk": False}
+    # the defaults leave the link alone
+    *_, url, _ = run(full=True)
+    assert url is no_update
+
+
+def test_the_link_sets_the_controls_when_the_tab_is_shown():
+    link = QUERY + "&view=design&cost=paper&zmin=0.7&ts=2.5&wk=0"
+    figs, _, message, disabled, url, controls = run(
+        "true", 1.0, 0.5, 1.5, ("on",), trigger="design-store.data", search=link, full=True)
+    assert url is no_update and message == [] and disabled is True
+    assert controls == ["paper", 1.0, 0.7, 2.5, []]
+    rect = next(s for s in figs["locus"]["layout"]["shapes"] if s["type"] == "rect")
+    assert rect["x0"] == pytest.approx(-4.6 / 2.5)
+    assert not any(t.get("line", {}).get("dash") == "dot" for t in figs["locus"]["data"])
+
+
+def test_a_bad_link_setting_is_named():
+    *_, message, _, _, controls = run(trigger="design-store.data",
+                                      search=QUERY + "&cost=x&sigma=9&ts=abc&wk=2", full=True)
+    text = str(message)
+    for part in ("cost = 'x' rejected", "σ = '9' rejected", "T_s = 'abc' rejected",
+                 "wk = '2' rejected"):
+        assert part in text, (part, text)
+    assert controls == ["true", 1.0, 0.5, 1.5, ["on"]]
 
 
 def test_no_store_no_update():

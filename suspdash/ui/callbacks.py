@@ -25,7 +25,7 @@ from dash.exceptions import PreventUpdate
 
 from .. import ParameterError
 from . import ids
-from .design import DESIGN_DEFAULTS, FORMS, design_view
+from .design import design_view
 from .equations import equations_markdown
 from .export import export_file
 from .figures import (
@@ -54,10 +54,11 @@ from .urlstate import (
     CHOICES,
     PARAMS,
     PRESETS,
+    check_design,
     defaults,
     encode_query,
-    format_number,
     parse_choices,
+    parse_design,
     parse_query,
     validate,
 )
@@ -155,7 +156,7 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store,
     if trigger == ids.TABS + ".value" and store is not None:
         # the link changes, and the tab shown gets the state: its own callback draws it
         params, _ = parse_query(search)
-        query = encode_query(params, lang=lang, view=view)
+        query = encode_query(params, parse_design(search)[0], lang=lang, view=view)
         return (query if query != (search or "") else no_update,
                 *[no_update] * (N_OUTPUTS - 1 - len(TAB_VIEWS)), *_tab_stores(view, store))
     if from_url:
@@ -191,7 +192,7 @@ def update(trigger: str | None, search, values, drags, Z, toggle, store,
         figs.append(apply_updates(base(lang), updates) if first
                     else apply_updates(Patch(), updates))
 
-    query = encode_query(params, lang=lang, view=view)
+    query = encode_query(params, parse_design(search)[0], lang=lang, view=view)
     url_out = query if (write_url and query != (search or "")) else no_update
     if set_controls:
         ctrl = [params["zeta"], params["m"], params["f_n"], ba_to_exponent(params["ba"]),
@@ -283,38 +284,42 @@ def equations_output(data) -> str:
 
 
 DESIGN_GRAPHS = ("locus", "accel", "weighted", "frequency")
-#: The Design tab's inputs: name, i18n key of the label, unit, range.
-DESIGN_LIMITS = {"sigma": ("σ", "–", 0.0, 4.0), "zeta_min": ("ζ_min", "–", 0.0, 1.0),
-                 "t_s": ("T_s", "s", 0.05, 60.0)}
 
 
-def design_outputs(data, form, sigma, zeta_min, t_s, wk) -> list:
-    """The Design tab: four figures, the readout table, a message for rejected inputs and
-    whether the stroke slider is used."""
+def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=None) -> list:
+    """The Design tab, in the order of its callback's outputs: four figures, the readout
+    table, a message for rejected settings, whether the stroke slider is unused, the
+    link (with the settings in it) and the five controls.
+
+    Triggered by the state (the tab shown, a slider moved, Back): the link's settings
+    win and are copied to the controls. Triggered by a control: its settings win and
+    are written to the link.
+    """
     if not isinstance(data, dict):
         raise PreventUpdate
     params, lang = params_from_store(data)
-    values, messages = {}, []
-    for name, raw in (("sigma", sigma), ("zeta_min", zeta_min), ("t_s", t_s)):
-        label, unit, lo, hi = DESIGN_LIMITS[name]
-        ok = isinstance(raw, (int, float)) and not isinstance(raw, bool) \
-            and math.isfinite(raw) and lo <= raw <= hi
-        values[name] = float(raw) if ok else DESIGN_DEFAULTS[name]
-        if not ok:
-            messages.append(tr(lang, "msg_rejected", label=label, shown=repr(raw)[:40],
-                               allowed=tr(lang, "range", lo=format_number(lo),
-                                          hi=format_number(hi), unit=unit))
-                            + tr(lang, "msg_default", fallback=format_number(
-                                DESIGN_DEFAULTS[name])))
-    if form not in FORMS:
-        messages.append(tr(lang, "msg_choice", key="cost", shown=repr(form)[:40],
-                           allowed=", ".join(FORMS), fallback=DESIGN_DEFAULTS["form"]))
-        form = DESIGN_DEFAULTS["form"]
-    show_wk = isinstance(wk, list) and "on" in wk
-    view = design_view(params, form, values["sigma"], values["zeta_min"], values["t_s"],
-                       show_wk, lang)
+    search = search if isinstance(search, str) else ""
+    from_link = trigger in (None, ids.DESIGN_STORE + ".data")
+    if from_link:
+        design, messages = parse_design(search, lang)
+    else:
+        design, messages = check_design(
+            {"form": form, "sigma": sigma, "zeta_min": zeta_min, "t_s": t_s,
+             "wk": isinstance(wk, list) and "on" in wk}, lang)
+    view = design_view(params, design["form"], design["sigma"], design["zeta_min"],
+                       design["t_s"], design["wk"], lang)
+    url_out = no_update
+    if not from_link:
+        base, _ = parse_query(search)
+        choices, _ = parse_choices(search)
+        query = encode_query(base, design, **choices)
+        url_out = query if query != search else no_update
+    controls = [design["form"], design["sigma"], design["zeta_min"], design["t_s"],
+                ["on"] if design["wk"] else []]
+    if not from_link:     # keep what the user typed (a rejected value stays visible)
+        controls = [no_update] * 5
     return [*(getattr(view, k) for k in DESIGN_GRAPHS), view.readouts,
-            _message(messages, lang), form != "stroke"]
+            _message(messages, lang), design["form"] != "stroke", url_out, *controls]
 
 
 def export_download(kind: str, data) -> dict:
@@ -364,14 +369,21 @@ def register(app) -> None:
     app.callback(Output(ids.EQUATIONS, "children"), Input(ids.EQUATIONS_STORE, "data"),
                  prevent_initial_call=True)(equations_output)
 
-    app.callback(
+    design_controls = [(ids.DESIGN_FORM, "value"), (ids.SLIDER_STROKE, "value"),
+                       (ids.INPUT_ZETA_MIN, "value"), (ids.INPUT_TS, "value"),
+                       (ids.CHECK_WK, "value")]
+
+    @app.callback(
         *[Output(ids.GRAPH_DESIGN[k], "figure") for k in DESIGN_GRAPHS],
         Output(ids.DESIGN_READOUTS, "children"), Output(ids.DESIGN_MESSAGE, "children"),
         Output(ids.SLIDER_STROKE, "disabled"),
-        Input(ids.DESIGN_STORE, "data"), Input(ids.DESIGN_FORM, "value"),
-        Input(ids.SLIDER_STROKE, "value"), Input(ids.INPUT_ZETA_MIN, "value"),
-        Input(ids.INPUT_TS, "value"), Input(ids.CHECK_WK, "value"),
-        prevent_initial_call=True)(design_outputs)
+        Output(ids.URL, "search", allow_duplicate=True),
+        *[Output(cid, prop) for cid, prop in design_controls],
+        Input(ids.DESIGN_STORE, "data"), *[Input(cid, prop) for cid, prop in design_controls],
+        State(ids.URL, "search"), prevent_initial_call=True)
+    def on_design(data, form, sigma, zeta_min, t_s, wk, search):
+        return design_outputs(data, form, sigma, zeta_min, t_s, wk, search,
+                              _trigger(callback_context))
 
     @app.callback(Output(ids.DOWNLOAD, "data"),
                   Input({"type": ids.EXPORT, "index": ALL}, "n_clicks"),

@@ -32,14 +32,12 @@ from .. import (
 from .figures import BLACK, BLUE, GREEN, GREY, ORANGE, SWEEP_BA, VERMILLION, _axis, _layout, pack
 from .format import fmt, fmt_pole
 from .i18n import tr
+from .urlstate import DESIGN_DEFAULTS
 
 __all__ = ["DESIGN_DEFAULTS", "FORMS", "FREQS", "DesignView", "design_view", "settle_line"]
 
 #: Cost formulations: (a) the paper's, (b) the true acceleration, (c) (b) plus stroke.
 FORMS = ("paper", "true", "stroke")
-#: The design controls' defaults: formulation, stroke weight ratio σ [-], minimum damping
-#: ratio [-], maximum 2 % settling time [s], Wk curve shown.
-DESIGN_DEFAULTS = {"form": "true", "sigma": 1.0, "zeta_min": 0.5, "t_s": 1.5, "wk": True}
 #: Frequencies of the response plot [Hz]: below the slowest to past the fastest slider f_n.
 FREQS = np.logspace(-1.0, 2.0, 400)
 SAMPLES = 2001

@@ -171,7 +171,9 @@ def _item_problem(item, spec: dict) -> str | None:
     sid, prop = spec["id"], spec["property"]
     pattern = _pattern(sid)
     if pattern is None:
-        if isinstance(item, dict) and item.get("id") == sid and item.get("property") == prop:
+        # an output shared by two callbacks (allow_duplicate) is sent as "prop@<hash>"
+        sent = item.get("property") if isinstance(item, dict) else None
+        if isinstance(sent, str) and item.get("id") == sid and sent.split("@", 1)[0] == prop:
             return None
         return f"must be {{\"id\": \"{sid}\", \"property\": \"{prop}\", ...}}"
     entries = item if isinstance(item, list) else [item]

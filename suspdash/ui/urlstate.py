@@ -16,8 +16,9 @@ import numpy as np
 
 from .i18n import tr
 
-__all__ = ["CHOICES", "PARAMS", "PRESETS", "Param", "defaults", "encode_query",
-           "format_number", "parse_choices", "parse_query", "validate"]
+__all__ = ["CHOICES", "DESIGN_DEFAULTS", "DESIGN_FORMS", "DESIGN_PARAMS", "PARAMS", "PRESETS",
+           "Param", "check_design", "defaults", "design_fields", "encode_query", "format_number",
+           "parse_choices", "parse_design", "parse_query", "validate"]
 
 #: Longest query value looked at; anything longer is rejected unread.
 MAX_VALUE_CHARS = 64
@@ -135,16 +136,102 @@ def parse_query(search: str | None, lang: str = "en") -> tuple[dict[str, float],
     return values, messages
 
 
-def encode_query(values: dict[str, float], **choices: str) -> str:
+def encode_query(values: dict[str, float], design: dict | None = None, **choices: str) -> str:
     """``?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42`` in a fixed order.
 
-    ``lang=ja`` and ``view=paper`` (see :data:`CHOICES`) are appended only when
-    they differ from their defaults, so the plain link stays short.
+    ``lang=ja`` and ``view=paper`` (see :data:`CHOICES`) and the Design tab's
+    settings (``design``, see :func:`parse_design`) are appended only when they
+    differ from their defaults, so the plain link stays short.
     """
     fields = [(p.key, format_number(values[p.name])) for p in PARAMS]
     fields += [(key, choices[key]) for key, (allowed, _) in CHOICES.items()
                if choices.get(key, allowed[0]) != allowed[0]]
+    if design:
+        fields += design_fields(design)
     return "?" + urlencode(fields, safe="")
+
+
+#: The Design tab's settings in the link: cost=paper|true|stroke, sigma, zmin, ts, wk=0|1.
+DESIGN_FORMS = ("true", "paper", "stroke")        # the first is the default
+DESIGN_PARAMS: tuple[Param, ...] = (
+    Param("sigma", "sigma", "σ", "", 0.0, 4.0, 1.0),
+    Param("zeta_min", "zmin", "ζ_min", "", 0.0, 1.0, 0.5),
+    Param("t_s", "ts", "T_s", "s", 0.05, 60.0, 1.5),
+)
+DESIGN_DEFAULTS = {"form": DESIGN_FORMS[0], **{p.name: p.default for p in DESIGN_PARAMS},
+                   "wk": True}
+
+
+def design_fields(design: dict) -> list[tuple[str, str]]:
+    """The (key, text) pairs of the settings that differ from their defaults."""
+    out = []
+    if design.get("form", DESIGN_FORMS[0]) != DESIGN_FORMS[0]:
+        out.append(("cost", design["form"]))
+    for p in DESIGN_PARAMS:
+        if design.get(p.name, p.default) != p.default:
+            out.append((p.key, format_number(design[p.name])))
+    if not design.get("wk", True):
+        out.append(("wk", "0"))
+    return out
+
+
+def check_design(raw: dict, lang: str = "en") -> tuple[dict, list[str]]:
+    """The Design settings with every unusable value replaced by its default, and a
+    message (in ``lang``) naming each: ``raw`` holds form, sigma, zeta_min, t_s, wk."""
+    out, messages = dict(DESIGN_DEFAULTS), []
+    form = raw.get("form", DESIGN_FORMS[0])
+    if form in DESIGN_FORMS:
+        out["form"] = form
+    else:
+        shown = repr(form) if not isinstance(form, str) else f"'{form[:MAX_VALUE_CHARS]}'"
+        messages.append(tr(lang, "msg_choice", key="cost", shown=shown,
+                           allowed=", ".join(DESIGN_FORMS), fallback=DESIGN_FORMS[0]))
+    for p in DESIGN_PARAMS:
+        x, msg = _checked(p, raw.get(p.name, p.default), lang)
+        if msg:
+            fallback = f"{format_number(p.default)} {p.unit}".rstrip()
+            messages.append(msg + tr(lang, "msg_default", fallback=fallback))
+        else:
+            out[p.name] = x
+    wk = raw.get("wk", True)
+    if isinstance(wk, bool):
+        out["wk"] = wk
+    elif wk in ("0", "1"):
+        out["wk"] = wk == "1"
+    else:
+        messages.append(tr(lang, "msg_choice", key="wk", shown=repr(wk)[:MAX_VALUE_CHARS],
+                           allowed="0, 1", fallback="1"))
+    return out, messages
+
+
+def _checked(p: Param, value, lang: str):
+    """:func:`validate` for a Param outside PARAMS."""
+    shown = repr(value) if not isinstance(value, str) else f"'{value[:MAX_VALUE_CHARS]}'"
+    msg = tr(lang, "msg_rejected", label=p.label, shown=shown, allowed=p.allowed(lang))
+    if value is None or isinstance(value, bool):
+        return None, msg
+    if isinstance(value, str):
+        if len(value) > MAX_VALUE_CHARS or not _NUMBER.fullmatch(value.strip()):
+            return None, msg
+        value = float(value.strip())
+    if not isinstance(value, (int, float)) or not math.isfinite(value) \
+            or not p.lo <= value <= p.hi:
+        return None, msg
+    return float(value), None
+
+
+def parse_design(search: str | None, lang: str = "en") -> tuple[dict, list[str]]:
+    """The Design settings in a query string (defaults for absent keys), and messages."""
+    fields = parse_qs((search or "").lstrip("?")[:4096], keep_blank_values=True)
+    raw = {}
+    if "cost" in fields:
+        raw["form"] = fields["cost"][-1]
+    for p in DESIGN_PARAMS:
+        if p.key in fields:
+            raw[p.name] = fields[p.key][-1]
+    if "wk" in fields:
+        raw["wk"] = fields["wk"][-1]
+    return check_design(raw, lang)
 
 
 #: The link's non-numeric keys: allowed values, the first being the default, and what
