@@ -33,16 +33,20 @@ request to having read the whole response (decoding and parsing excluded), over 
 requests sent after the ramp.
 
 Printed per run: requests/s, median/p95/p99/max latency of the slider callbacks (and of
-the page opens), errors and retries, late ticks, CPU seconds of the server and of this
-load generator (it shares the machine's cores with the server), and the server's
+the page opens), errors and retries, late ticks, the CPU used by the server, by this
+load generator (it shares the machine's cores with the server) and by every other
+process of the machine (/proc/stat: a busy neighbour shows there), and the server's
 memory from /proc — RSS (and PSS, shared pages counted once) of the master and every
-worker — at the start, after the ramp and at the end. The memory of all runs together
-is judged over the requests after the first run's ramp.
+worker — at the start, after the ramp and at the end. The memory is judged per run,
+from its ramp on.
 
 Targets (PASS/MISS; a MISS does not change the exit status): at 50 users, callback
-p95 ≤ 50 ms and no errors; memory flat: the servers' total RSS at the end within
-max(3 MB, 3 %) of its value after the first ramp, across at least 20 000 requests. The
-machine may be shared: read the load average printed before and after the runs.
+p95 ≤ 50 ms and no errors; memory flat: in every run the server's total RSS at the end
+within max(3 MB, 3 %) of its value after the ramp, across at least 20 000 requests in
+all (``--users 50 --duration 90`` makes them in one run). More users warm more memory
+in their first seconds (copy-on-write pages of the preloaded app, buffers): that is why
+each run is judged from its own ramp on. The machine may be shared: read the load
+average printed before the runs (the one printed after includes this benchmark's own).
 
 ``--fault`` runs the fault test instead (exit status 1 if a check fails): --users
 (default 50) users as above; --kill-after seconds after the ramp one worker gets
@@ -195,6 +199,14 @@ def _cpu_seconds(pid: int, reaped: bool = False) -> float:
     if reaped:
         ticks += int(fields[13]) + int(fields[14])
     return ticks / os.sysconf("SC_CLK_TCK")
+
+
+def machine_busy_seconds() -> float:
+    """CPU time the whole machine has been busy since boot, all cores [s] (/proc/stat)."""
+    fields = [int(x) for x in _read("/proc/stat").split("\n", 1)[0].split()[1:]]
+    idle = fields[3] + (fields[4] if len(fields) > 4 else 0)   # idle + iowait
+    guest = sum(fields[8:10])   # already counted in user and nice
+    return (sum(fields) - idle - guest) / os.sysconf("SC_CLK_TCK")
 
 
 @dataclass
@@ -535,7 +547,7 @@ class User:
                 sample = Sample(kind, t0, time.monotonic(), None, "timeout", retried)
                 self._connect()
                 break
-            except OSError as err:   # ConnectionError, and http.client's (OSError too)
+            except (OSError, http.client.HTTPException) as err:   # no (whole) answer
                 self.conn.close()
                 self.conn = None
                 if attempt == 1 and isinstance(err, RETRYABLE):
@@ -684,6 +696,8 @@ class Run:
     t_end: float           # [s, monotonic] when the users were told to stop
     server_cpu: float      # [s]
     client_cpu: float      # [s]
+    machine_cpu: float     # [s] the whole machine, this benchmark included
+    load_before: str       # the load average when the run started
     failures: list
 
     @property
@@ -706,7 +720,8 @@ def sample_memory(server: Server, crowd: Crowd, stop: threading.Event, out: list
 
 def run_load(server: Server, n: int, seconds: float, interval: float, ramp: float,
              first_user: int) -> Run:
-    cpu0, client0 = server.cpu_seconds(), time.process_time()
+    load_before = load_average()
+    cpu0, client0, machine0 = server.cpu_seconds(), time.process_time(), machine_busy_seconds()
     crowd = Crowd(server.port, n, interval, ramp, first_user=first_user)
     memory = [server.memory(0)]
     crowd.start()
@@ -724,7 +739,8 @@ def run_load(server: Server, n: int, seconds: float, interval: float, ramp: floa
     memory.append(server.memory(crowd.requests()))
     return Run(n, seconds, crowd.samples(), sum(u.ticks for u in crowd.users),
                sum(u.late for u in crowd.users), memory, t_end, server.cpu_seconds() - cpu0,
-               time.process_time() - client0, crowd.failures())
+               time.process_time() - client0, machine_busy_seconds() - machine0, load_before,
+               crowd.failures())
 
 
 def print_run(run: Run) -> None:
@@ -738,7 +754,8 @@ def print_run(run: Run) -> None:
     for s in errors:
         kinds[s.error] = kinds.get(s.error, 0) + 1
     print(f"  {run.users} users, {span:.1f} s measured after the ramp: {len(run.samples)} "
-          f"requests in all, {len(window)} slider callbacks in the window")
+          f"requests in all, {len(window)} slider callbacks in the window; load average "
+          f"before {run.load_before}")
     print(f"    callbacks: {len(window) / span:6.1f} req/s   median {percentile(ok, 50):6.2f} ms"
           f"   p95 {percentile(ok, 95):6.2f} ms   p99 {percentile(ok, 99):6.2f} ms"
           f"   max {max(ok, default=float('nan')):6.1f} ms")
@@ -747,9 +764,11 @@ def print_run(run: Run) -> None:
     late = 100 * run.late / max(run.ticks, 1)
     print(f"    errors {len(errors)}" + (f" ({kinds})" if kinds else "")
           + f", retried {retried}, late ticks {run.late} of {run.ticks} ({late:.1f} %)")
-    print(f"    CPU: server {run.server_cpu:.1f} s ({100 * run.server_cpu / span:.0f} % of one "
-          f"core), load generator {run.client_cpu:.1f} s "
-          f"({100 * run.client_cpu / span:.0f} % of one core)")
+    whole = run.memory[-1].t - run.memory[0].t
+    other = max(0.0, run.machine_cpu - run.server_cpu - run.client_cpu)
+    print(f"    CPU [% of one core]: server {100 * run.server_cpu / whole:.0f}, load generator "
+          f"{100 * run.client_cpu / whole:.0f}, other processes {100 * other / whole:.0f} "
+          f"(of {100 * (os.cpu_count() or 1)}; more than ~10 means the figures are disturbed)")
     print(f"    memory at start  {run.memory[0].text()}")
     print(f"    after the ramp   {run.memory[1].text()}  ({run.memory[1].requests} requests)")
     print(f"    at the end       {run.memory[-1].text()}  ({run.memory[-1].requests} requests)")
@@ -789,16 +808,22 @@ def load_main(args) -> int:
             print(f"  target: {TARGET_USERS} users, callback p95 ≤ {TARGET_P95_MS:g} ms and no "
                   f"errors: {verdict(p95 <= TARGET_P95_MS and errors == 0)} (p95 {p95:.1f} ms,"
                   f" {errors} errors)")
-    warm, end = runs[0].memory[1], runs[-1].memory[-1]
-    served = sum(len(r.samples) for r in runs) - warm.requests
-    growth = end.rss_mb - warm.rss_mb
-    allowed = max(MEMORY_TOLERANCE[0], MEMORY_TOLERANCE[1] * warm.rss_mb)
+    # a leak grows with the requests served; the first requests of more users warm more
+    # (copy-on-write pages, connection buffers), so each run is judged from its ramp on
+    served, growths, flat = 0, [], True
+    for run in runs:
+        warm, end = run.memory[1], run.memory[-1]
+        allowed = max(MEMORY_TOLERANCE[0], MEMORY_TOLERANCE[1] * warm.rss_mb)
+        served += end.requests - warm.requests
+        flat = flat and abs(end.rss_mb - warm.rss_mb) <= allowed
+        growths.append(f"{run.users} users {end.rss_mb - warm.rss_mb:+.1f} MB RSS "
+                       f"({end.pss_mb - warm.pss_mb:+.1f} MB PSS) over "
+                       f"{end.requests - warm.requests} requests")
     enough = served >= TARGET_REQUESTS
-    print(f"  target: memory flat (RSS within {allowed:.1f} MB) across ≥ {TARGET_REQUESTS} "
-          f"requests: {verdict(abs(growth) <= allowed and enough)} ({served} requests after the"
-          f" first ramp: RSS {warm.rss_mb:.1f} → {end.rss_mb:.1f} MB ({growth:+.1f} MB), "
-          f"PSS {warm.pss_mb:.1f} → {end.pss_mb:.1f} MB)"
-          + ("" if enough else "; too few requests: run longer (--duration)"))
+    print(f"  target: memory flat (RSS after each ramp to its end within max("
+          f"{MEMORY_TOLERANCE[0]:g} MB, {100 * MEMORY_TOLERANCE[1]:g} %)) across ≥ "
+          f"{TARGET_REQUESTS} requests: {verdict(flat and enough)} ({'; '.join(growths)})"
+          + ("" if enough else f"; only {served} requests: run longer (--duration)"))
     return 0
 
 
