@@ -370,24 +370,27 @@ def test_a_malformed_callback_request_gets_4xx_and_the_server_goes_on(live, data
     live.assert_serves()
 
 
-@pytest.mark.parametrize(("what", "mutate", "status"), [
-    ("not JSON", lambda b: b"{output:", 400),
-    ("an array", lambda b: b"[]", 400),
-    ("no inputs", lambda b: {k: v for k, v in b.items() if k != "inputs"}, 400),
-    ("an unknown callback", lambda b: dict(b, output="..x.y.."), 400),
+@pytest.mark.parametrize(("what", "mutate", "status", "reason"), [
+    ("not JSON", lambda b: b"{output:", 400, "not JSON"),
+    ("an array", lambda b: b"[]", 400, "must be a JSON object, got an array"),
+    ("no inputs", lambda b: {k: v for k, v in b.items() if k != "inputs"}, 400, "'inputs'"),
+    ("an unknown callback", lambda b: dict(b, output="..x.y.."), 400, "names no callback"),
     ("an input of another component", lambda b: dict(b, inputs=[
-        dict(b["inputs"][0], id="nope"), *b["inputs"][1:]]), 400),
-    ("a trigger that is no input", lambda b: dict(b, changedPropIds=["slider-m.min"]), 400),
-    ("NaN", lambda b: json.dumps(b).replace('"value": 1200.0', '"value": NaN').encode(), 400),
+        dict(b["inputs"][0], id="nope"), *b["inputs"][1:]]), 400, "'inputs'[0] must be"),
+    ("a trigger that is no input", lambda b: dict(b, changedPropIds=["slider-m.min"]), 400,
+     "'changedPropIds'[0] names no input"),
+    ("NaN", lambda b: json.dumps(b).replace('"value": 1200.0', '"value": NaN').encode(), 400,
+     "NaN and Infinity"),
     # the body is level 1, its key "x" level 2: the arrays fill levels 2 … levels + 1
-    ("nested too deep", lambda b: dict(b, x=nest(MAX_BODY_DEPTH)), 400),
-    ("nested to the limit", lambda b: dict(b, x=nest(MAX_BODY_DEPTH - 1)), 200),
+    ("nested too deep", lambda b: dict(b, x=nest(MAX_BODY_DEPTH)), 400, "deeper than 64"),
+    ("nested to the limit", lambda b: dict(b, x=nest(MAX_BODY_DEPTH - 1)), 200, None),
 ])
-def test_each_refusal_names_its_reason(live, what, mutate, status):
+def test_each_refusal_names_its_reason(live, what, mutate, status, reason):
     body = mutate(live.slider_body())
     got, _, raw = live.post(body)
     assert got == status, (what, raw[:300])
     assert_clean_refusal(got, raw, what)
+    assert reason is None or reason.encode() in raw, raw[:300]
 
 
 @pytest.mark.parametrize(("headers", "status"), [
