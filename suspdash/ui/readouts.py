@@ -11,9 +11,9 @@ from .format import fmt, fmt_pole
 from .i18n import tr
 
 
-def _row(label, unit, *cells, cls=None):
+def _row(label, unit, *cells):
     return html.Tr([html.Th(label, scope="row"), *[html.Td(c) for c in cells],
-                    html.Td(unit, className="unit")], className=cls)
+                    html.Td(unit, className="unit")])
 
 
 def _change(new: float, old: float) -> str:
@@ -23,8 +23,8 @@ def _change(new: float, old: float) -> str:
     return f"{pct:+.1f} %".replace("-", "−")
 
 
-def readouts(res: Results, lang: str = "en") -> list:
-    """Regulator values and the controlled-vs-passive comparison tables, in ``lang``."""
+def _rows(res: Results, lang: str) -> tuple[list, list]:
+    """(label, unit, value cells) of the regulator table and of the comparison table."""
     r, ba = res.reg, res.params["ba"]
     crit = res.critical_ba
     if math.isinf(crit):
@@ -37,16 +37,16 @@ def readouts(res: Results, lang: str = "en") -> list:
                 "ro_critdamped" if float(r.zeta_q) == 1 else "ro_over")
     lam1, lam2 = complex(r.poles[0]), complex(r.poles[1])
     reg_rows = [
-        _row("b/a", "kg²", tr(lang, "ro_off") if ba == 0 else fmt(ba)),
-        _row("k₁ (3·2)", "N/m", fmt(float(r.k1))),
-        _row("k₂ (3·2)", "N·s/m", fmt(float(r.k2))),
-        _row("κ₁ = k₁/(mω²) (3·3)", "–", fmt(float(r.kappa1))),
-        _row("κ₂ = k₂/(2ζmω) (3·3)", "–", fmt(float(r.kappa2))),
-        _row("f_q (3·8)", "Hz", fmt(float(r.f_q))),
-        _row("ζ_q (3·9)", "–", fmt(float(r.zeta_q))),
-        _row("f_dq (3·10)", "Hz", fmt(float(r.f_dq))),
-        _row(tr(lang, "ro_poles"), "rad/s", f"{fmt_pole(lam1)},  {fmt_pole(lam2)}  ({regime})"),
-        _row(tr(lang, "ro_critical"), "kg²", crit_text),
+        ("b/a", "kg²", [tr(lang, "ro_off") if ba == 0 else fmt(ba)]),
+        ("k₁ (3·2)", "N/m", [fmt(float(r.k1))]),
+        ("k₂ (3·2)", "N·s/m", [fmt(float(r.k2))]),
+        ("κ₁ = k₁/(mω²) (3·3)", "–", [fmt(float(r.kappa1))]),
+        ("κ₂ = k₂/(2ζmω) (3·3)", "–", [fmt(float(r.kappa2))]),
+        ("f_q (3·8)", "Hz", [fmt(float(r.f_q))]),
+        ("ζ_q (3·9)", "–", [fmt(float(r.zeta_q))]),
+        ("f_dq (3·10)", "Hz", [fmt(float(r.f_dq))]),
+        (tr(lang, "ro_poles"), "rad/s", [f"{fmt_pole(lam1)},  {fmt_pole(lam2)}  ({regime})"]),
+        (tr(lang, "ro_critical"), "kg²", [crit_text]),
     ]
     mc, mu = res.m_controlled, res.m_uncontrolled
     pairs = [
@@ -56,22 +56,26 @@ def readouts(res: Results, lang: str = "en") -> list:
         (tr(lang, "ro_peak_u"), "N", mc.peak_control, mu.peak_control),
         (tr(lang, "ro_settling"), "s", mc.settling_time, mu.settling_time),
     ]
-    cmp_rows = [_row(name, unit, fmt(c), fmt(p), _change(c, p)) for name, unit, c, p in pairs]
-    for row, (_, _, c, _) in zip(cmp_rows[-1:], pairs[-1:], strict=True):
-        if math.isinf(c):
-            row.children[1].children = tr(lang, "ro_window")
-    if math.isinf(mu.settling_time):
-        cmp_rows[-1].children[2].children = tr(lang, "ro_window")
+    window = tr(lang, "ro_window")      # a settling time beyond the plotted window
+    cmp_rows = [(name, unit, [window if math.isinf(c) else fmt(c),
+                              window if math.isinf(p) else fmt(p), _change(c, p)])
+                for name, unit, c, p in pairs]
+    return reg_rows, cmp_rows
+
+
+def readouts(res: Results, lang: str = "en") -> list:
+    """Regulator values and the controlled-vs-passive comparison tables, in ``lang``."""
+    reg_rows, cmp_rows = _rows(res, lang)
     return [
         html.Table(className="readout-table", id="readout-regulator", children=[
             html.Caption(tr(lang, "ro_regulator")),
-            html.Tbody(reg_rows)]),
+            html.Tbody([_row(label, unit, *cells) for label, unit, cells in reg_rows])]),
         html.Table(className="readout-table", id="readout-compare", children=[
             html.Caption(tr(lang, "ro_response")),
             html.Thead(html.Tr([html.Th(""), html.Th(tr(lang, "ro_regulated")),
                                 html.Th(tr(lang, "ro_passive")), html.Th(tr(lang, "ro_change")),
                                 html.Th("")])),
-            html.Tbody(cmp_rows)]),
+            html.Tbody([_row(label, unit, *cells) for label, unit, cells in cmp_rows])]),
     ]
 
 
@@ -79,20 +83,14 @@ def readout_updates(res: Results, lang: str = "en") -> list[tuple[tuple, str]]:
     """(location, text) of every value cell of :func:`readouts`, for a ``dash.Patch``.
 
     The tables' shape depends on the language only, so after the first render a change
-    resends the values (about half the bytes, and React touches only the text).
+    resends the values (about half the bytes, and React touches only the text). The
+    locations follow :func:`readouts`: table → Tbody (after Caption, and Thead in the
+    second) → row → value cell (after the row's label).
     """
-    out: list[tuple[tuple, str]] = []
-
-    def walk(node, path: tuple) -> None:
-        children = getattr(node, "children", None)
-        if isinstance(children, (list, tuple)):
-            for i, child in enumerate(children):
-                walk(child, (*path, "props", "children", i))
-        elif hasattr(children, "to_plotly_json"):
-            walk(children, (*path, "props", "children"))
-        elif type(node).__name__ == "Td" and getattr(node, "className", None) != "unit":
-            out.append(((*path, "props", "children"), children))
-
-    for i, table in enumerate(readouts(res, lang)):
-        walk(table, (i,))
+    out = []
+    for table, (rows, body) in enumerate(zip(_rows(res, lang), (1, 2), strict=True)):
+        for i, (_, _, cells) in enumerate(rows):
+            for j, text in enumerate(cells):
+                out.append(((table, "props", "children", body, "props", "children", i,
+                             "props", "children", 1 + j, "props", "children"), text))
     return out
