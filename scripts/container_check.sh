@@ -309,7 +309,7 @@ export CHECK_URL="http://127.0.0.1:$PORT" CHECK_USER=ci CHECK_PASSWORD=$PASSWORD
 export CHECK_COUNTS=$WORK/http_counts
 set +e
 "$PY" - <<'PYEOF'
-import http.client, json, math, os, re, sys
+import copy, http.client, json, math, os, re, sys
 
 sys.path.insert(0, os.getcwd())
 sys.path.insert(0, os.path.join(os.getcwd(), "scripts"))
@@ -460,9 +460,24 @@ def rows(node, out):
     return out
 
 
-def compare(resp, m, f_n, zeta, ba, what):
+def readout_tree(resp, base):
+    """The readouts of a reply: a component tree on the first render, later a Patch of
+    the value cells, applied here to the first render's tree."""
+    children = resp["readouts"]["children"]
+    if not (isinstance(children, dict) and "operations" in children):
+        return children
+    tree = copy.deepcopy(base)
+    for op in children["operations"]:
+        node = tree
+        for key in op["location"][:-1]:
+            node = node[key]
+        node[op["location"][-1]] = op["params"]["value"]
+    return tree
+
+
+def compare(resp, m, f_n, zeta, ba, what, base=None):
     r = regulate(Suspension(m=m, f_n=f_n, zeta=zeta), ba=ba)
-    table = rows(resp["readouts"]["children"], {})
+    table = rows(readout_tree(resp, base), {})
     shown = {k.split(" ")[0]: v for k, v in table.items()}
     for name, expected in (("k₁", r.k1), ("k₂", r.k2), ("f_q", r.f_q), ("ζ_q", r.zeta_q)):
         got = number(shown[name])
@@ -478,13 +493,14 @@ s, first = call([], {}, None)
 if ok(s == 200, f"initial callback (page load): {s}"):
     compare(first, m0, fn0, zeta0, ba0, "defaults")
     store = first["view-store"]["data"]
+    base = first["readouts"]["children"]
     s, resp = call(["slider-m.value"], {"slider-m.value": 1200}, store)
     if ok(s == 200, f"slider m → 1200 kg: {s}"):
-        compare(resp, 1200, fn0, zeta0, ba0, "m = 1200 kg")
+        compare(resp, 1200, fn0, zeta0, ba0, "m = 1200 kg", base)
         ok("m=1200" in resp["url"]["search"], f"link updated: {resp['url']['search']}")
     s, resp = call(["slider-ba.value"], {"slider-ba.value": 6.5}, store)
     if ok(s == 200, f"slider b/a → 10^6.5: {s}"):
-        compare(resp, m0, fn0, zeta0, 10.0 ** 6.5, "b/a = 10^6.5")
+        compare(resp, m0, fn0, zeta0, 10.0 ** 6.5, "b/a = 10^6.5", base)
 
 # --- callbacks need credentials too, whatever the body says
 body = {"output": cb["output"], "outputs": outputs, "inputs": values(cb["inputs"], {}),
@@ -536,14 +552,15 @@ if [[ $code == 0 ]] && python3 -c "import sys; sys.exit(float(sys.argv[1]) >= $S
 else
   fail "podman stop: exit code $code after $stop_s s"
 fi
-# One app exception is expected: the bad callback request above (logged, never sent).
+# No app exception is expected: the bad callback request above is refused with 400
+# before Dash reads it (suspdash/ui/serving.py), so nothing is raised or logged.
 app_errors=$(grep -c "ERROR in app: Exception" <<<"$logs" || true)
 if grep -qiE '\[(ERROR|CRITICAL)\]|control server error|permission denied|worker timeout' <<<"$logs" \
-   || [[ $app_errors != 1 ]]; then
-  fail "the container log has errors ($app_errors app exceptions, 1 expected)"
+   || [[ $app_errors != 0 ]]; then
+  fail "the container log has errors ($app_errors app exceptions, none expected)"
   printf '%s\n' "$logs" | tail -n 40
 else
-  pass "the container log: no gunicorn error, one app exception (the bad request, logged only)"
+  pass "the container log: no gunicorn error, no app exception (the bad request got 400)"
 fi
 log "container log (first and last lines):"
 { head -n 6 <<<"$logs"; echo "..."; tail -n 6 <<<"$logs"; } | sed 's/^/  | /'
