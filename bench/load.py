@@ -768,7 +768,9 @@ def print_run(run: Run) -> None:
     other = max(0.0, run.machine_cpu - run.server_cpu - run.client_cpu)
     print(f"    CPU [% of one core]: server {100 * run.server_cpu / whole:.0f}, load generator "
           f"{100 * run.client_cpu / whole:.0f}, other processes {100 * other / whole:.0f} "
-          f"(of {100 * (os.cpu_count() or 1)}; more than ~10 means the figures are disturbed)")
+          f"(of {100 * (os.cpu_count() or 1)}; more than ~10 means the figures are disturbed); "
+          f"server CPU per request {1000 * run.server_cpu / max(len(run.samples), 1):.1f} ms "
+          "(the machine's speed at the time)")
     print(f"    memory at start  {run.memory[0].text()}")
     print(f"    after the ramp   {run.memory[1].text()}  ({run.memory[1].requests} requests)")
     print(f"    at the end       {run.memory[-1].text()}  ({run.memory[-1].requests} requests)")
