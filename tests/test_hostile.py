@@ -18,7 +18,7 @@ crashed it. Callback bodies are built as the browser builds them (bench/load.py'
 - every slider's ends and midpoints, through the core and through the callback.
 
 Hypothesis budgets are fixed per test (derandomized), so a run is reproducible and
-takes about 20 s.
+takes about 10 s.
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ import suspdash as sd
 from bench.load import Page, Server
 from suspdash.ui import ids
 from suspdash.ui.callbacks import update
-from suspdash.ui.serving import MAX_BODY_BYTES, MAX_BODY_DEPTH, Settings
+from suspdash.ui.serving import MAX_BODY_BYTES, MAX_BODY_DEPTH
 from suspdash.ui.urlstate import PARAMS, encode_query, parse_query
 
 FUZZ = settings(deadline=None, derandomize=True, database=None,
@@ -109,14 +109,6 @@ def live():
         code, log = server.proc.returncode, server.final_log
     assert code == 0, f"gunicorn exited with {code} on SIGTERM:\n{log[-3000:]}"
     assert "Traceback" not in log, "a request crashed the server:\n" + log[-5000:]
-
-
-@pytest.fixture(scope="module")
-def client():
-    """The same app in-process (Flask's test client), for bodies that crash it today."""
-    from app import create_app
-
-    return create_app(Settings()).server.test_client()
 
 
 def outputs(raw: bytes) -> dict:
@@ -418,7 +410,7 @@ def test_other_methods_are_not_allowed(live, method):
 
 
 # Wrong values in a well-formed body. The callback must answer with a message (200)
-# or nothing to do (204); these still crash in suspdash/ui/callbacks.py (500).
+# or nothing to do (204), never 500: a crash would also leave a traceback in the log.
 LABELS = {**{ids.SLIDERS[p.name]: p.label for p in PARAMS if p.name in ids.SLIDERS},
           ids.INPUT_Z: "Z"}
 
@@ -456,31 +448,29 @@ LABELS = {**{ids.SLIDERS[p.name]: p.label for p in PARAMS if p.name in ids.SLIDE
     ("slider-ba.value", True, "slider-ba.value"),
     ("slider-ba.value", "5", "slider-ba.value"),
 ])
-def test_a_wrong_value_gets_a_message_not_a_500(live, client, prop, value, trigger):
+def test_a_wrong_value_gets_a_message_not_a_500(live, prop, value, trigger):
     values = dict(live.values, **{f"{ids.VIEW_STORE}.data": live.store, prop: value})
-    body = live.page.body(values, [trigger])
-    resp = client.post(live.page.path, data=json.dumps(body), headers=JSON)
-    assert resp.status_code in (200, 204), resp.data[:300]
-    assert not any(mark in resp.data for mark in TRACE_MARKS)
+    status, _, raw = live.post(live.page.body(values, [trigger]))
+    assert status in (200, 204), raw[:300]
+    assert not any(mark in raw for mark in TRACE_MARKS)
     cid = prop.split(".")[0]
     if cid in LABELS:   # a slider's or Z's value: the message names it
-        assert resp.status_code == 200, resp.status_code
-        text = " ".join(strings(outputs(resp.data)[f"{ids.MESSAGE}.children"]))
+        assert status == 200, status
+        text = " ".join(strings(outputs(raw)[f"{ids.MESSAGE}.children"]))
         assert LABELS[cid] + " = " in text, text
 
 
 @settings(FUZZ, max_examples=200)
 @given(data=st.data())
-def test_any_value_in_a_well_formed_body_gets_200_or_204(live, client, data):
+def test_any_value_in_a_well_formed_body_gets_200_or_204(live, data):
     names = list(live.values)
     prop = data.draw(st.sampled_from(names), label="input")
     value = data.draw(json_values | st.floats(-1e300, 1e300), label="value")
     trigger = data.draw(st.sampled_from([n for n in names if n != f"{ids.VIEW_STORE}.data"]),
                         label="trigger")
     values = dict(live.values, **{f"{ids.VIEW_STORE}.data": live.store, prop: value})
-    resp = client.post(live.page.path, data=json.dumps(live.page.body(values, [trigger])),
-                       headers=JSON)
-    assert resp.status_code in (200, 204), (prop, value, trigger, resp.data[:200])
+    status, _, raw = live.post(live.page.body(values, [trigger]))
+    assert status in (200, 204), (prop, value, trigger, raw[:200])
 
 
 # ---------------------------------------------------------------------------- (3) body size
