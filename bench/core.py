@@ -299,17 +299,17 @@ def main(argv: list[str] | None = None) -> int:
     t_a = median_ms(suspdash_update, repeat_a, warm_a)
     t_b = median_ms(scipy_update, repeat_b, 2)
     ratio = t_b / t_a
-    # the dashboard's own core step (suspdash.ui.figures.compute: sweep, response_grid,
-    # both waveforms and metrics, the critical b/a), no Dash involved
-    from suspdash.ui.figures import compute
+    # the dashboard's own core step (the live part of suspdash.ui.results.Bundle: sweep,
+    # response_grid, both waveforms and metrics, the critical b/a), no Dash involved
+    from suspdash.ui.results import Bundle
     params = {"zeta": ZETA, "m": M, "f_n": F_N, "ba": BA, "f_in": F_IN, "Z": Z}
-    t_dash = median_ms(lambda: compute(params), repeat_a, warm_a)
+    t_dash = median_ms(lambda: Bundle.of(params).live, repeat_a, warm_a)
 
     print(f"(a) suspdash      {t_a:8.3f} ms per update (median of {repeat_a})"
           f"   target <= {TARGET_UPDATE_MS:g} ms: {_verdict(t_a <= TARGET_UPDATE_MS)}")
     print(f"    breakdown: sweep {t_sweep:.3f} ms, waveforms {t_waves:.3f} ms,"
           f" metrics {t_metrics:.3f} ms (medians timed separately)")
-    print(f"(a') dashboard compute() {t_dash:.3f} ms per update (median of {repeat_a})"
+    print(f"(a') dashboard Bundle.live {t_dash:.3f} ms per update (median of {repeat_a})"
           f"   target <= {TARGET_UPDATE_MS:g} ms: {_verdict(t_dash <= TARGET_UPDATE_MS)}")
     print(f"(b) scipy script  {t_b:8.3f} ms per update (median of {repeat_b})")
     print(f"ratio (b)/(a)     {ratio:8.0f} x"

@@ -8,9 +8,10 @@ import pytest
 from playwright.sync_api import expect
 
 import suspdash as sd
-from suspdash.ui.design import FREQS, SAMPLES
 from suspdash.ui.figures import SWEEP_BA
 from suspdash.ui.format import fmt
+from suspdash.ui.results import DESIGN_SAMPLES as SAMPLES
+from suspdash.ui.results import FREQS
 from suspdash.ui.urlstate import parse_query
 from tests.browser import (
     assert_close,

@@ -12,6 +12,7 @@ import pytest
 import suspdash as sd
 from suspdash.ui import ids
 from suspdash.ui.paper import ZETA_SWEEP, paper_figures
+from suspdash.ui.results import Bundle
 from suspdash.ui.urlstate import PRESETS, parse_query
 from tests.browser import (
     _LOGS,
@@ -67,7 +68,7 @@ def by_kappa1(f):
 
 
 def test_each_figure_draws_what_the_figure_module_built(drawn):
-    figs = paper_figures(PARAMS)
+    figs = paper_figures(Bundle.of(PARAMS))
     assert [f.key for f in figs] == list(ids.PAPER_KEYS)
     for f in figs:
         got = plotted(drawn, f.key)
@@ -91,7 +92,7 @@ def test_2_1_v_and_w_are_the_riccati_solution(drawn):
 
 def test_3_1_the_locus_rises_then_falls_to_the_real_axis_at_the_critical_ba(drawn):
     upper, lower = plotted(drawn, "3-1")[:2]
-    grid = paper_figures(PARAMS)[1].columns["b/a [kg²]"]
+    grid = paper_figures(Bundle.of(PARAMS))[1].columns["b/a [kg²]"]
     poles = sd.regulate(S, grid).poles
     assert_close(upper.x, poles[:, 0].real, "Re λ₁", RTOL)
     assert_close(upper.y, poles[:, 0].imag, "Im λ₁", RTOL)
@@ -111,7 +112,7 @@ def test_3_1_the_locus_rises_then_falls_to_the_real_axis_at_the_critical_ba(draw
 
 def sweep_grid(key: str) -> np.ndarray:
     """The figure's b/a sweep: the slider's range, with the critical b/a inserted."""
-    return paper_figures(PARAMS)[ids.PAPER_KEYS.index(key)].columns["b/a [kg²]"]
+    return paper_figures(Bundle.of(PARAMS))[ids.PAPER_KEYS.index(key)].columns["b/a [kg²]"]
 
 
 def test_3_2_and_3_3_frequencies_and_damping(drawn):

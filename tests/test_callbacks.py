@@ -1,8 +1,9 @@
 """The one callback, called directly (no browser, no Dash server).
 
-``update(trigger, search, values, drags, Z, toggle, store)`` returns, in order:
-the URL's search, the five slider values, Z, the regulator toggle, the three
-figures, the readouts, the message, the b/a label and the view store.
+``update(trigger, search, values, drags, Z, toggle, store)`` returns the outputs by
+name (``callbacks.OUTPUTS``): the URL's search, the five slider values, Z, the regulator
+toggle, the three figures, the readouts, the message, the b/a label, the view store,
+the language, the tab and the tabs' stores.
 """
 
 from __future__ import annotations
@@ -23,12 +24,11 @@ from plotly.io.json import to_json_plotly
 import suspdash as sd
 from suspdash.ui import ids
 from suspdash.ui.callbacks import _trigger, read_controls, update
-from suspdash.ui.figures import SWEEP_BA, compute, display_index, display_step
+from suspdash.ui.figures import SWEEP_BA, display_index, display_step
 from suspdash.ui.format import fmt
+from suspdash.ui.results import Bundle
 from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_query
 
-URL, SLIDERS, Z_OUT, TOGGLE, FIGS, READOUTS, MESSAGE, BA_LABEL, STORE = (
-    0, slice(1, 6), 6, 7, slice(8, 11), 11, 12, 13, 14)
 LAYOUT_VALUES = [0.3, 300.0, 1.0, 5.0, 2.0]   # the sliders as the layout creates them
 NO_DRAG = [None] * 5
 DEFAULT_QUERY = encode_query(defaults())
@@ -53,6 +53,13 @@ def message_lines(message) -> list[str]:
         return []
     _strong, ul = message
     return [li.children for li in ul.children]
+
+
+def leaves(outputs) -> list:
+    """Every output of a (nested) dict of outputs."""
+    if isinstance(outputs, dict):
+        return [x for v in outputs.values() for x in leaves(v)]
+    return [outputs]
 
 
 def decode(array: dict) -> np.ndarray:
@@ -87,29 +94,29 @@ def assert_all_finite(out) -> None:
 @pytest.mark.parametrize("trigger", [None, "url.search"])
 def test_first_render_returns_full_figures(trigger):
     out = first_render("", trigger)
-    assert out[URL] == DEFAULT_QUERY          # an empty link is completed
-    assert list(out[SLIDERS]) == LAYOUT_VALUES
-    assert out[Z_OUT] == 29.42 and out[TOGGLE] == ["on"]
-    for fig in out[FIGS]:
+    assert out["url"] == DEFAULT_QUERY          # an empty link is completed
+    assert list(out["sliders"].values()) == LAYOUT_VALUES
+    assert out["Z"] == 29.42 and out["toggle"] == ["on"]
+    for fig in out["figures"].values():
         assert isinstance(fig, dict) and {"data", "layout"} <= fig.keys()
         go.Figure(fig)                        # plotly accepts it (validation: tests only)
-    _locus, kappa, accel = out[FIGS]
+    _locus, kappa, accel = out["figures"].values()
     s = sd.Suspension(300.0, 1.0, 0.3)
     np.testing.assert_allclose(decode(kappa["data"][0]["y"]),
                                sd.regulate(s, SWEEP_BA).kappa1, rtol=1e-6)
     assert len(decode(accel["data"][1]["y"])) == len(decode(accel["data"][1]["x"])) > 100
-    assert out[MESSAGE] == []
-    assert out[BA_LABEL] == "= 1×10⁵ kg²"
+    assert out["message"] == []
+    assert out["ba_label"] == "= 1×10⁵ kg²"
 
 
 def test_first_render_of_a_complete_link_writes_no_url():
     out = first_render("?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10")
-    assert out[URL] is no_update
-    assert list(out[SLIDERS]) == [0.5, 400.0, 1.5, 6.0, 3.0] and out[Z_OUT] == 10.0
+    assert out["url"] is no_update
+    assert list(out["sliders"].values()) == [0.5, 400.0, 1.5, 6.0, 3.0] and out["Z"] == 10.0
 
 
 def test_store_keys():
-    store = first_render()[STORE]
+    store = first_render()["store"]
     assert store == {"curves": [300.0, 1.0, 0.3], "grid": [300.0, 1.0, 0.3, 2.0, 29.42, 4],
                      "lang": "en", "params": defaults()}
 
@@ -119,45 +126,45 @@ def test_a_sync_before_anything_is_rendered_renders_everything():
     first render in the browser (store still None), it must render, not PreventUpdate."""
     out = update("slider-m.drag_value", DEFAULT_QUERY, LAYOUT_VALUES, LAYOUT_VALUES, 29.42,
                  ["on"], None)
-    assert all(isinstance(fig, dict) for fig in out[FIGS])
-    assert out[READOUTS]
+    assert all(isinstance(fig, dict) for fig in out["figures"].values())
+    assert out["readouts"]
 
 
 # ----------------------------------------------------------------------------- slider changes
 
 def test_slider_change_patches_and_writes_the_url():
-    store = first_render()[STORE]
+    store = first_render()["store"]
     values = [0.3, 300.0, 1.0, 6.0, 2.0]
     out = update("slider-ba.value", DEFAULT_QUERY, values, NO_DRAG, 29.42, ["on"], store)
-    assert out[URL] == encode_query({**defaults(), "ba": 1e6})
-    assert all(v is no_update for v in out[SLIDERS]) and out[Z_OUT] is no_update
-    assert out[TOGGLE] == ["on"]
-    assert all(isinstance(fig, Patch) for fig in out[FIGS])
-    locus = operations(out[FIGS][0])
+    assert out["url"] == encode_query({**defaults(), "ba": 1e6})
+    assert all(v is no_update for v in out["sliders"].values()) and out["Z"] is no_update
+    assert out["toggle"] == ["on"]
+    assert all(isinstance(fig, Patch) for fig in out["figures"].values())
+    locus = operations(out["figures"]["locus"])
     assert ("data", 0, "x") not in locus      # b/a alone moves the marker, not the branches
     poles = sd.regulate(sd.Suspension(300.0, 1.0, 0.3), 1e6).poles
     assert locus[("data", 3, "x")] == pytest.approx(poles.real.tolist(), rel=1e-12)
-    accel = operations(out[FIGS][2])
+    accel = operations(out["figures"]["accel"])
     assert ("data", 0, "y") not in accel      # the passive response stays
-    assert out[BA_LABEL] == "= 1×10⁶ kg²"
+    assert out["ba_label"] == "= 1×10⁶ kg²"
 
 
 def test_drag_value_change_patches_without_writing_the_url():
-    store = first_render()[STORE]
+    store = first_render()["store"]
     drags = [0.3, 500.0, 1.0, 5.0, 2.0]
     out = update("slider-m.drag_value", DEFAULT_QUERY, LAYOUT_VALUES, drags, 29.42, ["on"],
                  store)
-    assert out[URL] is no_update
-    assert all(isinstance(fig, Patch) for fig in out[FIGS])
-    kappa = operations(out[FIGS][1])
+    assert out["url"] is no_update
+    assert all(isinstance(fig, Patch) for fig in out["figures"].values())
+    kappa = operations(out["figures"]["kappa"])
     expected = sd.regulate(sd.Suspension(500.0, 1.0, 0.3), SWEEP_BA).kappa1
     np.testing.assert_allclose(decode(kappa[("data", 0, "y")]), expected, rtol=1e-6)
-    assert out[STORE]["curves"] == [500.0, 1.0, 0.3]
+    assert out["store"]["curves"] == [500.0, 1.0, 0.3]
 
 
 @pytest.mark.parametrize("drag", [300.0, None])
 def test_drag_value_equal_to_value_is_no_update(drag):
-    store = first_render()[STORE]
+    store = first_render()["store"]
     drags = [None, drag, None, None, None]
     with pytest.raises(PreventUpdate):
         update("slider-m.drag_value", DEFAULT_QUERY, LAYOUT_VALUES, drags, 29.42, ["on"], store)
@@ -176,23 +183,24 @@ def test_read_controls_takes_the_dragged_slider_and_the_toggle():
 # ---------------------------------------------------------------------------- Back / Forward
 
 def test_url_trigger_sets_the_controls_and_writes_no_url():
-    store = first_render()[STORE]
+    store = first_render()["store"]
     p = {"zeta": 0.7, "m": 1200.0, "f_n": 2.5, "ba": 1e8, "f_in": 4.0, "Z": -5.0}
     out = update("url.search", encode_query(p), LAYOUT_VALUES, NO_DRAG, 29.42, ["on"], store)
-    assert out[URL] is no_update
-    assert list(out[SLIDERS]) == pytest.approx(slider_values(p), rel=1e-12)
-    assert out[Z_OUT] == -5.0 and out[TOGGLE] == ["on"]
-    assert all(isinstance(fig, Patch) for fig in out[FIGS])
-    step = out[STORE]["grid"][-1]
-    assert out[STORE] == {"curves": [1200.0, 2.5, 0.7], "grid": [1200.0, 2.5, 0.7, 4.0, -5.0, step],
+    assert out["url"] is no_update
+    assert list(out["sliders"].values()) == pytest.approx(slider_values(p), rel=1e-12)
+    assert out["Z"] == -5.0 and out["toggle"] == ["on"]
+    assert all(isinstance(fig, Patch) for fig in out["figures"].values())
+    step = out["store"]["grid"][-1]
+    assert out["store"] == {"curves": [1200.0, 2.5, 0.7],
+                            "grid": [1200.0, 2.5, 0.7, 4.0, -5.0, step],
                           "lang": "en", "params": p}
 
 
 def test_url_trigger_with_regulator_off_unticks_the_toggle():
-    store = first_render()[STORE]
+    store = first_render()["store"]
     out = update("url.search", encode_query({**defaults(), "ba": 0.0}), LAYOUT_VALUES, NO_DRAG,
                  29.42, ["on"], store)
-    assert out[TOGGLE] == [] and out[BA_LABEL] == "= 0 kg² (regulator off)"
+    assert out["toggle"] == [] and out["ba_label"] == "= 0 kg² (regulator off)"
 
 
 # ------------------------------------------------------------------------------------- Z
@@ -200,21 +208,21 @@ def test_url_trigger_with_regulator_off_unticks_the_toggle():
 @pytest.mark.parametrize("Z", [None, "abc", "", 2e6, -1e7, float("nan"), float("inf")])
 def test_invalid_Z_is_named_and_the_url_keeps_its_Z(Z):
     query = encode_query({**defaults(), "Z": 10.0})
-    store = first_render(query)[STORE]
+    store = first_render(query)["store"]
     out = update("input-Z.value", query, LAYOUT_VALUES, NO_DRAG, Z, ["on"], store)
-    lines = message_lines(out[MESSAGE])
+    lines = message_lines(out["message"])
     assert len(lines) == 1, lines
     assert lines[0].startswith("Z = "), lines
     assert "-1e6 to 1e6 N" in lines[0], lines      # the range and the unit
     assert "keeping the previous value" in lines[0]
-    assert out[URL] is no_update                   # the link still says Z = 10
-    assert out[STORE]["grid"][4] == 10.0                # Z in the grid key
+    assert out["url"] is no_update                   # the link still says Z = 10
+    assert out["store"]["grid"][4] == 10.0                # Z in the grid key
 
 
 def test_valid_Z_is_written_to_the_url():
-    store = first_render()[STORE]
+    store = first_render()["store"]
     out = update("input-Z.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, -100, ["on"], store)
-    assert out[URL] == encode_query({**defaults(), "Z": -100.0}) and out[MESSAGE] == []
+    assert out["url"] == encode_query({**defaults(), "Z": -100.0}) and out["message"] == []
 
 
 # ---------------------------------------------------------------------------------- presets
@@ -248,25 +256,26 @@ def test_trigger_prefers_a_slider_commit_and_skips_mount_syncs():
 
 @pytest.mark.parametrize("name", [*PRESETS, "defaults"])
 def test_preset_sets_controls_and_url(name):
-    store = first_render("?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10")[STORE]
+    store = first_render("?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10")["store"]
     p = PRESETS.get(name, defaults())
     out = update(preset_trigger(name), "?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10",
                  [0.5, 400.0, 1.5, 6.0, 3.0], NO_DRAG, 10.0, ["on"], store)
-    assert out[URL] == encode_query(p)
-    assert list(out[SLIDERS]) == pytest.approx(slider_values(p), rel=1e-12)
-    assert out[Z_OUT] == p["Z"]
-    assert out[TOGGLE] == (["on"] if p["ba"] > 0 else [])
-    assert out[BA_LABEL] == ("= 0 kg² (regulator off)" if p["ba"] == 0 else f"= {fmt(p['ba'])} kg²")
+    assert out["url"] == encode_query(p)
+    assert list(out["sliders"].values()) == pytest.approx(slider_values(p), rel=1e-12)
+    assert out["Z"] == p["Z"]
+    assert out["toggle"] == (["on"] if p["ba"] > 0 else [])
+    assert out["ba_label"] == ("= 0 kg² (regulator off)" if p["ba"] == 0
+                               else f"= {fmt(p['ba'])} kg²")
 
 
 def test_fig_4_5_plots_the_passive_response_twice():
-    store = first_render()[STORE]
+    store = first_render()["store"]
     out = update(preset_trigger("Fig. 4-5"), DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 29.42,
                  ["on"], store)
-    accel = operations(out[FIGS][2])
-    locus = operations(out[FIGS][0])
+    accel = operations(out["figures"]["accel"])
+    locus = operations(out["figures"]["locus"])
     t = sd.response_grid(sd.regulate(sd.Suspension(300.0, 1.0, 0.3), SWEEP_BA), 2.0)
-    t = t[display_index(t, 0.25, display_step(compute(PRESETS["Fig. 4-5"])))]
+    t = t[display_index(t, 0.25, display_step(Bundle.of(PRESETS["Fig. 4-5"]).live))]
     passive = sd.half_sine_response(sd.Suspension(300.0, 1.0, 0.3), 0.0, 2.0, 29.42, t)
     np.testing.assert_allclose(decode(accel[("data", 1, "y")]), passive.acceleration,
                                rtol=1e-6, atol=1e-6 * np.max(np.abs(passive.acceleration)))
@@ -288,13 +297,13 @@ def test_outputs_are_finite_at_the_slider_extremes(zeta, m, f_n, ba, f_in, Z):
     assert_all_finite(full)
     # and as a Patch, arriving from the defaults (Back to this link)
     patch = update("url.search", query, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
-                   first_render()[STORE])
+                   first_render()["store"])
     assert_all_finite(patch)
 
 
 @pytest.mark.parametrize("zeta", [0.0, 0.01, 1.0, 2.0])
 def test_outputs_are_finite_when_zeta_moves(zeta):
-    store = first_render()[STORE]
+    store = first_render()["store"]
     values = [zeta, 300.0, 1.0, 5.0, 2.0]
     out = update("slider-zeta.value", DEFAULT_QUERY, values, NO_DRAG, 29.42, ["on"], store)
     assert_all_finite(out)
@@ -305,54 +314,59 @@ def test_outputs_are_finite_when_zeta_moves(zeta):
 # ------------------------------------------------------------------ language, tab, stores
 
 def test_switching_the_language_redraws_everything_and_writes_lang_to_the_url():
-    store = first_render()[STORE]
+    store = first_render()["store"]
     out = update("lang-switch.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
                  store, "ja", "live")
-    assert out[URL] == DEFAULT_QUERY + "&lang=ja"
-    assert all(isinstance(fig, dict) for fig in out[FIGS])     # full figures, not Patches
-    assert out[FIGS][1]["layout"]["title"]["text"] == "b/a に対するゲイン倍率 κ₁, κ₂ (3·3)"
-    assert out[STORE]["lang"] == "ja"
+    assert out["url"] == DEFAULT_QUERY + "&lang=ja"
+    # full figures, not Patches
+    assert all(isinstance(fig, dict) for fig in out["figures"].values())
+    assert (out["figures"]["kappa"]["layout"]["title"]["text"]
+            == "b/a に対するゲイン倍率 κ₁, κ₂ (3·3)")
+    assert out["store"]["lang"] == "ja"
     # the same numbers in both languages
     en = first_render()
-    for fig_ja, fig_en in zip(out[FIGS], en[FIGS], strict=True):
+    for fig_ja, fig_en in zip(out["figures"].values(), en["figures"].values(), strict=True):
         for tr_ja, tr_en in zip(fig_ja["data"], fig_en["data"], strict=True):
             for key in ("x", "y"):
                 assert tr_ja.get(key) == tr_en.get(key)
     # the next slider move in Japanese only patches
-    out2 = update("slider-ba.value", out[URL], [0.3, 300, 1, 6.0, 2], NO_DRAG, 29.42, ["on"],
-                  out[STORE], "ja", "live")
-    assert all(isinstance(fig, Patch) for fig in out2[FIGS])
-    assert out2[URL] == "?zeta=0.3&m=300&fn=1&ba=1e6&fin=2&Z=29.42&lang=ja"
+    out2 = update("slider-ba.value", out["url"], [0.3, 300, 1, 6.0, 2], NO_DRAG, 29.42, ["on"],
+                  out["store"], "ja", "live")
+    assert all(isinstance(fig, Patch) for fig in out2["figures"].values())
+    assert out2["url"] == "?zeta=0.3&m=300&fn=1&ba=1e6&fin=2&Z=29.42&lang=ja"
 
 
 def test_a_tab_change_only_writes_the_link():
-    store = first_render()[STORE]
+    store = first_render()["store"]
     out = update("tabs.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"], store,
                  "en", "paper")
-    assert out[URL] == DEFAULT_QUERY + "&view=paper"
-    assert all(o is no_update for o in out[1:-3])
-    assert out[-3] == store and out[-2:] == (no_update, no_update)   # the paper tab's state
+    assert out["url"] == DEFAULT_QUERY + "&view=paper"
+    rest = {k: v for k, v in out.items() if k not in ("url", "tab_stores")}
+    assert all(o is no_update for o in leaves(rest))
+    tabs = out["tab_stores"]                                          # the paper tab's state
+    assert tabs["paper"] == store and (tabs["equations"], tabs["design"]) == (no_update,
+                                                                              no_update)
 
 
 def test_only_the_tab_shown_gets_the_state():
     for view, shown in (("live", (False, False, False)), ("paper", (True, False, False)),
                         ("equations", (False, True, False)), ("design", (False, False, True))):
         out = first_render(DEFAULT_QUERY + ("" if view == "live" else f"&view={view}"))
-        assert [o is not no_update for o in out[-3:]] == list(shown), view
+        assert [o is not no_update for o in out["tab_stores"].values()] == list(shown), view
         if view != "live":
-            assert out[-3 + ["paper", "equations", "design"].index(view)] == out[STORE]
-        moved = update("slider-ba.value", out[URL] if out[URL] is not no_update else
-                       DEFAULT_QUERY, [0.3, 300, 1, 6.0, 2], NO_DRAG, 29.42, ["on"], out[STORE],
+            assert out["tab_stores"][view] == out["store"]
+        moved = update("slider-ba.value", out["url"] if out["url"] is not no_update else
+                       DEFAULT_QUERY, [0.3, 300, 1, 6.0, 2], NO_DRAG, 29.42, ["on"], out["store"],
                        "en", view)
-        assert [o is not no_update for o in moved[-3:]] == list(shown), view
+        assert [o is not no_update for o in moved["tab_stores"].values()] == list(shown), view
 
 
 def test_a_link_sets_the_language_and_the_tab():
     out = first_render(DEFAULT_QUERY + "&lang=ja&view=equations")
-    assert list(out[15:17]) == ["ja", "equations"]
+    assert [out["lang"], out["view"]] == ["ja", "equations"]
     out = first_render(DEFAULT_QUERY + "&lang=xx")
-    assert list(out[15:17]) == ["en", "live"]
-    assert any("lang = 'xx' rejected" in line for line in message_lines(out[MESSAGE]))
+    assert [out["lang"], out["view"]] == ["en", "live"]
+    assert any("lang = 'xx' rejected" in line for line in message_lines(out["message"]))
 
 
 @pytest.mark.parametrize("data", [None, 3, "x", {}, {"params": "x"}, {"params": {"m": "heavy"}},
@@ -374,15 +388,15 @@ def test_the_tab_store_keeps_valid_values():
 
 def test_a_ba_that_is_no_exact_power_of_ten_survives_other_changes():
     query = "?zeta=0.45&m=420&fn=1.3&ba=3e4&fin=1.5&Z=20"
-    store = first_render(query)[STORE]
+    store = first_render(query)["store"]
     values = [0.45, 420.0, 1.3, math.log10(3e4), 1.5]
     out = update("slider-zeta.value", query, [0.5, *values[1:]], NO_DRAG, 20.0, ["on"], store)
-    assert out[URL] == "?zeta=0.5&m=420&fn=1.3&ba=30000&fin=1.5&Z=20"
+    assert out["url"] == "?zeta=0.5&m=420&fn=1.3&ba=30000&fin=1.5&Z=20"
     out = update("lang-switch.value", query, values, NO_DRAG, 20.0, ["on"], store, "ja")
-    assert out[URL] == "?zeta=0.45&m=420&fn=1.3&ba=30000&fin=1.5&Z=20&lang=ja"
+    assert out["url"] == "?zeta=0.45&m=420&fn=1.3&ba=30000&fin=1.5&Z=20&lang=ja"
     # moving the b/a slider itself takes the slider's value
     out = update("slider-ba.value", query, [*values[:3], 4.5, 1.5], NO_DRAG, 20.0, ["on"], store)
-    assert parse_query(out[URL])[0]["ba"] == 10 ** 4.5
+    assert parse_query(out["url"])[0]["ba"] == 10 ** 4.5
 
 
 @pytest.mark.parametrize(("zeta", "m", "f_n", "ba", "f_in"), list(itertools.product(
@@ -391,7 +405,7 @@ def test_the_drawn_waveform_is_within_the_tolerance_of_every_sample(zeta, m, f_n
     """The tail decimation never draws a curve further than DISPLAY_TOL of its peak from
     the computed samples (straight segments between the samples kept)."""
     from suspdash.ui.figures import DISPLAY_TOL
-    res = compute({"zeta": zeta, "m": m, "f_n": f_n, "ba": ba, "f_in": f_in, "Z": 1.0})
+    res = Bundle.of({"zeta": zeta, "m": m, "f_n": f_n, "ba": ba, "f_in": f_in, "Z": 1.0}).live
     step = display_step(res)
     idx = display_index(res.controlled.t, res.controlled.tau, step)
     for r in (res.controlled, res.uncontrolled):
@@ -401,8 +415,8 @@ def test_the_drawn_waveform_is_within_the_tolerance_of_every_sample(zeta, m, f_n
 
 
 def test_most_states_draw_a_quarter_of_the_tail():
-    assert display_step(compute(defaults())) == 4
-    assert all(display_step(compute(p)) == 4 for p in PRESETS.values())
+    assert display_step(Bundle.of(defaults()).live) == 4
+    assert all(display_step(Bundle.of(p).live) == 4 for p in PRESETS.values())
 
 
 @pytest.mark.parametrize("lang", ["en", "ja"])
@@ -414,17 +428,17 @@ def test_readout_patches_rewrite_every_value_cell(lang):
                    NO_DRAG, 29.42, ["on"], None)
     p = {"zeta": 0.0, "m": 1200.0, "f_n": 2.5, "ba": 1e9, "f_in": 4.0, "Z": -5.0}
     out = update("url.search", encode_query(p, lang=lang), LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
-                 first[STORE], lang)
-    patch = out[READOUTS]
+                 first["store"], lang)
+    patch = out["readouts"]
     assert isinstance(patch, Patch)
-    tables = copy.deepcopy(to_json_plotly_tree(first[READOUTS]))
+    tables = copy.deepcopy(to_json_plotly_tree(first["readouts"]))
     for op in patch.to_plotly_json()["operations"]:
         node = tables
         for key in op["location"][:-1]:
             node = node[key]
         node[op["location"][-1]] = op["params"]["value"]
     from suspdash.ui.readouts import readouts
-    assert tables == to_json_plotly_tree(readouts(compute(p), lang))
+    assert tables == to_json_plotly_tree(readouts(Bundle.of(p).live, lang))
 
 
 def to_json_plotly_tree(components):
@@ -435,9 +449,9 @@ def to_json_plotly_tree(components):
 def test_slider_moves_keep_the_design_settings_in_the_link():
     query = DEFAULT_QUERY + "&view=design&cost=stroke&sigma=2&wk=0"
     out = first_render(query)
-    assert out[URL] is no_update                       # a complete link is left alone
+    assert out["url"] is no_update                       # a complete link is left alone
     moved = update("slider-ba.value", query, [0.3, 300, 1, 6.0, 2], NO_DRAG, 29.42, ["on"],
-                   out[STORE], "en", "design")
-    assert moved[URL] == ("?zeta=0.3&m=300&fn=1&ba=1e6&fin=2&Z=29.42&view=design"
+                   out["store"], "en", "design")
+    assert moved["url"] == ("?zeta=0.3&m=300&fn=1&ba=1e6&fin=2&Z=29.42&view=design"
                           "&cost=stroke&sigma=2&wk=0")
-    assert moved[-1] == moved[STORE]                  # the design tab gets the state
+    assert moved["tab_stores"]["design"] == moved["store"]     # the design tab gets the state

@@ -12,8 +12,9 @@ from dash.exceptions import PreventUpdate
 
 import suspdash as sd
 from suspdash.ui.callbacks import DESIGN_GRAPHS, design_outputs
-from suspdash.ui.design import FREQS, SAMPLES
 from suspdash.ui.figures import SWEEP_BA
+from suspdash.ui.results import DESIGN_SAMPLES as SAMPLES
+from suspdash.ui.results import FREQS
 from suspdash.ui.urlstate import defaults, encode_query, parse_design
 
 P = {"zeta": 0.45, "m": 420.0, "f_n": 1.3, "ba": 3e4, "f_in": 1.5, "Z": 20.0}
@@ -33,9 +34,10 @@ def run(form="true", sigma=1.0, zeta_min=0.5, t_s=1.5, wk=("on",), params=P, lan
         trigger="design-form.value", search=QUERY, full=False):
     out = design_outputs({"params": params, "lang": lang}, form, sigma, zeta_min, t_s,
                          list(wk), search, trigger)
-    figs = dict(zip(DESIGN_GRAPHS, out[:4], strict=True))
-    return (figs, out[4], out[5], out[6], out[7], out[8:]) if full else \
-        (figs, out[4], out[5], out[6])
+    figs = out["figures"]
+    assert list(figs) == list(DESIGN_GRAPHS)
+    head = (figs, out["readouts"], out["message"], out["stroke_disabled"])
+    return (*head, out["url"], list(out["controls"].values())) if full else head
 
 
 def f32(a):

@@ -22,6 +22,7 @@ import pytest
 import suspdash as sd
 from suspdash.ui import equations as eq
 from suspdash.ui.equations import ERRATA, TEXT, equations_markdown, equations_text
+from suspdash.ui.results import Bundle
 
 ERRATA_MD = Path(__file__).resolve().parent.parent / "docs" / "errata.md"
 
@@ -178,7 +179,7 @@ def test_substituted_numbers_are_the_cores(case):
     params = CASES[case]
     values, matrices = core_values(params)
     infinities = 0
-    for item in equations_text(params):
+    for item in equations_text(Bundle.of(params)):
         for line in filter(None, item["substituted"].splitlines()):
             for equation in equations_of(line):
                 lhs = equation.split(" = ")[0]
@@ -198,8 +199,8 @@ def test_substituted_numbers_are_the_cores(case):
 def test_markdown_carries_the_text_numbers(case, lang):
     """The TeX of each substituted equation holds the same numbers as its text line."""
     params = CASES[case]
-    md_sections = markdown_sections(equations_markdown(params, lang))
-    items = equations_text(params, lang)
+    md_sections = markdown_sections(equations_markdown(Bundle.of(params), lang))
+    items = equations_text(Bundle.of(params), lang)
     assert [title for title, _ in md_sections] == [i["title"] for i in items]
     for (_, body), item in zip(md_sections, items, strict=True):
         blocks = re.findall(r"^\$\$\n(.*?)\n\$\$$", body, flags=re.M | re.S)
@@ -215,8 +216,8 @@ def test_markdown_carries_the_text_numbers(case, lang):
 def test_no_nan_or_stray_infinity(case):
     params = CASES[case]
     for lang in LANGS:
-        md = equations_markdown(params, lang)
-        items = equations_text(params, lang)
+        md = equations_markdown(Bundle.of(params), lang)
+        items = equations_text(Bundle.of(params), lang)
         text = "\n".join(str(v) for i in items for v in i.values())
         for out in (md, text):
             assert not re.search(r"\bnan\b|\binf\b", out, flags=re.I)
@@ -231,7 +232,8 @@ def test_no_nan_or_stray_infinity(case):
 def test_both_languages_show_the_same_mathematics():
     """Symbols and numbers are the same in English and Japanese; only the words differ."""
     for params in CASES.values():
-        for en, ja in zip(equations_text(params, "en"), equations_text(params, "ja"),
+        b = Bundle.of(params)
+        for en, ja in zip(equations_text(b, "en"), equations_text(b, "ja"),
                           strict=True):
             for key in ("symbolic", "substituted"):
                 strip = [line.split(" — ")[0] for line in en[key].splitlines()]
@@ -241,24 +243,25 @@ def test_both_languages_show_the_same_mathematics():
 
 def test_unknown_language_reads_english():
     params = CASES["table4-1"]
-    assert equations_markdown(params, "fr") == equations_markdown(params, "en")
-    assert equations_text(params, "xx") == equations_text(params)
+    b = Bundle.of(params)
+    assert equations_markdown(b, "fr") == equations_markdown(b, "en")
+    assert equations_text(Bundle.of(params), "xx") == equations_text(Bundle.of(params))
 
 
 def test_bad_parameters_raise_a_parameter_error():
     for bad in (dict(m=-250.0), dict(ba=-1.0), dict(f_in=0.0), dict(Z=math.nan)):
         with pytest.raises(sd.ParameterError):
-            equations_text({**CASES["table4-1"], **bad})
+            equations_text(Bundle.of({**CASES["table4-1"], **bad}))
 
 
 def test_defaults_golden_values():
     """The Table 4-1 system (ζ = 0.3, m = 300 kg, f_n = 1 Hz, b/a = 10⁵): a few lines as read."""
-    items = {i["key"]: i for i in equations_text(CASES["table4-1"])}
+    items = {i["key"]: i for i in equations_text(Bundle.of(CASES["table4-1"]))}
     assert "R₁ = √(1 + 1.111) = 1.453" in items["R"]["substituted"]
     assert "(b/a)* = κ₁*·(κ₁* + 2)·m² = 5.421·(5.421 + 2)·300² = 3.62×10⁶ kg²" in (
         items["critical"]["substituted"])
     assert "= −4.055 ± 6.397i rad/s — underdamped" in items["poles"]["substituted"]
-    md = equations_markdown(CASES["table4-1"])
+    md = equations_markdown(Bundle.of(CASES["table4-1"]))
     assert "$$\nR_1 = \\sqrt{1 + 1.111} = 1.453\n$$" in md
     assert "= 3.62\\times10^{6}\\ \\mathrm{kg^2}" in md
 
@@ -269,7 +272,8 @@ def test_regimes_are_named():
               "zeta1-off-critically-damped": "n_critdamped", "zeta0": "n_under"}
     for case, key in expect.items():
         for lang in LANGS:
-            poles = next(i for i in equations_text(CASES[case], lang) if i["key"] == "poles")
+            poles = next(i for i in equations_text(Bundle.of(CASES[case]), lang)
+                         if i["key"] == "poles")
             assert TEXT[key][LANGS.index(lang)] in poles["substituted"]
 
 
@@ -303,8 +307,8 @@ def test_every_erratum_of_docs_is_known():
 def test_every_erratum_is_next_to_its_equation(case, lang):
     """Each erratum appears once, in the section that shows the equation it corrects."""
     params, i = CASES[case], LANGS.index(lang)
-    items = equations_text(params, lang)
-    md = dict(markdown_sections(equations_markdown(params, lang)))
+    items = equations_text(Bundle.of(params), lang)
+    md = dict(markdown_sections(equations_markdown(Bundle.of(params), lang)))
     for key in errata_md_keys():
         e = ERRATA[key]
         holders = [it for it in items if key in it["errata"]]
@@ -376,7 +380,7 @@ def test_markdown_structure_survives(case, lang):
     Markdown. The prose around them must not start emphasis, links or HTML: every ``_``,
     ``*`` (but the ``**`` of an erratum's label), ``[``, ``<`` and ``$`` there is escaped.
     """
-    md = equations_markdown(CASES[case], lang)
+    md = equations_markdown(Bundle.of(CASES[case]), lang)
     maths, prose = math_and_prose(md)
     assert maths and all(tex_balanced(t) for t in maths)
     assert all("$" not in t and "\n" not in t for t in maths)
@@ -386,13 +390,13 @@ def test_markdown_structure_survives(case, lang):
         assert not re.search(r"[_*\[\]<>`|$#]", body.lstrip("#").lstrip()), line
     headings = [ln for ln in md.splitlines() if ln.startswith("#")]
     assert all(ln.startswith("### ") for ln in headings)
-    assert len(headings) == len(equations_text(CASES[case], lang))
+    assert len(headings) == len(equations_text(Bundle.of(CASES[case]), lang))
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_text_is_plain_and_html_safe(case):
     for lang in LANGS:
-        for item in equations_text(CASES[case], lang):
+        for item in equations_text(Bundle.of(CASES[case]), lang):
             assert set(item) == {"key", "title", "symbolic", "substituted", "erratum",
                                  "errata"}
             for key in ("title", "symbolic", "substituted", "erratum"):
@@ -409,8 +413,8 @@ JA_ALLOWED = {"rad", "sin", "cos", "sinh", "cosh", "exp", "lim"}
 @pytest.mark.parametrize("case", CASES)
 def test_japanese_has_no_english_words(case):
     params = CASES[case]
-    _, prose = math_and_prose(equations_markdown(params, "ja"))
-    texts = prose + [v for it in equations_text(params, "ja")
+    _, prose = math_and_prose(equations_markdown(Bundle.of(params), "ja"))
+    texts = prose + [v for it in equations_text(Bundle.of(params), "ja")
                      for k, v in it.items() if k not in ("key", "errata") and v]
     words = {w for t in texts for w in re.findall(r"[A-Za-z]{3,}", t)}
     assert words <= JA_ALLOWED, words - JA_ALLOWED
@@ -418,7 +422,7 @@ def test_japanese_has_no_english_words(case):
 
 @pytest.mark.parametrize("case", ["table4-1", "zeta0", "overdamped"])
 def test_english_has_no_japanese(case):
-    md = equations_markdown(CASES[case], "en")
+    md = equations_markdown(Bundle.of(CASES[case]), "en")
     assert not re.search(r"[\u3040-\u30ff\u4e00-\u9fff]", md)
 
 

@@ -17,12 +17,12 @@ from suspdash.ui.figures import (
     accel_base,
     accel_updates,
     apply_updates,
-    compute,
     kappa_base,
     kappa_updates,
     locus_base,
     locus_updates,
 )
+from suspdash.ui.results import Bundle, Params
 from suspdash.ui.urlstate import PARAMS, defaults
 
 CASES = [
@@ -40,7 +40,7 @@ def decode(value) -> np.ndarray:
 
 
 def live_figures(params: dict) -> list[dict]:
-    res = compute(params)
+    res = Bundle.of(params).live
     return [apply_updates(locus_base(), locus_updates(res, True)),
             apply_updates(kappa_base(), kappa_updates(res, True)),
             apply_updates(accel_base(), accel_updates(res, True))]
@@ -48,8 +48,8 @@ def live_figures(params: dict) -> list[dict]:
 
 @pytest.mark.parametrize("params", CASES)
 def test_csv_reads_back_bit_for_bit(params):
-    for table in tables(params):
-        head, cols = read_csv(csv_text(table, params))
+    for table in tables(Bundle.of(params)):
+        head, cols = read_csv(csv_text(table, Params.of(params)))
         assert head.startswith("# suspdash ")
         assert list(cols) == list(table.columns)
         for name, values in table.columns.items():
@@ -59,7 +59,7 @@ def test_csv_reads_back_bit_for_bit(params):
 
 @pytest.mark.parametrize("params", CASES)
 def test_the_header_line_holds_every_parameter_with_its_unit(params):
-    head, _ = read_csv(csv_text(tables(params)[0], params))
+    head, _ = read_csv(csv_text(tables(Bundle.of(params))[0], Params.of(params)))
     for p in PARAMS:
         assert f"{p.label} = " in head
         if p.unit:
@@ -71,7 +71,7 @@ def test_the_header_line_holds_every_parameter_with_its_unit(params):
 def test_the_live_tables_are_what_the_live_plots_draw(params):
     """Each plotted array is the float32 of a table column (the lines' traces in order)."""
     locus, kappa, accel = live_figures(params)
-    t_locus, t_kappa, t_accel = tables(params)[:3]
+    t_locus, t_kappa, t_accel = tables(Bundle.of(params))[:3]
     f32 = lambda a: np.asarray(a, float).astype(np.float32).astype(float)  # noqa: E731
     c = t_locus.columns
     np.testing.assert_array_equal(decode(locus["data"][0]["x"]), f32(c["Re λ₁ [rad/s]"]))
@@ -100,7 +100,7 @@ def test_the_live_tables_are_what_the_live_plots_draw(params):
 def test_the_tables_hold_the_cores_numbers():
     p = CASES[1]
     s = sd.Suspension(p["m"], p["f_n"], p["zeta"])
-    t_locus, t_kappa, t_accel = tables(p)[:3]
+    t_locus, t_kappa, t_accel = tables(Bundle.of(p))[:3]
     sweep = sd.regulate(s, t_locus.columns["b/a [kg²]"])
     np.testing.assert_array_equal(t_locus.columns["Im λ₁ [rad/s]"], sweep.poles[:, 0].imag)
     np.testing.assert_array_equal(t_kappa.columns["κ₁ [–]"], sweep.kappa1)
@@ -112,9 +112,9 @@ def test_the_tables_hold_the_cores_numbers():
 
 @pytest.mark.parametrize("params", CASES)
 def test_json_holds_the_same_columns_and_no_nan(params):
-    doc = json.loads(json_text(params))
+    doc = json.loads(json_text(Bundle.of(params)))
     assert {k: v["value"] for k, v in doc["parameters"].items()} == params
-    for table in tables(params):
+    for table in tables(Bundle.of(params)):
         got = doc["plots"][table.name]["columns"]
         assert list(got) == list(table.columns)
         for name, values in table.columns.items():
@@ -129,21 +129,21 @@ def test_json_holds_the_same_columns_and_no_nan(params):
 
 def test_export_files():
     p = CASES[1]
-    name, content, mime = export_file("csv", p)
+    name, content, mime = export_file("csv", Bundle.of(p))
     assert name.endswith(".zip") and mime == "application/zip"
     with zipfile.ZipFile(io.BytesIO(content)) as zf:
         names = zf.namelist()
     assert len(names) == 3 + 14 and all(n.endswith(".csv") for n in names)
-    name, content, mime = export_file("json", p, "ja")
+    name, content, mime = export_file("json", Bundle.of(p), "ja")
     assert name.endswith(".json") and json.loads(content)["link"].endswith("&lang=ja")
-    name, content, mime = export_file("html", p)
+    name, content, mime = export_file("html", Bundle.of(p))
     assert name.endswith(".html") and mime == "text/html"
     with pytest.raises(ValueError, match="unknown export kind"):
-        export_file("pdf", p)
+        export_file("pdf", Bundle.of(p))
 
 
 def test_the_report_is_one_self_contained_file():
-    html = report_html(CASES[1], "ja")
+    html = report_html(Bundle.of(CASES[1]), "ja")
     assert html.count("Plotly.newPlot(") == 3 + 14
     assert "<script src" not in html and "<link" not in html
     assert "https://" not in html.split("</script>", 1)[1]   # nothing fetched after plotly.js

@@ -215,8 +215,8 @@ def test_a_mangled_link_opens_and_names_every_rejected_parameter(live, search):
     sliders = [values[f"{ids.SLIDERS[name]}.value"] for name in SLIDER_ORDER]
     oracle = update(f"{ids.URL}.search", search, sliders, [None] * 5,
                     values[f"{ids.INPUT_Z}.value"], values[f"{ids.TOGGLE_CONTROL}.value"], None)
-    assert got[f"{ids.MESSAGE}.children"] == as_json(oracle[12])
-    assert got[f"{ids.READOUTS}.children"] == as_json(oracle[11])
+    assert got[f"{ids.MESSAGE}.children"] == as_json(oracle["message"])
+    assert got[f"{ids.READOUTS}.children"] == as_json(oracle["readouts"])
     params, messages = parse_query(search)
     lines = [s for s in strings(got[f"{ids.MESSAGE}.children"]) if s in messages]
     assert lines == messages, "the page does not show parse_query's messages"
@@ -577,7 +577,7 @@ LAYOUT = [0.3, 300.0, 1.0, 5.0, 2.0]   # the sliders' values as the layout creat
 
 @pytest.fixture(scope="module")
 def default_store():
-    return update(None, "", LAYOUT, [None] * 5, 29.42, ["on"], None)[14]
+    return update(None, "", LAYOUT, [None] * 5, 29.42, ["on"], None)["store"]
 
 
 # a stride coprime with 3 and 4: every value of every parameter occurs
@@ -594,11 +594,11 @@ def test_every_slider_end_and_midpoint_is_finite_on_the_page(default_store, zeta
     moved = update("slider-zeta.value", query, values, [None] * 5, 29.42,
                    ["on"] if ba > 0 else [], store)
     for out in (first, moved):
-        assert out[14]["grid"][:5] == [m, f_n, zeta, f_in, 29.42]
-        for fig in out[8:11]:
+        assert out["store"]["grid"][:5] == [m, f_n, zeta, f_in, 29.42]
+        for fig in out["figures"].values():
             bad = nonfinite(as_json(fig))
             assert not bad, f"non-finite values at {bad[:5]}"
-        text = " ".join(strings(as_json(out[11])))
+        text = " ".join(strings(as_json(out["readouts"])))
         assert not re.search(r"\b(nan|inf|infinity)\b", text, re.I), text
         assert "∞" not in text or zeta == 0, text    # κ₂ is unbounded only at ζ = 0
-        assert out[12] == [], strings(as_json(out[12]))
+        assert out["message"] == [], strings(as_json(out["message"]))

@@ -64,8 +64,10 @@ def test_the_language_callback_translates_every_span_of_the_layout():
     keys = _i18n_keys(build_layout())
     assert len(keys) >= 15 and len(set(keys)) == len(keys)
     for lang in ("en", "ja"):
-        texts, labels, titles, *tabs, toggle, speeds, forms, wk = translate(
-            lang, keys, [*PRESETS, "defaults"])
+        out = translate(lang, keys, [*PRESETS, "defaults"])
+        texts, labels, titles = out["texts"], out["preset_labels"], out["preset_titles"]
+        tabs = list(out["tabs"].values())
+        toggle, speeds, forms, wk = out["toggle"], out["speed"], out["form"], out["wk"]
         assert texts == [tr(lang, k) for k in keys]
         assert len(labels) == len(titles) == len(PRESETS) + 1
         everything = " ".join([*texts, *labels, *titles, *tabs,
@@ -101,11 +103,12 @@ def test_rejected_values_are_named_in_japanese():
 def test_the_callback_speaks_the_links_language():
     out = update(None, "?zeta=abc&m=300&fn=1&ba=1e5&fin=2&Z=29.42&lang=ja",
                  [0.3, 300, 1, 5, 2], [None] * 5, 29.42, ["on"], None)
-    readouts, message, _ba_label, store, lang, view = out[11:17]
+    readouts, message, store = out["readouts"], out["message"], out["store"]
+    lang, view = out["lang"], out["view"]
     assert lang == "ja" and view == "live" and store["lang"] == "ja"
     assert "受け付けられなかった値があります" in str(message)
     assert "現在の b/a のレギュレータ" in str(readouts)
-    figure = out[8]
+    figure = out["figures"]["locus"]
     assert figure["layout"]["title"]["text"] == tr("ja", "locus_title")
 
 

@@ -10,16 +10,16 @@ import numpy as np
 import pytest
 
 import suspdash as sd
-from suspdash.ui import figures
+from suspdash.ui import plotkit as figures
 from suspdash.ui.paper import (
     EQUATIONS,
     PAPER_KEYS,
     TEXT,
-    WAVE_SAMPLES,
     ZETA_SWEEP,
     PaperFigure,
     paper_figures,
 )
+from suspdash.ui.results import SWEEP_BA, WAVE_SAMPLES, Bundle
 from suspdash.ui.urlstate import PRESETS, defaults
 
 #: A non-default link: a student's m = 250 kg, ζ < 1/2 (so Im λ rises first), b/a above
@@ -48,7 +48,7 @@ WAVES = [("t [s]", "ẋ₂ uncontrolled [m/s²]"), ("t [s]", "ẋ₂ with regula
 
 @pytest.fixture(scope="module")
 def figs() -> dict[str, PaperFigure]:
-    return {f.key: f for f in paper_figures(PARAMS)}
+    return {f.key: f for f in paper_figures(Bundle.of(PARAMS))}
 
 
 def decode(arr) -> np.ndarray:
@@ -88,7 +88,7 @@ def test_one_figure_per_paper_figure_in_order(figs):
 def test_curves_draw_exactly_their_columns(params):
     """Each curve is its two columns as float32, minus what the axis cannot show (inf, and
     <= 0 on a log axis); all of a figure's columns have one length (a CSV table)."""
-    for f in paper_figures(params):
+    for f in paper_figures(Bundle.of(params)):
         curves = CURVES.get(f.key, WAVES)
         for trace, (cx, cy) in zip(f.figure["data"], curves, strict=False):
             x, y = f.columns[cx], f.columns[cy]
@@ -106,7 +106,7 @@ def test_curves_draw_exactly_their_columns(params):
 
 def test_figures_are_plain_json():
     import json
-    for f in paper_figures(PARAMS):
+    for f in paper_figures(Bundle.of(PARAMS)):
         assert json.loads(json.dumps(f.figure)) == f.figure      # no numpy, no go.Figure
 
 
@@ -116,7 +116,7 @@ def test_ba_sweep_is_one_core_call_over_the_slider_range(figs):
     the critical b/a (3·7) so that the locus reaches its double pole."""
     grid = figs["2-1"].columns["b/a [kg²]"]
     crit = sd.critical_ba(S)
-    np.testing.assert_array_equal(grid, np.sort(np.append(figures.SWEEP_BA, crit)))
+    np.testing.assert_array_equal(grid, np.sort(np.append(SWEEP_BA, crit)))
     r = sd.regulate(S, grid)
     cols = {k: figs[k].columns for k in ("2-1", "3-1", "3-2", "3-3", "3-5")}
     np.testing.assert_array_equal(cols["2-1"]["v [s/m²]"], r.v)                  # (2·7)
@@ -186,7 +186,7 @@ def test_fig_3_1_im_rises_then_falls_to_zero_at_the_critical_ba(figs):
 def test_fig_3_1_rise_needs_zeta_below_one_half(zeta, rises):
     """Im λ₁ = ω√((R₁ + 1)/2 − ζ²R₁²) peaks at R₁ = 1/(4ζ²): it rises first only if ζ < 1/2
     (the paper's 'rises then falls' is stated without this condition)."""
-    f = paper_figures({**PARAMS, "zeta": zeta})[1]
+    f = paper_figures(Bundle.of({**PARAMS, "zeta": zeta}))[1]
     im = f.columns["Im λ₁ [rad/s]"]
     assert (int(np.argmax(im)) > 0) is rises
     assert im[-1] == 0          # every ζ in (0, 1) turns real within 10¹⁰ kg² at m = 250 kg
@@ -216,7 +216,7 @@ def test_fig_3_4_points_satisfy_eq_3_11(figs):
 
 
 def test_fig_3_4_at_zeta_zero_says_kappa2_is_unbounded():
-    en, ja = (paper_figures({**PARAMS, "zeta": 0.0}, lang)[4] for lang in ("en", "ja"))
+    en, ja = (paper_figures(Bundle.of({**PARAMS, "zeta": 0.0}), lang)[4] for lang in ("en", "ja"))
     assert all(decode(t["x"]).size == 0 for t in en.figure["data"])   # no curve
     assert np.all(np.isinf(en.columns["κ₂ [–]"][1:]))
     assert any("unbounded" in a["text"] for a in en.figure["layout"]["annotations"])
@@ -229,7 +229,7 @@ def test_fig_3_6_undamped_zeta_q_rises_to_one_over_root_two(figs):
     (within 1e-3 at b/a = 10¹⁰ kg² for m = 250 kg; at m = 300 kg the gap is 1.06e-3)."""
     f = figs["3-6"]
     ba, zq = f.columns["b/a [kg²]"], f.columns["ζ_q (ζ = 0) [–]"]
-    np.testing.assert_array_equal(ba, figures.SWEEP_BA)
+    np.testing.assert_array_equal(ba, SWEEP_BA)
     np.testing.assert_array_equal(zq, sd.regulate(sd.Suspension(S.m, S.f_n, 0.0), ba).zeta_q)
     limit = 1 / math.sqrt(2)
     assert np.all(np.diff(zq) > 0)
@@ -295,7 +295,7 @@ def test_fig_4_5_prints_ba_zero_and_says_so(figs):
 @pytest.mark.parametrize("params", CASES, ids=CASE_IDS)
 @pytest.mark.parametrize("lang", ["en", "ja"])
 def test_every_axis_titled_with_unit_every_trace_named_with_hover(params, lang):
-    for f in paper_figures(params, lang):
+    for f in paper_figures(Bundle.of(params), lang):
         layout = f.figure["layout"]
         for name, axis in layout.items():
             if re.fullmatch(r"[xy]axis\d*", name):
@@ -354,7 +354,8 @@ def test_japanese_figures_leave_no_english_label(params):
     """Built with lang="ja", a figure has the English one's structure and numbers, and no
     label equal to its English counterpart unless it is symbols and numbers only; nor an
     English word anywhere."""
-    for en, ja in zip(paper_figures(params, "en"), paper_figures(params, "ja"), strict=True):
+    b = Bundle.of(params)
+    for en, ja in zip(paper_figures(b, "en"), paper_figures(b, "ja"), strict=True):
         assert (en.key, en.graph_id, en.equations) == (ja.key, ja.graph_id, ja.equations)
         pairs = list(zip(visible_strings(en.figure), visible_strings(ja.figure), strict=True))
         pairs += [(("title", en.title), ("title", ja.title)),
@@ -375,7 +376,7 @@ def test_japanese_figures_leave_no_english_label(params):
 
 
 def test_japanese_uses_the_papers_terms():
-    ja = {f.key: f for f in paper_figures(PARAMS, "ja")}
+    ja = {f.key: f for f in paper_figures(Bundle.of(PARAMS), "ja")}
     assert "根軌跡" in ja["3-1"].title
     assert ja["4-2"].figure["layout"]["yaxis"]["title"]["text"].startswith("ばね上加速度")
     assert ja["4-2"].figure["data"][0]["name"].startswith("制御なし")
@@ -386,13 +387,13 @@ def test_japanese_uses_the_papers_terms():
 
 
 def test_unknown_language_falls_back_to_english():
-    en, other = paper_figures(PARAMS, "en"), paper_figures(PARAMS, "fr")
+    en, other = paper_figures(Bundle.of(PARAMS), "en"), paper_figures(Bundle.of(PARAMS), "fr")
     assert [(f.title, f.caption) for f in other] == [(f.title, f.caption) for f in en]
     assert [f.figure for f in other] == [f.figure for f in en]
 
 
 def test_bad_parameters_raise_parameter_error():
     with pytest.raises(sd.ParameterError, match=r"m must be a finite number > 0 \[kg\]"):
-        paper_figures({**PARAMS, "m": -250.0})
+        paper_figures(Bundle.of({**PARAMS, "m": -250.0}))
     with pytest.raises(sd.ParameterError, match=r"ba must be"):
-        paper_figures({**PARAMS, "ba": -1.0})
+        paper_figures(Bundle.of({**PARAMS, "ba": -1.0}))

@@ -1,7 +1,8 @@
-"""The one callback: parse the inputs → run the core → figures (full, then Patch).
+"""The callbacks: resolve the state from the inputs → results → figures (full, then Patch).
 
 State lives in the browser (the URL and a small dcc.Store), never in this
-process, so any number of gunicorn workers can answer any request.
+process, so any number of gunicorn workers can answer any request. Inputs and
+outputs are named (Dash's dictionary signatures): :data:`INPUTS`, :data:`OUTPUTS`.
 """
 
 from __future__ import annotations
@@ -9,6 +10,7 @@ from __future__ import annotations
 import base64
 import json
 import math
+from dataclasses import dataclass, field
 
 from dash import (
     ALL,
@@ -32,7 +34,6 @@ from .figures import (
     accel_base,
     accel_updates,
     apply_updates,
-    compute,
     display_step,
     kappa_base,
     kappa_updates,
@@ -50,6 +51,7 @@ from .layout import (
 )
 from .paper import paper_figures
 from .readouts import fmt, readout_updates, readouts
+from .results import Bundle, DesignSettings
 from .urlstate import (
     CHOICES,
     PARAMS,
@@ -65,6 +67,42 @@ from .urlstate import (
 
 SLIDER_ORDER = ("zeta", "m", "f_n", "ba", "f_in")
 SLIDER_IDS = tuple(ids.SLIDERS[name] for name in SLIDER_ORDER)
+#: The views whose tab has a store of its own (see _tab_stores).
+TAB_VIEWS = ("paper", "equations", "design")
+
+#: The main callback's outputs, by name (the order is the request's output order).
+OUTPUTS = {
+    "url": Output(ids.URL, "search"),
+    "sliders": {name: Output(sid, "value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
+                                                                 strict=True)},
+    "Z": Output(ids.INPUT_Z, "value"),
+    "toggle": Output(ids.TOGGLE_CONTROL, "value"),
+    "figures": {"locus": Output(ids.GRAPH_LOCUS, "figure"),
+                "kappa": Output(ids.GRAPH_KAPPA, "figure"),
+                "accel": Output(ids.GRAPH_ACCEL, "figure")},
+    "readouts": Output(ids.READOUTS, "children"),
+    "message": Output(ids.MESSAGE, "children"),
+    "ba_label": Output(ids.BA_VALUE, "children"),
+    "store": Output(ids.VIEW_STORE, "data"),
+    "lang": Output(ids.LANG_SWITCH, "value"),
+    "view": Output(ids.TABS, "value"),
+    "tab_stores": {"paper": Output(ids.PAPER_STORE, "data"),
+                   "equations": Output(ids.EQUATIONS_STORE, "data"),
+                   "design": Output(ids.DESIGN_STORE, "data")},
+}
+#: The main callback's inputs, by name.
+INPUTS = {
+    "search": Input(ids.URL, "search"),
+    "values": {name: Input(sid, "value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
+                                                               strict=True)},
+    "drags": {name: Input(sid, "drag_value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
+                                                                  strict=True)},
+    "Z": Input(ids.INPUT_Z, "value"),
+    "toggle": Input(ids.TOGGLE_CONTROL, "value"),
+    "presets": Input({"type": ids.PRESET, "index": ALL}, "n_clicks"),
+    "lang": Input(ids.LANG_SWITCH, "value"),
+    "view": Input(ids.TABS, "value"),
+}
 
 
 def ba_from_exponent(exponent: float) -> float:
@@ -73,10 +111,12 @@ def ba_from_exponent(exponent: float) -> float:
 
 
 def ba_to_exponent(ba: float) -> float:
+    """The b/a slider's value, log₁₀(b/a), for b/a [kg²]; the default 5 for b/a = 0."""
     return math.log10(ba) if ba > 0 else 5.0
 
 
 def ba_label(ba: float, lang: str = "en") -> str:
+    """The text beside the b/a slider."""
     return tr(lang, "ba_off") if ba == 0 else f"= {fmt(ba)} kg²"
 
 
@@ -123,95 +163,186 @@ def read_controls(trigger, search, values, drags, Z, toggle, lang: str = "en"):
     return params, messages
 
 
-def update(trigger: str | None, search, values, drags, Z, toggle, store,
-           lang_value: str | None = "en", view_value: str | None = "live"):
-    """The callback body, callable without Dash (tests call it directly).
+# -- the main callback: 1. resolve the state ------------------------------------------------
 
-    Returns the outputs in the order of :func:`register`'s Output list.
-    ``lang_value``/``view_value``: the language switch and the tab shown.
-    """
-    messages = []
-    set_controls = False
-    write_url = True
+@dataclass
+class Step:
+    """What one call of the main callback is about, before any result is computed."""
+
+    trigger: str | None
+    search: str
+    store: dict | None
+    lang: str
+    view: str
+    params: dict = field(default_factory=dict)
+    messages: list = field(default_factory=list)
+    set_controls: bool = False    # copy the state to the controls (a link, a preset)
+    write_url: bool = True        # write the state to the link
+    tab_only: bool = False        # the tab changed: only the link and the tab's store
+
+
+def _sync_trigger(trigger, values, drags, store):
+    """The trigger, or None when a drag_value sync is the first render; PreventUpdate
+    when it is a slider syncing drag_value to value (not a drag)."""
+    if trigger is None or not trigger.endswith(".drag_value"):
+        return trigger
+    i = SLIDER_IDS.index(trigger.split(".")[0])
+    if drags[i] is not None and drags[i] != values[i]:
+        return trigger
+    if store is not None:
+        raise PreventUpdate
+    # the sliders' mount-time sync can overtake (and cancel) the first render
+    return None
+
+
+def _language_and_view(step: Step, lang_value, view_value) -> None:
+    """The link says which language and tab on a first render or a link change; later
+    the switch and the tabs do."""
+    if step.trigger in (None, ids.URL + ".search") or step.store is None:
+        choices, _ = parse_choices(step.search)
+        step.lang, step.view = choices["lang"], choices["view"]
+    else:
+        step.lang = lang_value if lang_value in LANGS else "en"
+        step.view = view_value if view_value in CHOICES["view"][0] else "live"
+
+
+def resolve(trigger, search, values, drags, Z, toggle, store, lang_value="en",
+            view_value="live") -> Step:
+    """The state of one call: parameters, messages, language, view, what to write."""
     # what comes back from the browser is checked for shape first (a forged request may
     # send anything): a search that is no string reads as none, a store that is no dict
     # as a first render
     search = search if isinstance(search, str) else ""
     store = store if isinstance(store, dict) else None
-    if trigger is not None and trigger.endswith(".drag_value"):
-        i = SLIDER_IDS.index(trigger.split(".")[0])
-        if drags[i] is None or drags[i] == values[i]:
-            if store is not None:
-                raise PreventUpdate  # a slider syncing drag_value to value, not a drag
-            # the sliders' mount-time sync can overtake (and cancel) the first render:
-            # then this call is the first render
-            trigger = None
-    from_url = trigger is None or trigger == ids.URL + ".search"
-    if from_url or store is None:         # the link says which language and tab
-        choices, _ = parse_choices(search)
-        lang, view = choices["lang"], choices["view"]
-    else:
-        lang = lang_value if lang_value in LANGS else "en"
-        view = view_value if view_value in CHOICES["view"][0] else "live"
+    trigger = _sync_trigger(trigger, values, drags, store)
+    step = Step(trigger, search, store, "en", "live")
+    _language_and_view(step, lang_value, view_value)
     if trigger == ids.TABS + ".value" and store is not None:
-        # the link changes, and the tab shown gets the state: its own callback draws it
-        params, _ = parse_query(search)
-        query = encode_query(params, parse_design(search)[0], lang=lang, view=view)
-        return (query if query != (search or "") else no_update,
-                *[no_update] * (N_OUTPUTS - 1 - len(TAB_VIEWS)), *_tab_stores(view, store))
-    if from_url:
-        params, messages = parse_query(search, lang)
-        messages += parse_choices(search, lang)[1]
-        set_controls = True
+        step.params, _ = parse_query(search)
+        step.tab_only = True
+    elif trigger is None or trigger == ids.URL + ".search":
+        step.params, step.messages = parse_query(search, step.lang)
+        step.messages += parse_choices(search, step.lang)[1]
+        step.set_controls = True
         # on the first load complete the link; on Back/Forward the URL already is the state
-        write_url = store is None
+        step.write_url = store is None
     elif trigger.startswith("{"):
-        name = _preset_name(trigger)
-        params = dict(PRESETS.get(name, defaults()))
-        set_controls = True
+        step.params = dict(PRESETS.get(_preset_name(trigger), defaults()))
+        step.set_controls = True
     else:
-        params, messages = read_controls(trigger, search, values, drags, Z, toggle, lang)
-        write_url = not trigger.endswith(".drag_value")
+        step.params, step.messages = read_controls(trigger, search, values, drags, Z, toggle,
+                                                   step.lang)
+        step.write_url = not trigger.endswith(".drag_value")
+    return step
 
+
+# -- the main callback: 2. produce the outputs ----------------------------------------------
+
+def _no_outputs() -> dict:
+    """Every output of the main callback left as it is."""
+    return {"url": no_update, "sliders": dict.fromkeys(SLIDER_ORDER, no_update),
+            "Z": no_update, "toggle": no_update,
+            "figures": dict.fromkeys(("locus", "kappa", "accel"), no_update),
+            "readouts": no_update, "message": no_update, "ba_label": no_update,
+            "store": no_update, "lang": no_update, "view": no_update,
+            "tab_stores": dict.fromkeys(TAB_VIEWS, no_update)}
+
+
+def _query(step: Step, params: dict) -> str:
+    return encode_query(params, parse_design(step.search)[0], lang=step.lang, view=step.view)
+
+
+def _tab_switch(step: Step) -> dict:
+    """The link changes, and the tab shown gets the state: its own callback draws it."""
+    out = _no_outputs()
+    query = _query(step, step.params)
+    out["url"] = query if query != step.search else no_update
+    out["tab_stores"] = _tab_stores(step.view, step.store)
+    return out
+
+
+def _bundle(step: Step) -> Bundle:
     try:
-        res = compute(params)
+        return Bundle.of(step.params)
     except ParameterError as err:  # validated above; kept so a gap can never crash a page
-        params, res = defaults(), compute(defaults())
-        messages.append(str(err))
+        step.params = defaults()
+        step.messages.append(str(err))
+        return Bundle.of(step.params)
 
+
+def _figures(step: Step, res, first: bool) -> tuple[dict, list, list]:
+    """The three live figures (full on a first render, else Patches of what changed) and
+    the store's keys of the curves and the waveform grid."""
+    p, lang = step.params, step.lang
+    curves_key = [p["m"], p["f_n"], p["zeta"]]
+    step_ = display_step(res)                  # the waveforms' tail decimation
+    grid_key = [*curves_key, p["f_in"], p["Z"], step_]
+    curves = first or step.store.get("curves") != curves_key
+    grid = first or step.store.get("grid") != grid_key
+    figs = {}
+    for name, base, updates in (("locus", locus_base, locus_updates(res, curves, lang)),
+                                ("kappa", kappa_base, kappa_updates(res, curves, lang)),
+                                ("accel", accel_base, accel_updates(res, grid, lang, step_))):
+        figs[name] = apply_updates(base(lang) if first else Patch(), updates)
+    return figs, curves_key, grid_key
+
+
+def _controls(step: Step) -> dict:
+    """The sliders, Z and the regulator toggle: set from a link or a preset, else kept
+    (the toggle turns on when b/a moves)."""
+    p = step.params
+    on = ["on"] if p["ba"] > 0 else []
+    if step.set_controls:
+        values = [p["zeta"], p["m"], p["f_n"], ba_to_exponent(p["ba"]), p["f_in"]]
+        return {"sliders": dict(zip(SLIDER_ORDER, values, strict=True)), "Z": p["Z"],
+                "toggle": on}
+    moved_ba = bool(step.trigger and step.trigger.startswith(ids.SLIDER_BA))
+    return {"sliders": dict.fromkeys(SLIDER_ORDER, no_update), "Z": no_update,
+            "toggle": ["on"] if moved_ba else (on or no_update)}
+
+
+def produce(step: Step) -> dict:
+    """The main callback's outputs, by name, for a resolved state."""
+    if step.tab_only:
+        return _tab_switch(step)
+    res = _bundle(step).live
+    lang, store = step.lang, step.store
     first = store is None or store.get("lang") != lang    # a new language redraws all
-    curves_key = [params["m"], params["f_n"], params["zeta"]]
-    step = display_step(res)                  # the waveforms' tail decimation
-    grid_key = [*curves_key, params["f_in"], params["Z"], step]
-    curves = first or store.get("curves") != curves_key
-    grid = first or store.get("grid") != grid_key
-    figs = []
-    for base, updates in ((locus_base, locus_updates(res, curves, lang)),
-                          (kappa_base, kappa_updates(res, curves, lang)),
-                          (accel_base, accel_updates(res, grid, lang, step))):
-        figs.append(apply_updates(base(lang), updates) if first
-                    else apply_updates(Patch(), updates))
-
-    query = encode_query(params, parse_design(search)[0], lang=lang, view=view)
-    url_out = query if (write_url and query != (search or "")) else no_update
-    if set_controls:
-        ctrl = [params["zeta"], params["m"], params["f_n"], ba_to_exponent(params["ba"]),
-                params["f_in"], params["Z"], ["on"] if params["ba"] > 0 else []]
-    else:
-        ctrl = [no_update] * 6 + [["on"] if params["ba"] > 0 else no_update]
-        if trigger and trigger.startswith(ids.SLIDER_BA):
-            ctrl[6] = ["on"]
-    choice_out = [lang, view] if (from_url or store is None) else [no_update, no_update]
-    store_out = {"curves": curves_key, "grid": grid_key, "lang": lang, "params": params}
-    ro = readouts(res, lang) if first else apply_updates(Patch(), readout_updates(res, lang))
-    return (url_out, *ctrl, *figs, ro, _message(messages, lang),
-            ba_label(params["ba"], lang), store_out, *choice_out, *_tab_stores(view, store_out))
+    figs, curves_key, grid_key = _figures(step, res, first)
+    query = _query(step, step.params)
+    store_out = {"curves": curves_key, "grid": grid_key, "lang": lang, "params": step.params}
+    from_link = step.trigger in (None, ids.URL + ".search") or store is None
+    return {
+        "url": query if (step.write_url and query != step.search) else no_update,
+        **_controls(step),
+        "figures": figs,
+        "readouts": readouts(res, lang) if first
+        else apply_updates(Patch(), readout_updates(res, lang)),
+        "message": _message(step.messages, lang),
+        "ba_label": ba_label(step.params["ba"], lang),
+        "store": store_out,
+        "lang": lang if from_link else no_update,
+        "view": step.view if from_link else no_update,
+        "tab_stores": _tab_stores(step.view, store_out),
+    }
 
 
-def _tab_stores(view: str, store: dict) -> list:
+def update(trigger: str | None, search, values, drags, Z, toggle, store,
+           lang_value: str | None = "en", view_value: str | None = "live") -> dict:
+    """The main callback's body, callable without Dash (tests call it directly).
+
+    ``values``/``drags``: the five sliders' value and drag_value in SLIDER_ORDER;
+    ``lang_value``/``view_value``: the language switch and the tab shown. Returns the
+    outputs by name, as :data:`OUTPUTS` names them.
+    """
+    return produce(resolve(trigger, search, values, drags, Z, toggle, store, lang_value,
+                           view_value))
+
+
+def _tab_stores(view: str, store: dict) -> dict:
     """The state for the tabs' own stores: only the tab shown gets it, so the other tabs'
     callbacks do not run (a browser-side gate here cost ~25 ms a step)."""
-    return [store if view == v else no_update for v in TAB_VIEWS]
+    return {v: store if view == v else no_update for v in TAB_VIEWS}
 
 
 def _message(messages: list[str], lang: str = "en") -> list:
@@ -227,30 +358,18 @@ def _preset_name(trigger: str) -> str:
         return "defaults"
 
 
-OUTPUTS = (
-    Output(ids.URL, "search"),
-    *[Output(sid, "value") for sid in SLIDER_IDS],
-    Output(ids.INPUT_Z, "value"), Output(ids.TOGGLE_CONTROL, "value"),
-    Output(ids.GRAPH_LOCUS, "figure"), Output(ids.GRAPH_KAPPA, "figure"),
-    Output(ids.GRAPH_ACCEL, "figure"), Output(ids.READOUTS, "children"),
-    Output(ids.MESSAGE, "children"), Output(ids.BA_VALUE, "children"),
-    Output(ids.VIEW_STORE, "data"), Output(ids.LANG_SWITCH, "value"), Output(ids.TABS, "value"),
-    Output(ids.PAPER_STORE, "data"), Output(ids.EQUATIONS_STORE, "data"),
-    Output(ids.DESIGN_STORE, "data"),
-)
-#: The views whose tab has a store of its own (see _tab_stores), in OUTPUTS order.
-TAB_VIEWS = ("paper", "equations", "design")
-N_OUTPUTS = len(OUTPUTS)
+# -- the other callbacks --------------------------------------------------------------------
 
-
-def translate(lang: str, keys: list[str], presets: list[str]) -> tuple:
-    """The language callback's outputs: every translatable span, the preset buttons'
-    labels and tooltips, the tab labels, and the option labels of the toggle and speed."""
-    return ([tr(lang, k) for k in keys], [preset_label(n, lang) for n in presets],
-            [preset_title(n, lang) for n in presets],
-            tr(lang, "tab_live"), tr(lang, "tab_paper"), tr(lang, "tab_equations"),
-            tr(lang, "tab_design"), toggle_options(lang), speed_options(lang),
-            form_options(lang), wk_options(lang))
+def translate(lang: str, keys: list[str], presets: list[str]) -> dict:
+    """The language callback's outputs, by name: every translatable span, the preset
+    buttons' labels and tooltips, the tab labels, and the option labels of the toggle,
+    the sweep speed, the cost formulation and the Wk check box."""
+    return {"texts": [tr(lang, k) for k in keys],
+            "preset_labels": [preset_label(n, lang) for n in presets],
+            "preset_titles": [preset_title(n, lang) for n in presets],
+            "tabs": {v: tr(lang, "tab_" + v) for v in ("live", *TAB_VIEWS)},
+            "toggle": toggle_options(lang), "speed": speed_options(lang),
+            "form": form_options(lang), "wk": wk_options(lang)}
 
 
 def params_from_store(data) -> tuple[dict, str]:
@@ -267,29 +386,30 @@ def params_from_store(data) -> tuple[dict, str]:
     return params, lang if lang in LANGS else "en"
 
 
-def paper_outputs(data) -> list:
-    """Figure and caption of each paper figure, in ids.PAPER_KEYS order."""
+def paper_outputs(data) -> dict:
+    """Figure and caption of each paper figure, by figure key (ids.PAPER_KEYS)."""
     params, lang = params_from_store(data)
-    figs = {f.key: f for f in paper_figures(params, lang)}
-    out = []
-    for key in ids.PAPER_KEYS:
-        f = figs[key]
-        out += [f.figure, f.caption]
-    return out
+    figs = {f.key: f for f in paper_figures(Bundle.of(params), lang)}
+    return {key: {"figure": figs[key].figure, "caption": figs[key].caption}
+            for key in ids.PAPER_KEYS}
 
 
 def equations_output(data) -> str:
+    """The Equations tab's Markdown for the state in the view store."""
     params, lang = params_from_store(data)
-    return equations_markdown(params, lang)
+    return equations_markdown(Bundle.of(params), lang)
 
 
 DESIGN_GRAPHS = ("locus", "accel", "weighted", "frequency")
+DESIGN_CONTROLS = {"form": (ids.DESIGN_FORM, "value"), "sigma": (ids.SLIDER_STROKE, "value"),
+                   "zeta_min": (ids.INPUT_ZETA_MIN, "value"), "t_s": (ids.INPUT_TS, "value"),
+                   "wk": (ids.CHECK_WK, "value")}
 
 
-def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=None) -> list:
-    """The Design tab, in the order of its callback's outputs: four figures, the readout
-    table, a message for rejected settings, whether the stroke slider is unused, the
-    link (with the settings in it) and the five controls.
+def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=None) -> dict:
+    """The Design tab's outputs, by name: four figures, the readout table, a message for
+    rejected settings, whether the stroke slider is unused, the link (with the settings
+    in it) and the five controls.
 
     Triggered by the state (the tab shown, a slider moved, Back): the link's settings
     win and are copied to the controls. Triggered by a control: its settings win and
@@ -306,81 +426,84 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
         design, messages = check_design(
             {"form": form, "sigma": sigma, "zeta_min": zeta_min, "t_s": t_s,
              "wk": isinstance(wk, list) and "on" in wk}, lang)
-    view = design_view(params, design["form"], design["sigma"], design["zeta_min"],
-                       design["t_s"], design["wk"], lang)
+    view = design_view(Bundle.of(params, DesignSettings.of(design)), lang)
     url_out = no_update
     if not from_link:
         base, _ = parse_query(search)
         choices, _ = parse_choices(search)
         query = encode_query(base, design, **choices)
         url_out = query if query != search else no_update
-    controls = [design["form"], design["sigma"], design["zeta_min"], design["t_s"],
-                ["on"] if design["wk"] else []]
+    controls = {k: design[k] for k in ("form", "sigma", "zeta_min", "t_s")}
+    controls["wk"] = ["on"] if design["wk"] else []
     if not from_link:     # keep what the user typed (a rejected value stays visible)
-        controls = [no_update] * 5
-    return [*(getattr(view, k) for k in DESIGN_GRAPHS), view.readouts,
-            _message(messages, lang), design["form"] != "stroke", url_out, *controls]
+        controls = dict.fromkeys(DESIGN_CONTROLS, no_update)
+    return {"figures": {k: getattr(view, k) for k in DESIGN_GRAPHS},
+            "readouts": view.readouts, "message": _message(messages, lang),
+            "stroke_disabled": design["form"] != "stroke", "url": url_out,
+            "controls": controls}
 
 
 def export_download(kind: str, data) -> dict:
     """The file of one export button, as dcc.Download data."""
     params, lang = params_from_store(data)
-    name, content, mime = export_file(kind, params, lang)
+    name, content, mime = export_file(kind, Bundle.of(params), lang)
     return {"content": base64.b64encode(content).decode("ascii"), "filename": name,
             "type": mime, "base64": True}
 
 
-def register(app) -> None:
-    """Attach the callbacks to ``app``."""
-    inputs = [Input(ids.URL, "search"),
-              *[Input(sid, "value") for sid in SLIDER_IDS],
-              *[Input(sid, "drag_value") for sid in SLIDER_IDS],
-              Input(ids.INPUT_Z, "value"), Input(ids.TOGGLE_CONTROL, "value"),
-              Input({"type": ids.PRESET, "index": ALL}, "n_clicks"),
-              Input(ids.LANG_SWITCH, "value"), Input(ids.TABS, "value")]
+def _register_main(app) -> None:
+    @app.callback(output=OUTPUTS, inputs=INPUTS, state={"store": State(ids.VIEW_STORE, "data")})
+    def on_change(search, values, drags, Z, toggle, presets, lang, view, store):
+        return update(_trigger(callback_context), search,
+                      [values[n] for n in SLIDER_ORDER], [drags[n] for n in SLIDER_ORDER],
+                      Z, toggle, store, lang, view)
 
-    @app.callback(*OUTPUTS, *inputs, State(ids.VIEW_STORE, "data"))
-    def on_change(search, *args):
-        values, drags = args[0:5], args[5:10]
-        Z, toggle, _clicks, lang, view, store = args[10:16]
-        trigger = _trigger(callback_context)
-        return update(trigger, search, values, drags, Z, toggle, store, lang, view)
 
-    @app.callback(
-        Output({"type": ids.I18N, "key": ALL}, "children"),
-        Output({"type": ids.PRESET, "index": ALL}, "children"),
-        Output({"type": ids.PRESET, "index": ALL}, "title"),
-        Output(ids.TAB_LIVE, "label"), Output(ids.TAB_PAPER, "label"),
-        Output(ids.TAB_EQUATIONS, "label"), Output(ids.TAB_DESIGN, "label"),
-        Output(ids.TOGGLE_CONTROL, "options"), Output(ids.SWEEP_SPEED, "options"),
-        Output(ids.DESIGN_FORM, "options"), Output(ids.CHECK_WK, "options"),
-        Input(ids.LANG_SWITCH, "value"), prevent_initial_call=True)
+def _register_language(app) -> None:
+    output = {
+        "texts": Output({"type": ids.I18N, "key": ALL}, "children"),
+        "preset_labels": Output({"type": ids.PRESET, "index": ALL}, "children"),
+        "preset_titles": Output({"type": ids.PRESET, "index": ALL}, "title"),
+        "tabs": {"live": Output(ids.TAB_LIVE, "label"), "paper": Output(ids.TAB_PAPER, "label"),
+                 "equations": Output(ids.TAB_EQUATIONS, "label"),
+                 "design": Output(ids.TAB_DESIGN, "label")},
+        "toggle": Output(ids.TOGGLE_CONTROL, "options"),
+        "speed": Output(ids.SWEEP_SPEED, "options"),
+        "form": Output(ids.DESIGN_FORM, "options"), "wk": Output(ids.CHECK_WK, "options"),
+    }
+
+    @app.callback(output=output, inputs={"lang": Input(ids.LANG_SWITCH, "value")},
+                  prevent_initial_call=True)
     def on_language(lang):
-        outs = callback_context.outputs_list
+        outs = callback_context.outputs_grouping
         return translate(lang if lang in LANGS else "en",
-                         [o["id"]["key"] for o in outs[0]],
-                         [o["id"]["index"] for o in outs[1]])
+                         [o["id"]["key"] for o in outs["texts"]],
+                         [o["id"]["index"] for o in outs["preset_labels"]])
 
+
+def _register_tabs(app) -> None:
     # The tabs' own callbacks run only while their tab is shown (see _tab_stores).
-    paper_out = [Output(ids.paper_graph(k) + suffix, prop) for k in ids.PAPER_KEYS
-                 for suffix, prop in (("", "figure"), ("-caption", "children"))]
-    app.callback(*paper_out, Input(ids.PAPER_STORE, "data"),
+    paper_out = {k: {"figure": Output(ids.paper_graph(k), "figure"),
+                     "caption": Output(ids.paper_graph(k) + "-caption", "children")}
+                 for k in ids.PAPER_KEYS}
+    app.callback(output=paper_out, inputs={"data": Input(ids.PAPER_STORE, "data")},
                  prevent_initial_call=True)(paper_outputs)
     app.callback(Output(ids.EQUATIONS, "children"), Input(ids.EQUATIONS_STORE, "data"),
                  prevent_initial_call=True)(equations_output)
 
-    design_controls = [(ids.DESIGN_FORM, "value"), (ids.SLIDER_STROKE, "value"),
-                       (ids.INPUT_ZETA_MIN, "value"), (ids.INPUT_TS, "value"),
-                       (ids.CHECK_WK, "value")]
+    output = {
+        "figures": {k: Output(ids.GRAPH_DESIGN[k], "figure") for k in DESIGN_GRAPHS},
+        "readouts": Output(ids.DESIGN_READOUTS, "children"),
+        "message": Output(ids.DESIGN_MESSAGE, "children"),
+        "stroke_disabled": Output(ids.SLIDER_STROKE, "disabled"),
+        "url": Output(ids.URL, "search", allow_duplicate=True),
+        "controls": {k: Output(cid, prop) for k, (cid, prop) in DESIGN_CONTROLS.items()},
+    }
+    inputs = {"data": Input(ids.DESIGN_STORE, "data"),
+              **{k: Input(cid, prop) for k, (cid, prop) in DESIGN_CONTROLS.items()}}
 
-    @app.callback(
-        *[Output(ids.GRAPH_DESIGN[k], "figure") for k in DESIGN_GRAPHS],
-        Output(ids.DESIGN_READOUTS, "children"), Output(ids.DESIGN_MESSAGE, "children"),
-        Output(ids.SLIDER_STROKE, "disabled"),
-        Output(ids.URL, "search", allow_duplicate=True),
-        *[Output(cid, prop) for cid, prop in design_controls],
-        Input(ids.DESIGN_STORE, "data"), *[Input(cid, prop) for cid, prop in design_controls],
-        State(ids.URL, "search"), prevent_initial_call=True)
+    @app.callback(output=output, inputs=inputs, state={"search": State(ids.URL, "search")},
+                  prevent_initial_call=True)
     def on_design(data, form, sigma, zeta_min, t_s, wk, search):
         return design_outputs(data, form, sigma, zeta_min, t_s, wk, search,
                               _trigger(callback_context))
@@ -394,6 +517,8 @@ def register(app) -> None:
             raise PreventUpdate
         return export_download(fired.get("index"), data)
 
+
+def _register_clientside(app) -> None:
     # the b/a sweep animation runs in the browser: no round trip per tick for the slider
     app.clientside_callback(
         ClientsideFunction("suspdash", "sweepToggle"),
@@ -410,6 +535,14 @@ def register(app) -> None:
     app.clientside_callback(
         ClientsideFunction("suspdash", "setTitle"),
         Input(ids.LANG_SWITCH, "value"), prevent_initial_call=True)
+
+
+def register(app) -> None:
+    """Attach the callbacks to ``app``."""
+    _register_main(app)
+    _register_language(app)
+    _register_tabs(app)
+    _register_clientside(app)
 
 
 def _trigger(ctx) -> str | None:
@@ -431,4 +564,5 @@ def _trigger(ctx) -> str | None:
     return fired[0]
 
 
-__all__ = ["OUTPUTS", "params_from_store", "read_controls", "register", "translate", "update"]
+__all__ = ["INPUTS", "OUTPUTS", "Step", "params_from_store", "produce", "read_controls",
+           "register", "resolve", "translate", "update"]

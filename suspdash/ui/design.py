@@ -3,9 +3,9 @@
 Beyond the paper (issue 7): the regulator that prices the true sprung-mass acceleration
 (with and without a stroke weight) next to the paper's, its pole locus with the design
 requirements shaded, its waveform and Wk-weighted waveform, and |ẍ₂/f| against frequency.
-Plain-dict figures, as in :mod:`suspdash.ui.figures`; the numbers come from
-:func:`suspdash.lq_regulate`, :func:`suspdash.gain_response`,
-:func:`suspdash.comfort_metrics` and :func:`suspdash.acceleration_response`.
+Plain-dict figures from :mod:`.plotkit`, pure functions of
+:class:`.results.DesignResults` (:func:`suspdash.lq_regulate`, :func:`suspdash.gain_response`,
+:func:`suspdash.comfort_metrics` and :func:`suspdash.acceleration_response`).
 """
 
 from __future__ import annotations
@@ -16,31 +16,17 @@ from dataclasses import dataclass
 import numpy as np
 from dash import html
 
-from .. import (
-    Suspension,
-    acceleration_response,
-    comfort_metrics,
-    default_duration,
-    gain_response,
-    half_sine_response,
-    half_sine_spectrum,
-    lq_regulate,
-    regulate,
-    response_metrics,
-    wk_response,
-)
-from .figures import BLACK, BLUE, GREEN, GREY, ORANGE, SWEEP_BA, VERMILLION, _axis, _layout, pack
+from . import plotkit as pk
 from .format import fmt, fmt_pole
 from .i18n import tr
+from .plotkit import BLACK, BLUE, GREEN, GREY, ORANGE, VERMILLION
+from .results import FREQS, SWEEP_BA, Bundle, DesignResults
 from .urlstate import DESIGN_DEFAULTS
 
 __all__ = ["DESIGN_DEFAULTS", "FORMS", "FREQS", "DesignView", "design_view", "settle_line"]
 
 #: Cost formulations: (a) the paper's, (b) the true acceleration, (c) (b) plus stroke.
 FORMS = ("paper", "true", "stroke")
-#: Frequencies of the response plot [Hz]: below the slowest to past the fastest slider f_n.
-FREQS = np.logspace(-1.0, 2.0, 400)
-SAMPLES = 2001
 FAINT = "rgba(140,140,140,0.75)"
 SHADE = "rgba(213,94,0,0.10)"
 
@@ -63,35 +49,16 @@ def settle_line(t_s: float) -> float:
     return -4.6 / t_s
 
 
-def _chosen(s: Suspension, ba, form: str, sigma: float):
-    return lq_regulate(s, ba, form=form, stroke=sigma if form == "stroke" else 0.0)
-
-
-def design_view(params: dict, form: str, sigma: float, zeta_min: float, t_s: float,
-                show_wk: bool, lang: str = "en") -> DesignView:
-    """The Design tab for dashboard ``params`` and the tab's own controls."""
-    s = Suspension(params["m"], params["f_n"], params["zeta"])
-    ba, f_in, Z = params["ba"], params["f_in"], params["Z"]
-    sweep = _chosen(s, SWEEP_BA, form, sigma)
-    paper_sweep = regulate(s, SWEEP_BA)
-    now = _chosen(s, ba, form, sigma)
-    paper = regulate(s, ba)
-    k1, k2 = float(now.k1), float(now.k2)
-
-    # one uniform grid long enough for the slowest of the three loops
-    probe = gain_response(s, k1, k2, f_in, Z, t=np.zeros(1))
-    tail_chosen = _window(probe._loop) if ba > 0 else 0.0
-    T = max(default_duration(s, 0.0, f_in), default_duration(s, ba, f_in),
-            0.5 / f_in + tail_chosen)
-    t = np.linspace(0.0, T, SAMPLES)
-    r_chosen = gain_response(s, k1, k2, f_in, Z, t)
-    r_paper = half_sine_response(s, ba, f_in, Z, t)
-    r_passive = half_sine_response(s, 0.0, f_in, Z, t)
-    c_chosen, c_paper, c_passive = (comfort_metrics(t, r.acceleration)
-                                    for r in (r_chosen, r_paper, r_passive))
+def design_view(bundle: Bundle, lang: str = "en") -> DesignView:
+    """The Design tab for one state and the tab's own settings (``bundle.settings``)."""
+    d = bundle.design
+    form = d.settings.form
+    r_chosen, r_paper, r_passive = d.responses
+    c_chosen, c_paper, c_passive = d.comfort
     show_paper = form != "paper"
+    t = d.t
     return DesignView(
-        locus=_locus(s, sweep, paper_sweep, now, show_paper, zeta_min, t_s, lang),
+        locus=_locus(d, show_paper, lang),
         accel=_waves(t, [(r_passive, "d_passive", GREY, 2.5, None),
                          *([(r_paper, "d_paper", FAINT, 2.5, "dot")] if show_paper else []),
                          (r_chosen, "d_chosen_" + form, BLUE, 3, None)],
@@ -100,17 +67,9 @@ def design_view(params: dict, form: str, sigma: float, zeta_min: float, t_s: flo
                             *([(c_paper, "d_paper", FAINT, 2.5, "dot")] if show_paper else []),
                             (c_chosen, "d_chosen_" + form, BLUE, 3, None)],
                         "d_weighted_title", "a_w(t) [m/s²]", lang, weighted=True),
-        frequency=_frequency(s, k1, k2, paper, form, f_in, Z, show_paper, show_wk, lang),
-        readouts=_readouts(now, paper, s, [(r_chosen, c_chosen), (r_paper, c_paper),
-                                           (r_passive, c_passive)], ba, form, lang),
-        chosen=now, t=t)
-
-
-def _window(loop) -> float:
-    """min(6/σ, 10 periods) of a loop, the rule of :func:`suspdash.default_duration`."""
-    j2 = loop.wq2 - loop.D * loop.D
-    slowest = loop.D if j2 >= 0 else loop.wq2 / (loop.D + math.sqrt(-j2))
-    return min(10.0 * 2.0 * math.pi / math.sqrt(loop.wq2), 6.0 / slowest)
+        frequency=_frequency(d, show_paper, lang),
+        readouts=_readouts(d, lang),
+        chosen=d.chosen, t=t)
 
 
 # -- figures ----------------------------------------------------------------------------
@@ -118,28 +77,18 @@ def _window(loop) -> float:
 def _line(name, x, y, color, width=3, dash=None, hover="", yaxis="y", customdata=None):
     """A curve without the points an axis cannot show (|ẍ₂/f| of an undamped passive system
     is infinite at resonance; nothing is drawn there)."""
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    keep = np.isfinite(x) & np.isfinite(y)
-    if not keep.all():
-        x, y = x[keep], y[keep]
-        customdata = None if customdata is None else np.asarray(customdata)[keep]
-    tr_ = {"type": "scatter", "mode": "lines", "name": name, "x": pack(x), "y": pack(y),
-           "line": {"color": color, "width": width, **({"dash": dash} if dash else {})},
-           "hovertemplate": hover + "<extra></extra>", "yaxis": yaxis}
-    if customdata is not None:
-        tr_["customdata"] = pack(customdata)
-    return tr_
+    return pk.line(name, x, y, color, pk.hover(hover), dash=dash, width=width, yaxis=yaxis,
+                   customdata=customdata, mask=pk.finite(x, y))
 
 
 def _points(name, x, y, color, symbol, hover):
-    return {"type": "scatter", "mode": "markers", "name": name,
-            "x": [float(v) for v in x], "y": [float(v) for v in y],
-            "marker": {"symbol": symbol, "size": 14, "color": color,
-                       "line": {"width": 3, "color": color}},
-            "hovertemplate": hover + "<extra></extra>"}
+    return pk.points(name, x, y, color, pk.hover(hover), symbol=symbol, size=14,
+                     outline=color, outline_width=3)
 
 
-def _locus(s, sweep, paper_sweep, now, show_paper, zeta_min, t_s, lang) -> dict:
+def _locus(d: DesignResults, show_paper: bool, lang: str) -> dict:
+    sweep, paper_sweep, now = d.sweep, d.paper_sweep, d.chosen
+    zeta_min, t_s = d.settings.zeta_min, d.settings.t_s
     hover = ("b/a = %{customdata:.3~g} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s")
     data = []
     if show_paper:
@@ -153,7 +102,7 @@ def _locus(s, sweep, paper_sweep, now, show_paper, zeta_min, t_s, lang) -> dict:
         data.append({**_line(tr(lang, "d_chosen_" + now.form) if i == 0 else "", p.real,
                              p.imag, BLUE, 3, None, hover, customdata=SWEEP_BA),
                      "showlegend": i == 0})
-    passive = regulate(s, 0.0).poles
+    passive = d.passive.poles
     data.append(_points(tr(lang, "passive_poles"), passive.real, passive.imag, BLACK,
                         "x-thin", "λ = %{x:.4g} %{y:+.4g}i rad/s"))
     if float(now.ba) > 0:
@@ -195,10 +144,10 @@ def _locus(s, sweep, paper_sweep, now, show_paper, zeta_min, t_s, lang) -> dict:
          "xanchor": "left", "yanchor": "top", "text": tr(lang, "d_zeta_note", z=fmt(zeta_min)),
          "font": {"color": VERMILLION, "size": 12}, "bgcolor": "rgba(255,255,255,0.85)"},
     ]
-    return {"data": data, "layout": _layout(
+    return {"data": data, "layout": pk.layout(
         tr(lang, "d_locus_title"), shapes=shapes, annotations=notes,
-        xaxis=_axis("Re λ [rad/s]", range=[left, 0.1 * -left]),
-        yaxis=_axis("Im λ [rad/s]", range=[-top, top], scaleanchor="x", scaleratio=1),
+        xaxis=pk.axis("Re λ [rad/s]", range=[left, 0.1 * -left]),
+        yaxis=pk.axis("Im λ [rad/s]", range=[-top, top], scaleanchor="x", scaleratio=1),
         legend={"orientation": "h", "y": -0.18, "yanchor": "top", "x": 0},
         margin={"l": 64, "r": 24, "t": 44, "b": 96})}
 
@@ -209,29 +158,26 @@ def _waves(t, rows, title_key, y_title, lang, weighted=False) -> dict:
         y = src.weighted if weighted else src.acceleration
         data.append(_line(tr(lang, key), t, y, color, width, dash,
                           "t = %{x:.3f} s<br>" + y_title.split(" [")[0] + " = %{y:.4g} m/s²"))
-    return {"data": data, "layout": _layout(
-        tr(lang, title_key), xaxis=_axis("t [s]", range=[0.0, float(t[-1])]),
-        yaxis=_axis(y_title), hovermode="x unified")}
+    return {"data": data, "layout": pk.layout(
+        tr(lang, title_key), xaxis=pk.axis("t [s]", range=[0.0, float(t[-1])]),
+        yaxis=pk.axis(y_title), hovermode="x unified")}
 
 
-def _frequency(s, k1, k2, paper, form, f_in, Z, show_paper, show_wk, lang) -> dict:
-    f = FREQS
-    h_passive = np.abs(acceleration_response(s, f))
-    h_chosen = np.abs(acceleration_response(s, f, k1, k2))
-    spectrum = np.abs(half_sine_spectrum(f, f_in, Z))
+def _frequency(d: DesignResults, show_paper: bool, lang: str) -> dict:
+    f, form, f_in, show_wk = FREQS, d.settings.form, d.params.f_in, d.settings.wk
+    h_passive, h_chosen, spectrum = d.h_passive, d.h_chosen, d.spectrum
     hover = "f = %{x:.4g} Hz<br>|ẍ₂/f| = %{y:.4g} 1/kg"
     data = [_line(tr(lang, "d_passive"), f, h_passive, GREY, 2.5, None, hover)]
     if show_paper:
-        data.append(_line(tr(lang, "d_paper"), f, np.abs(acceleration_response(
-            s, f, float(paper.k1), float(paper.k2))), FAINT, 2.5, "dot", hover))
+        data.append(_line(tr(lang, "d_paper"), f, d.h_paper, FAINT, 2.5, "dot", hover))
     data.append(_line(tr(lang, "d_chosen_" + form), f, h_chosen, BLUE, 3, None, hover))
     data.append(_line(tr(lang, "d_spectrum"), f, spectrum, ORANGE, 2, "dash",
                       "f = %{x:.4g} Hz<br>|F| = %{y:.4g} N·s", yaxis="y2"))
     layout = {
-        "xaxis": _axis("f [Hz]", type="log", exponentformat="power", anchor="y3"),
-        "yaxis": _axis("|ẍ₂/f| [1/kg]", type="log", exponentformat="power",
+        "xaxis": pk.axis("f [Hz]", type="log", exponentformat="power", anchor="y3"),
+        "yaxis": pk.axis("|ẍ₂/f| [1/kg]", type="log", exponentformat="power",
                        domain=[0.3, 1.0] if show_wk else [0.0, 1.0]),
-        "yaxis2": {**_axis("|F| [N·s]", type="log", exponentformat="power"),
+        "yaxis2": {**pk.axis("|F| [N·s]", type="log", exponentformat="power"),
                    "overlaying": "y", "side": "right", "showgrid": False, "mirror": False},
         "shapes": [{"type": "line", "xref": "x", "yref": "paper", "x0": f_in, "x1": f_in,
                     "y0": 0, "y1": 1, "line": {"color": VERMILLION, "width": 2}}],
@@ -243,20 +189,21 @@ def _frequency(s, k1, k2, paper, form, f_in, Z, show_paper, show_wk, lang) -> di
         "margin": {"l": 72, "r": 72, "t": 78, "b": 56},
     }
     if show_wk:
-        data.append(_line("|Wk| (ISO 2631-1)", f, np.abs(wk_response(f)), GREEN, 2.5, None,
+        data.append(_line("|Wk| (ISO 2631-1)", f, d.wk, GREEN, 2.5, None,
                           "f = %{x:.4g} Hz<br>|Wk| = %{y:.3f}", yaxis="y3"))
-        layout["yaxis3"] = _axis("|Wk| [–]", domain=[0.0, 0.22], range=[0, 1.15])
+        layout["yaxis3"] = pk.axis("|Wk| [–]", domain=[0.0, 0.22], range=[0, 1.15])
     else:
         layout["yaxis3"] = {"visible": False, "domain": [0.0, 0.0]}
         layout["xaxis"]["anchor"] = "y"
-    return {"data": data, "layout": _layout(tr(lang, "d_freq_title"), **layout)}
+    return {"data": data, "layout": pk.layout(tr(lang, "d_freq_title"), **layout)}
 
 
 # -- readouts ---------------------------------------------------------------------------
 
-def _readouts(now, paper, s, rows, ba, form, lang) -> list:
-    (r_c, c_c), (r_p, c_p), (r_0, c_0) = rows
-    m_c, m_p, m_0 = (response_metrics(r, ba=ba) for r in (r_c, r_p, r_0))
+def _readouts(d: DesignResults, lang: str) -> list:
+    now, paper, s, ba, form = d.chosen, d.paper, d.s, d.params.ba, d.settings.form
+    c_c, c_p, c_0 = d.comfort
+    m_c, m_p, m_0 = d.metrics
     i = 1 if lang == "ja" else 0
 
     def row(label, unit, *cells):
@@ -264,7 +211,7 @@ def _readouts(now, paper, s, rows, ba, form, lang) -> list:
                         html.Td(unit, className="unit")])
 
     poles = [", ".join(fmt_pole(complex(p)) for p in x) for x in
-             (now.poles, paper.poles, regulate(s, 0.0).poles)]
+             (now.poles, paper.poles, d.passive.poles)]
     return [html.Table(className="readout-table", id="design-readout", children=[
         html.Caption(tr(lang, "d_ro_caption", ba=fmt(ba))),
         html.Thead(html.Tr([html.Th(""), html.Th(tr(lang, "d_chosen_" + form)),

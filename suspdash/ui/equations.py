@@ -3,9 +3,10 @@
 One content, two renderings: :func:`equations_markdown` gives TeX inside Markdown for
 ``dcc.Markdown(..., mathjax=True)``; :func:`equations_text` gives plain Unicode for the
 offline HTML report, where MathJax is not available. Both fill the same templates from
-one table of numbers (:func:`_numbers`), which takes every value from
-:func:`suspdash.regulate` and :func:`suspdash.critical_ba` (or from the paper's
-definitions applied to their fields) and formats it with :func:`.format.fmt`.
+one table of numbers (:func:`_numbers`), which takes every value from the core results
+of :class:`.results.EquationResults` (:func:`suspdash.regulate` and
+:func:`suspdash.critical_ba`, or the paper's definitions applied to their fields) and
+formats it with :func:`.format.fmt`.
 
 Each erratum of docs/errata.md is shown next to the equation it corrects: the printed
 form, the correct form and a short reason (:data:`ERRATA`, keyed by the table's first
@@ -23,10 +24,8 @@ import math
 import re
 from dataclasses import dataclass, field
 
-from ..errors import check_scalar
-from ..model import Suspension
-from ..regulator import critical_ba, regulate
 from .format import fmt
+from .results import Bundle, EquationResults
 
 __all__ = ["ERRATA", "TEXT", "equations_markdown", "equations_text"]
 
@@ -294,26 +293,18 @@ class _Numbers:
         return {k: _tex_number(fmt(v)) for k, v in self.values.items()}
 
 
-def _numbers(params: dict) -> _Numbers:
+def _numbers(e: EquationResults) -> _Numbers:
     """The one table of numbers behind both renderings, from regulate and critical_ba.
 
     Parameters
     ----------
-    params : dict
-        zeta [-], m [kg], f_n [Hz], ba = b/a [kg²] (0 = regulator off), f_in [Hz], Z [N].
-
-    Raises
-    ------
-    ParameterError
-        If a parameter is out of range (from Suspension, regulate and check_scalar).
+    e : EquationResults
+        The core results of one state: zeta [-], m [kg], f_n [Hz], ba = b/a [kg²]
+        (0 = regulator off), f_in [Hz], Z [N].
     """
-    s = Suspension(m=params["m"], f_n=params["f_n"], zeta=params["zeta"])
-    f_in = check_scalar(params["f_in"], "f_in", "Hz", lower=0, strict=True)
-    Z = check_scalar(params["Z"], "Z", "N")
-    ba = check_scalar(params["ba"], "ba", "kg²", lower=0)
-    r = regulate(s, ba)
-    r0 = regulate(Suspension(m=s.m, f_n=s.f_n, zeta=0.0), ba)       # (3·12)–(3·13)
-    crit = critical_ba(s)
+    s, p = e.s, e.params
+    f_in, Z, ba = p.f_in, p.Z, p.ba
+    r, r0, crit = e.reg, e.undamped, e.crit                        # r0: (3·12)–(3·13)
     m, om, z = s.m, s.omega, s.zeta
     R1, zR2, kappa1 = float(r.R1), float(r.zeta_R2), float(r.kappa1)
     # R₁ − (ζR₂)² exactly as regulate forms it, so the regime here is regulate's (3·6), (3·10)
@@ -342,8 +333,7 @@ def _numbers(params: dict) -> _Numbers:
         "J": om * math.sqrt(max(disc, 0.0)), "mu": om * math.sqrt(max(-disc, 0.0)),
     }
     v["R2mR1"] = v["zR2mR1"] / z if z > 0 else 0.0
-    if 0 < crit < math.inf:
-        rc = regulate(s, crit)                                      # R₁ at the critical b/a
+    if (rc := e.at_critical) is not None:                          # R₁ at the critical b/a
         v["R1c"], v["kappa1c"] = float(rc.R1), float(rc.kappa1)
     if z > 0:
         v["k2zq"] = v["kappa2"] / v["zeta_q"]                       # (3·14)
@@ -532,6 +522,13 @@ def _sections(n: _Numbers) -> list[_Section]:
               "A_q = [[0, 1], [%(m_wq2)s, %(m_twoD)s]]"),
     ], ("(3·5)",)))
 
+    return out + _loop_sections(n)
+
+
+def _loop_sections(n: _Numbers) -> list[_Section]:
+    """The closed loop's sections, (3·6)–(4·4)."""
+    z0 = n.zeta0
+    out = []
     # (3·6)
     if n.regime == "under":
         sub = [
@@ -754,14 +751,13 @@ def _erratum_text(key: str, lang: str) -> str:
                                             correct=e.correct_text, why=e.why[i])
 
 
-def equations_markdown(params: dict, lang: str = "en") -> str:
+def equations_markdown(bundle: Bundle, lang: str = "en") -> str:
     """The Equations panel as Markdown for ``dcc.Markdown(..., mathjax=True)``.
 
     Parameters
     ----------
-    params : dict
-        ``zeta`` [-], ``m`` [kg], ``f_n`` [Hz], ``ba`` = b/a [kg²] (0 = regulator off),
-        ``f_in`` [Hz], ``Z`` [N].
+    bundle : Bundle
+        The state's core results; its ``equations`` part is used.
     lang : str
         "en" or "ja"; anything else reads English.
 
@@ -772,13 +768,8 @@ def equations_markdown(params: dict, lang: str = "en") -> str:
         each symbolic equation as a ``$$`` block tagged with the paper's number, the same
         with the current numbers substituted, notes, and a blockquote per erratum of
         docs/errata.md next to the equation it corrects.
-
-    Raises
-    ------
-    ParameterError
-        If a parameter is out of range.
     """
-    n = _numbers(params)
+    n = _numbers(bundle.equations)
     tex = n.tex()
     parts = [_md(_tr(lang, "intro"))]
     for sec in _sections(n):
@@ -791,12 +782,12 @@ def equations_markdown(params: dict, lang: str = "en") -> str:
     return "\n\n".join(parts) + "\n"
 
 
-def equations_text(params: dict, lang: str = "en") -> list[dict]:
+def equations_text(bundle: Bundle, lang: str = "en") -> list[dict]:
     """The Equations panel as plain Unicode, for the offline report (no TeX, no MathJax).
 
     Parameters
     ----------
-    params : dict
+    bundle : Bundle
         As for :func:`equations_markdown`.
     lang : str
         "en" or "ja"; anything else reads English.
@@ -811,13 +802,8 @@ def equations_text(params: dict, lang: str = "en") -> list[dict]:
         note follows an equation after " — "), ``erratum`` (one line per erratum, or None)
         and ``errata`` (the docs/errata.md keys shown). The text holds no ``<``, ``>`` or
         ``&``: it can go into HTML as it is (escaping it is harmless too).
-
-    Raises
-    ------
-    ParameterError
-        If a parameter is out of range.
     """
-    n = _numbers(params)
+    n = _numbers(bundle.equations)
     values = n.text()
 
     def lines(group: list[_Line]) -> str:

@@ -24,11 +24,9 @@ from .equations import equations_text
 from .figures import (
     LOG_SWEEP,
     SWEEP_BA,
-    Results,
     accel_base,
     accel_updates,
     apply_updates,
-    compute,
     critical_point,
     display_index,
     display_step,
@@ -41,6 +39,7 @@ from .figures import (
 from .i18n import tr
 from .paper import paper_figures
 from .readouts import readouts
+from .results import Bundle, LiveResults, Params
 from .urlstate import PARAMS, encode_query, format_number
 
 __all__ = ["Table", "csv_text", "export_file", "json_text", "live_tables", "read_csv",
@@ -56,10 +55,10 @@ class Table:
     columns: dict[str, np.ndarray]
 
 
-def live_tables(res: Results, lang: str = "en") -> list[Table]:
+def live_tables(res: LiveResults, lang: str = "en") -> list[Table]:
     """The three live plots' traces as tables (the markers repeat the lines' points)."""
     sw, ctrl, unc = res.sweep, res.controlled, res.uncontrolled
-    cur = res.reg.poles if res.params["ba"] > 0 else np.empty(0, complex)
+    cur = res.reg.poles if res.params.ba > 0 else np.empty(0, complex)
     crit = critical_point(res)
     locus = {
         "b/a [kg²]": SWEEP_BA, "log10(b/a) [–]": LOG_SWEEP,
@@ -79,9 +78,9 @@ def live_tables(res: Results, lang: str = "en") -> list[Table]:
     kappa = {
         "b/a [kg²]": SWEEP_BA, "κ₁ [–]": sw.kappa1, "κ₂ [–]": k2,
         tr(lang, "current_ba") + ": b/a [kg²]":
-            np.full(len(marks), res.params["ba"]) if res.params["ba"] > 0 else np.empty(0),
+            np.full(len(marks), res.params.ba) if res.params.ba > 0 else np.empty(0),
         tr(lang, "current_ba") + ": κ [–]":
-            np.array(marks) if res.params["ba"] > 0 else np.empty(0),
+            np.array(marks) if res.params.ba > 0 else np.empty(0),
     }
     shown = display_index(ctrl.t, ctrl.tau, display_step(res))
     tf, f = force_samples(res)
@@ -97,18 +96,18 @@ def live_tables(res: Results, lang: str = "en") -> list[Table]:
             Table("live-accel", tr(lang, "accel_title"), accel)]
 
 
-def tables(params: dict, lang: str = "en") -> list[Table]:
+def tables(bundle: Bundle, lang: str = "en") -> list[Table]:
     """Every plot's table: the live plots, then the paper's figures."""
-    res = compute(params)
-    out = live_tables(res, lang)
-    for f in paper_figures(params, lang):
+    out = live_tables(bundle.live, lang)
+    for f in paper_figures(bundle, lang):
         out.append(Table(f"paper-{f.key}", f.title, dict(f.columns)))
     return out
 
 
-def parameter_line(params: dict) -> str:
+def parameter_line(params: Params) -> str:
     """The parameters with units, for the first line of every file."""
-    return ", ".join(f"{p.label} = {format_number(params[p.name])}{' ' + p.unit if p.unit else ''}"
+    values = params.as_dict()
+    return ", ".join(f"{p.label} = {format_number(values[p.name])}{' ' + p.unit if p.unit else ''}"
                      for p in PARAMS)
 
 
@@ -121,7 +120,7 @@ def _cell(x: float) -> str:
     return format_number(x)
 
 
-def csv_text(table: Table, params: dict) -> str:
+def csv_text(table: Table, params: Params) -> str:
     """One plot as CSV: a ``#`` line with the parameters and the plot's title, a header
     row of column names with units, then the rows (short columns end in empty cells)."""
     names = list(table.columns)
@@ -155,15 +154,15 @@ def _finite_or_none(values) -> list:
     return [float(x) if math.isfinite(x) else None for x in np.asarray(values, float).ravel()]
 
 
-def json_text(params: dict, lang: str = "en") -> str:
+def json_text(bundle: Bundle, lang: str = "en") -> str:
     """Parameters (with units), readouts and every plot's columns as one JSON document.
     JSON has no infinity: a non-finite number is ``null``."""
-    res = compute(params)
+    res, values = bundle.live, bundle.params.as_dict()
     r, mc, mu = res.reg, res.m_controlled, res.m_uncontrolled
     doc = {
-        "parameters": {p.name: {"value": params[p.name], "unit": p.unit or "-"}
+        "parameters": {p.name: {"value": values[p.name], "unit": p.unit or "-"}
                        for p in PARAMS},
-        "link": encode_query(params, lang=lang),
+        "link": encode_query(values, lang=lang),
         "regulator": {
             "k1 [N/m]": float(r.k1), "k2 [N*s/m]": float(r.k2),
             "kappa1 [-]": float(r.kappa1), "kappa2 [-]": _finite_or_none([r.kappa2])[0],
@@ -181,7 +180,7 @@ def json_text(params: dict, lang: str = "en") -> str:
         },
         "plots": {t.name: {"title": t.title,
                            "columns": {n: _finite_or_none(v) for n, v in t.columns.items()}}
-                  for t in tables(params, lang)},
+                  for t in tables(bundle, lang)},
     }
     return json.dumps(doc, ensure_ascii=False, indent=1, allow_nan=False)
 
@@ -220,17 +219,17 @@ th[scope=row],caption{text-align:left}caption{font-weight:700}
 """
 
 
-def report_html(params: dict, lang: str = "en") -> str:
+def report_html(bundle: Bundle, lang: str = "en") -> str:
     """A one-file HTML report: parameters, readouts, every plot (plotly.js inlined, so it
     opens offline) and the equations with the current numbers."""
-    res = compute(params)
+    res, params = bundle.live, bundle.params.as_dict()
     live = []
     for name, base, updates in (
             ("live-locus", locus_base, locus_updates(res, True, lang)),
             ("live-kappa", kappa_base, kappa_updates(res, True, lang)),
             ("live-accel", accel_base, accel_updates(res, True, lang))):
         live.append((name, apply_updates(base(lang), updates), ""))
-    paper = [(f"paper-{f.key}", f.figure, f.caption) for f in paper_figures(params, lang)]
+    paper = [(f"paper-{f.key}", f.figure, f.caption) for f in paper_figures(bundle, lang)]
     param_rows = "".join(
         f"<tr><th scope='row'>{_html.escape(p.label)}</th>"
         f"<td>{format_number(params[p.name])}</td><td>{_html.escape(p.unit or '–')}</td></tr>"
@@ -241,7 +240,7 @@ def report_html(params: dict, lang: str = "en") -> str:
         f"<span class='sym'>{_html.escape(e['substituted'])}</span>"
         + (f"<br><span class='erratum'>{_html.escape(e['erratum'])}</span>"
            if e.get("erratum") else "") + "</div>"
-        for e in equations_text(params, lang))
+        for e in equations_text(bundle, lang))
     plots, scripts = [], []
     for name, fig, caption in live + paper:
         plots.append(f"<figure><div class='plot' id='{name}'></div>"
@@ -264,18 +263,18 @@ def report_html(params: dict, lang: str = "en") -> str:
         f"<script>{''.join(scripts)}</script></body></html>")
 
 
-def export_file(kind: str, params: dict, lang: str = "en") -> tuple[str, bytes, str]:
+def export_file(kind: str, bundle: Bundle, lang: str = "en") -> tuple[str, bytes, str]:
     """(file name, content, MIME type) of the ``kind`` export: csv, json or html."""
-    stem = "suspdash" + encode_query(params).replace("?", "_").replace("&", "_").replace(
-        "=", "-")
+    query = encode_query(bundle.params.as_dict())
+    stem = "suspdash" + query.replace("?", "_").replace("&", "_").replace("=", "-")
     if kind == "csv":
         buf = io.BytesIO()
         with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:
-            for t in tables(params, lang):
-                zf.writestr(f"{t.name}.csv", csv_text(t, params).encode("utf-8"))
+            for t in tables(bundle, lang):
+                zf.writestr(f"{t.name}.csv", csv_text(t, bundle.params).encode("utf-8"))
         return f"{stem}.zip", buf.getvalue(), "application/zip"
     if kind == "json":
-        return f"{stem}.json", json_text(params, lang).encode("utf-8"), "application/json"
+        return f"{stem}.json", json_text(bundle, lang).encode("utf-8"), "application/json"
     if kind == "html":
-        return f"{stem}.html", report_html(params, lang).encode("utf-8"), "text/html"
+        return f"{stem}.html", report_html(bundle, lang).encode("utf-8"), "text/html"
     raise ValueError(f"unknown export kind {kind!r}: allowed csv, json, html")

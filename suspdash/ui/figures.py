@@ -1,113 +1,44 @@
-"""Results → plain-dict Plotly figures and their Patch updates.
+"""Live results → plain-dict Plotly figures and their Patch updates.
 
 Each figure is a static skeleton (``*_base``) plus a list of (path, value)
-updates computed from the results. The first render applies the updates to
-the skeleton; later renders send the same updates as a ``dash.Patch``, and
-only for the parts whose inputs changed. Nothing here builds a go.Figure.
-Arrays go over the wire as little-endian float32 base64 (``bdata``): seven
-significant digits, far below a pixel; the readouts carry full precision.
+updates computed from :class:`.results.LiveResults`. The first render applies the
+updates to the skeleton; later renders send the same updates as a ``dash.Patch``,
+and only for the parts whose inputs changed. Nothing here builds a go.Figure or
+calls the core; the pieces come from :mod:`.plotkit`.
 """
 
 from __future__ import annotations
 
-import base64
 import math
-from dataclasses import dataclass
 
 import numpy as np
 from plotly.colors import sample_colorscale
 
-from .. import (
-    HalfSineResponse,
-    RegulatorResult,
-    ResponseMetrics,
-    Suspension,
-    critical_ba,
-    half_sine_force,
-    half_sine_response,
-    regulate,
-    response_grid,
-    response_metrics,
-)
 from .format import fmt
 from .i18n import tr
+from .plotkit import (
+    BLACK,
+    BLUE,
+    GREEN,
+    GREY,
+    ORANGE,
+    VERMILLION,
+    apply_updates,
+    axis,
+    layout,
+    locus_view,
+    pack,
+    pack2,
+    vlabel,
+    vline,
+)
+from .results import SWEEP_BA, LiveResults
 
-__all__ = ["SWEEP_BA", "Results", "accel_base", "accel_updates", "apply_updates", "compute",
+__all__ = ["LOG_SWEEP", "SWEEP_BA", "accel_base", "accel_updates", "apply_updates",
            "critical_point", "display_index", "display_step", "force_samples", "kappa_base",
-           "kappa_updates", "locus_base", "locus_updates", "pack"]
+           "kappa_updates", "locus_base", "locus_updates"]
 
-#: b/a sweep of the locus and κ plots [kg²]: the slider's range.
-SWEEP_BA = np.logspace(0.0, 10.0, 400)
 LOG_SWEEP = np.log10(SWEEP_BA)
-
-# Okabe–Ito: distinguishable with every common colour-vision deficiency.
-BLUE, ORANGE, VERMILLION, GREEN, GREY, SKY, PURPLE, BLACK = (
-    "#0072B2", "#E69F00", "#D55E00", "#009E73", "#8c8c8c", "#56B4E9", "#CC79A7", "#000000")
-FONT = {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, 'Hiragino Sans', 'Yu Gothic', "
-                  "'Noto Sans JP', 'Noto Sans CJK JP', sans-serif", "size": 14}
-
-
-@dataclass(frozen=True)
-class Results:
-    """Everything one dashboard state shows, from the core."""
-
-    params: dict
-    suspension: Suspension
-    sweep: RegulatorResult       # over SWEEP_BA
-    reg: RegulatorResult         # at the current b/a
-    passive: RegulatorResult     # b/a = 0
-    critical_ba: float
-    controlled: HalfSineResponse
-    uncontrolled: HalfSineResponse
-    m_controlled: ResponseMetrics
-    m_uncontrolled: ResponseMetrics
-
-
-def compute(params: dict) -> Results:
-    """Run the core for one set of dashboard parameters (already validated)."""
-    s = Suspension(params["m"], params["f_n"], params["zeta"])
-    ba, f_in, Z = params["ba"], params["f_in"], params["Z"]
-    sweep = regulate(s, SWEEP_BA)
-    t = response_grid(sweep, f_in)
-    ctrl = half_sine_response(s, ba, f_in, Z, t)
-    unc = half_sine_response(s, 0.0, f_in, Z, t)
-    return Results(
-        params=dict(params), suspension=s, sweep=sweep, reg=ctrl.regulator,
-        passive=unc.regulator, critical_ba=critical_ba(s), controlled=ctrl, uncontrolled=unc,
-        m_controlled=response_metrics(ctrl), m_uncontrolled=response_metrics(unc, ba=ba),
-    )
-
-
-def pack(values) -> dict:
-    """A float array as Plotly's typed-array JSON (float32, base64)."""
-    arr = np.ascontiguousarray(values, dtype="<f4")
-    return {"dtype": "f4", "bdata": base64.b64encode(arr.tobytes()).decode("ascii")}
-
-
-def apply_updates(fig, updates):
-    """Apply (path, value) updates to a plain-dict figure or a dash.Patch; return it."""
-    for path, value in updates:
-        node = fig
-        for key in path[:-1]:
-            node = node[key]
-        node[path[-1]] = value
-    return fig
-
-
-def _axis(title: str, **extra) -> dict:
-    return {"title": {"text": title, "standoff": 8}, "showline": True, "linewidth": 1,
-            "linecolor": "#444", "mirror": True, "ticks": "outside", "gridcolor": "#e6e6e6",
-            "zeroline": False, "automargin": True, **extra}
-
-
-def _layout(title: str, **extra) -> dict:
-    return {"font": FONT, "paper_bgcolor": "white", "plot_bgcolor": "white",
-            "margin": {"l": 64, "r": 24, "t": 78, "b": 56}, "hovermode": "closest",
-            "title": {"text": title, "x": 0, "xref": "paper", "y": 0.985, "yref": "container",
-                      "yanchor": "top", "font": {"size": 16}},
-            "legend": {"orientation": "h", "y": 1.0, "yanchor": "bottom", "x": 0,
-                       "bgcolor": "rgba(255,255,255,0.8)", "font": {"size": 13}},
-            **extra}
 
 
 # -- 1. pole locus ---------------------------------------------------------------------------
@@ -145,12 +76,6 @@ def _color_key(lang: str = "en") -> dict:
 COLOR_KEYS = {lang: _color_key(lang) for lang in ("en", "ja")}
 
 
-def pack2(values) -> dict:
-    """A 2-D float array (rows × columns) as typed-array JSON, e.g. customdata."""
-    arr = np.ascontiguousarray(values, dtype="<f4")
-    return {**pack(arr.ravel()), "shape": f"{arr.shape[0]}, {arr.shape[1]}"}
-
-
 def locus_base(lang: str = "en") -> dict:
     branch = {"type": "scatter", "mode": "lines", "hovertemplate": LOCUS_HOVER, "text": BA_TEXT,
               "line": {"color": "#9a9a9a", "width": 2.5}, "showlegend": False}
@@ -177,10 +102,10 @@ def locus_base(lang: str = "en") -> dict:
              "marker": {"size": 8, "color": MARK_COLORS,
                         "line": {"width": 0.5, "color": "white"}}},
         ],
-        "layout": _layout(
+        "layout": layout(
             tr(lang, "locus_title"),
-            xaxis=_axis("Re λ [rad/s]"),
-            yaxis=_axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1),
+            xaxis=axis("Re λ [rad/s]"),
+            yaxis=axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1),
             legend={"orientation": "h", "y": -0.2, "yanchor": "top", "x": 0,
                     "font": {"size": 13}},
             margin={"l": 64, "r": 24, "t": 44, "b": 116},
@@ -189,7 +114,7 @@ def locus_base(lang: str = "en") -> dict:
     }
 
 
-def _locus_view(res: Results):
+def _locus_view(res: LiveResults):
     """Axis ranges: the complex part of the locus, the passive poles, the critical point,
     and the real branches out to twice that far (the fast real pole may leave the view)."""
     p = res.sweep.poles
@@ -197,22 +122,12 @@ def _locus_view(res: Results):
     pts = [res.passive.poles]
     if cplx.size:
         pts.append(cplx)
-    if math.isfinite(res.critical_ba) and 0 < res.critical_ba <= SWEEP_BA[-1]:
-        pts.append(np.atleast_1d(complex(-_critical_pole(res), 0.0)))
-    pts = np.concatenate([np.atleast_1d(x) for x in pts])
-    left = 2.0 * float(np.min(pts.real))
-    top = float(np.max(np.abs(pts.imag)))
-    span = max(-left, top, 1e-9)
-    half_height = 1.15 * max(top, 0.3 * span)
-    return [left - 0.05 * span, 0.1 * span], [-half_height, half_height]
+    if res.critical_pole is not None:
+        pts.append(np.atleast_1d(complex(-res.critical_pole, 0.0)))
+    return locus_view(pts, reach=2.0)
 
 
-def _critical_pole(res: Results) -> float:
-    """|λ| of the double pole at the critical b/a: ω√R₁*."""
-    return float(regulate(res.suspension, res.critical_ba).omega_q)
-
-
-def locus_updates(res: Results, curves: bool, lang: str = "en"):
+def locus_updates(res: LiveResults, curves: bool, lang: str = "en"):
     """Updates for the locus; ``curves`` when m, f_n or ζ changed (the branches move)."""
     out = []
     xr, yr = _locus_view(res)     # also tells which current pole is off view
@@ -239,11 +154,12 @@ def locus_updates(res: Results, curves: bool, lang: str = "en"):
             why = "critical_never" if res.suspension.zeta == 0 else "critical_zero"
             out += [(("data", 4, "x"), []), (("data", 4, "y"), []),
                     (("data", 4, "name"), tr(lang, why))]
-        key = [res.params["m"], res.params["f_n"], res.params["zeta"]]
+        p = res.params
+        key = [p.m, p.f_n, p.zeta]
         out += [(("layout", "xaxis", "range"), xr), (("layout", "yaxis", "range"), yr),
                 (("layout", "uirevision"), str(key))]
     notes = [COLOR_KEYS[lang]]
-    if res.params["ba"] > 0:
+    if res.params.ba > 0:
         cp = res.reg.poles
         out += [(("data", 3, "x"), cp.real.tolist()), (("data", 3, "y"), cp.imag.tolist()),
                 (("data", 3, "name"), tr(lang, "current_ba"))]
@@ -279,34 +195,19 @@ def kappa_base(lang: str = "en") -> dict:
              "hovertemplate": tr(lang, "current_ba")
              + " = %{x:.3e} kg²<br>κ = %{y:.4g}<extra></extra>"},
         ],
-        "layout": _layout(
+        "layout": layout(
             tr(lang, "kappa_title"),
-            xaxis=_axis("b/a [kg²]", type="log", exponentformat="power", dtick=2,
+            xaxis=axis("b/a [kg²]", type="log", exponentformat="power", dtick=2,
                         range=[0, 10]),
-            yaxis=_axis("κ [–]", type="log", exponentformat="power"),
+            yaxis=axis("κ [–]", type="log", exponentformat="power"),
             shapes=[], annotations=[],
         ),
     }
 
 
-def _vline(x: float, color: str, dash: str) -> dict:
-    return {"type": "line", "xref": "x", "yref": "paper", "x0": x, "x1": x, "y0": 0, "y1": 1,
-            "line": {"color": color, "width": 2, "dash": dash}}
-
-
-def _vlabel(x: float, text: str, color: str, y: float) -> dict:
-    """A label beside a vertical line at b/a = x; left of the line in the right part of
-    the axis, so that it is not cut off at the edge."""
-    right = math.log10(x) > 6.0
-    return {"x": math.log10(x), "xref": "x", "y": y, "yref": "paper", "text": text,
-            "showarrow": False, "xanchor": "right" if right else "left",
-            "xshift": -4 if right else 4,
-            "font": {"color": color, "size": 13}, "bgcolor": "rgba(255,255,255,0.85)"}
-
-
-def kappa_updates(res: Results, curves: bool, lang: str = "en"):
+def kappa_updates(res: LiveResults, curves: bool, lang: str = "en"):
     out = []
-    ba, crit = res.params["ba"], res.critical_ba
+    ba, crit = res.params.ba, res.critical_ba
     if curves:
         out.append((("data", 0, "y"), pack(res.sweep.kappa1)))
         k2 = res.sweep.kappa2
@@ -314,14 +215,14 @@ def kappa_updates(res: Results, curves: bool, lang: str = "en"):
     shapes, notes = [], []
     marks_x, marks_y = [], []
     if ba > 0:
-        shapes.append(_vline(ba, VERMILLION, "solid"))
-        notes.append(_vlabel(ba, tr(lang, "current"), VERMILLION, 0.04))
+        shapes.append(vline(ba, VERMILLION, "solid"))
+        notes.append(vlabel(ba, tr(lang, "current"), VERMILLION, 0.04))
         marks_x += [ba, ba] if math.isfinite(float(res.reg.kappa2)) else [ba]
         marks_y += [float(res.reg.kappa1)] + (
             [float(res.reg.kappa2)] if math.isfinite(float(res.reg.kappa2)) else [])
     if math.isfinite(crit) and SWEEP_BA[0] <= crit <= SWEEP_BA[-1]:
-        shapes.append(_vline(crit, GREEN, "dot"))
-        notes.append(_vlabel(crit, tr(lang, "critical", ba=fmt(crit)), GREEN, 0.95))
+        shapes.append(vline(crit, GREEN, "dot"))
+        notes.append(vlabel(crit, tr(lang, "critical", ba=fmt(crit)), GREEN, 0.95))
     if res.suspension.zeta == 0:
         notes.append({"x": 0.02, "y": 0.5, "xref": "paper", "yref": "paper", "showarrow": False,
                       "xanchor": "left", "text": tr(lang, "kappa2_unbounded"),
@@ -346,11 +247,11 @@ def accel_base(lang: str = "en") -> dict:
              "line": {"color": ORANGE, "width": 2.5},
              "hovertemplate": "f = %{y:.4g} N<extra></extra>"},
         ],
-        "layout": _layout(
+        "layout": layout(
             tr(lang, "accel_title"),
-            xaxis=_axis("t [s]", anchor="y2"),
-            yaxis=_axis("ẋ₂ [m/s²]", domain=[0.3, 1.0]),
-            yaxis2=_axis("f [N]", domain=[0.0, 0.2]),
+            xaxis=axis("t [s]", anchor="y2"),
+            yaxis=axis("ẋ₂ [m/s²]", domain=[0.3, 1.0]),
+            yaxis2=axis("f [N]", domain=[0.0, 0.2]),
             hovermode="x unified",
         ),
     }
@@ -371,7 +272,7 @@ def display_index(t: np.ndarray, tau: float, step: int = 1) -> np.ndarray:
     return np.concatenate([np.arange(head), tail])
 
 
-def display_step(res: Results) -> int:
+def display_step(res: LiveResults) -> int:
     """The coarsest tail step (4, 2 or 1) at which both waveforms, drawn through the kept
     samples, stay within DISPLAY_TOL of their peak: most states keep every fourth tail
     sample (a third of the bytes), a fast oscillation in a long window keeps them all."""
@@ -391,28 +292,24 @@ def _drawn_error(t: np.ndarray, y: np.ndarray, idx: np.ndarray) -> float:
     return float(np.max(np.abs(np.interp(t, t[idx], y[idx]) - y))) / peak
 
 
-def force_samples(res: Results) -> tuple[np.ndarray, np.ndarray]:
-    """The force trace: 101 points over the pulse (4·1) and one at the window's end. [s], [N]"""
-    tau, T = res.controlled.tau, float(res.controlled.t[-1])
-    tf = np.concatenate([np.linspace(0.0, min(tau, T), 101), [T]])
-    return tf, half_sine_force(tf, res.params["f_in"], res.params["Z"])
+def force_samples(res: LiveResults) -> tuple[np.ndarray, np.ndarray]:
+    """The force trace (4·1): 101 points over the pulse and one at the window's end. [s], [N]"""
+    return res.force_t, res.force
 
 
-def critical_point(res: Results) -> list[float]:
+def critical_point(res: LiveResults) -> list[float]:
     """Re λ of the double pole at the critical b/a when it is on the locus, else []. [rad/s]"""
-    if math.isfinite(res.critical_ba) and 0 < res.critical_ba <= SWEEP_BA[-1]:
-        return [-_critical_pole(res)]
-    return []
+    return [] if res.critical_pole is None else [-res.critical_pole]
 
 
-def accel_updates(res: Results, passive: bool, lang: str = "en", step: int | None = None):
+def accel_updates(res: LiveResults, passive: bool, lang: str = "en", step: int | None = None):
     """Updates for the waveform plot; ``passive`` when the grid, the baseline or the tail
     ``step`` (default :func:`display_step`) changed."""
     step = display_step(res) if step is None else step
     ctrl, unc = res.controlled, res.uncontrolled
     shown = display_index(ctrl.t, ctrl.tau, step)
     out = [(("data", 1, "y"), pack(ctrl.acceleration[shown])),
-           (("data", 1, "name"), tr(lang, "with_regulator" if res.params["ba"] > 0
+           (("data", 1, "name"), tr(lang, "with_regulator" if res.params.ba > 0
                                     else "with_regulator_off"))]
     if passive:
         t = pack(ctrl.t[shown])

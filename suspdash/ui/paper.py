@@ -1,16 +1,16 @@
 """The paper's figures (Figs. 2-1 … 4-7), live for the current parameters.
 
-:func:`paper_figures` runs the core for one set of dashboard parameters and
-returns one :class:`PaperFigure` per figure of the paper, in the paper's
-order: a plain-dict Plotly figure (as :mod:`suspdash.ui.figures` builds them:
+:func:`paper_figures` turns the core results of one state
+(:class:`.results.PaperResults`) into one :class:`PaperFigure` per figure of the
+paper, in the paper's order: a plain-dict Plotly figure (as :mod:`suspdash.ui.figures` builds them:
 no go.Figure, curves as float32 typed arrays), its title, a caption naming the
 equations it draws with the current numbers, and the float64 values behind
 every curve (``columns``, for CSV/JSON export).
 
-Every sweep is one vectorised core call: the b/a sweep (Figs. 2-1, 3-1, 3-2,
-3-3, 3-5) is shared, Fig. 3-4 sweeps κ₁, Fig. 3-6 the undamped system and
-Fig. 3-7 ζ (:func:`suspdash.regulate_zeta`); Figs. 4-2…4-7 are the six cases
-of Table 4-1 with the current m, f_n, ζ and Z.
+Every sweep is one vectorised core call (made in :mod:`.results`): the b/a
+sweep (Figs. 2-1, 3-1, 3-2, 3-3, 3-5) is shared, Fig. 3-4 sweeps κ₁, Fig. 3-6 the
+undamped system and Fig. 3-7 ζ (:func:`suspdash.regulate_zeta`); Figs. 4-2…4-7 are
+the six cases of Table 4-1 with the current m, f_n, ζ and Z.
 
 Every user-visible string is in :data:`TEXT` (English and Japanese, the same
 keys); formulas, which are symbols only and the same in both languages, are in
@@ -24,32 +24,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import (
-    RegulatorResult,
-    Suspension,
-    critical_ba,
-    half_sine_response,
-    regulate,
-    regulate_zeta,
-    response_grid,
-    response_metrics,
-)
-from .figures import (
-    BLACK,
-    BLUE,
-    GREEN,
-    GREY,
-    ORANGE,
-    PURPLE,
-    SKY,
-    SWEEP_BA,
-    VERMILLION,
-    _axis,
-    _layout,
-    pack,
-)
+from . import plotkit as pk
 from .format import fmt
-from .urlstate import PRESETS
+from .plotkit import BLACK, BLUE, GREEN, GREY, ORANGE, PURPLE, SKY, VERMILLION
+from .results import SWEEP_BA, ZETA_SWEEP, Bundle, PaperResults
 
 __all__ = ["EQUATIONS", "PAPER_KEYS", "TEXT", "ZETA_SWEEP", "PaperFigure", "paper_figures",
            "paper_graph_id"]
@@ -57,13 +35,6 @@ __all__ = ["EQUATIONS", "PAPER_KEYS", "TEXT", "ZETA_SWEEP", "PaperFigure", "pape
 #: The paper's figures, in its order (Fig. 4-1, the input pulse, is drawn in every 4-x).
 PAPER_KEYS = ("2-1", "3-1", "3-2", "3-3", "3-4", "3-5", "3-6", "3-7",
               "4-2", "4-3", "4-4", "4-5", "4-6", "4-7")
-#: ζ sweep of Fig. 3-7: the slider's range [-].
-ZETA_SWEEP = np.linspace(0.0, 2.0, 401)
-#: Points on the κ₁ axis of Fig. 3-4.
-KAPPA_POINTS = 301
-#: Samples per waveform of Figs. 4-2…4-7: six cases per update, so half the live plot's
-#: 2001; response_grid still clusters samples after the force's kinks where needed.
-WAVE_SAMPLES = 1001
 SQRT_HALF = math.sqrt(0.5)
 
 
@@ -327,97 +298,24 @@ TEXT: dict[str, dict[str, str]] = {
 }
 
 
-# ------------------------------------------------------------------------------ the core
-
-@dataclass(frozen=True)
-class _Core:
-    """The core results behind all figures of one parameter set."""
-
-    params: dict
-    s: Suspension
-    reg: RegulatorResult       # at the current b/a
-    passive: RegulatorResult   # b/a = 0
-    crit: float                # critical b/a (3·7) [kg²]
-    grid: np.ndarray           # the b/a sweep: SWEEP_BA and the critical b/a if inside it
-    sweep: RegulatorResult     # over grid
-
-
-def _core(params: dict) -> _Core:
-    s = Suspension(params["m"], params["f_n"], params["zeta"])
-    crit = critical_ba(s)
-    grid = SWEEP_BA
-    if SWEEP_BA[0] < crit < SWEEP_BA[-1]:     # the locus then reaches its double pole exactly
-        grid = np.insert(SWEEP_BA, np.searchsorted(SWEEP_BA, crit), crit)
-    return _Core(params=dict(params), s=s, reg=regulate(s, params["ba"]),
-                 passive=regulate(s, 0.0), crit=crit, grid=grid, sweep=regulate(s, grid))
-
-
 # ------------------------------------------------------------------------------ plot pieces
-
-def _hover(*lines: str) -> str:
-    return "<br>".join(lines) + "<extra></extra>"
-
-
-def _line(name, x, y, color, hover, *, dash=None, width=3, yaxis="y", customdata=None,
-          mask=None) -> dict:
-    """A curve; ``mask`` leaves out the points the axes cannot show."""
-    x, y = np.asarray(x), np.asarray(y)
-    if mask is not None:
-        x, y = x[mask], y[mask]
-        customdata = None if customdata is None else np.asarray(customdata)[mask]
-    trace = {"type": "scatter", "mode": "lines", "name": name, "x": pack(x), "y": pack(y),
-             "line": {"color": color, "width": width, **({"dash": dash} if dash else {})},
-             "hovertemplate": hover, "xaxis": "x", "yaxis": yaxis}
-    if customdata is not None:
-        trace["customdata"] = pack(customdata)
-    return trace
-
-
-def _points(name, x, y, color, hover, *, symbol="circle", size=12, yaxis="y",
-            showlegend=True) -> dict:
-    """Marker points at full precision (the current parameters, a double pole …)."""
-    return {"type": "scatter", "mode": "markers", "name": name,
-            "x": [float(v) for v in x], "y": [float(v) for v in y],
-            "marker": {"symbol": symbol, "size": size, "color": color,
-                       "line": {"width": 1.5, "color": BLACK}},
-            "hovertemplate": hover, "xaxis": "x", "yaxis": yaxis, "showlegend": showlegend}
-
-
-def _vline(x: float, color: str, dash: str) -> dict:
-    return {"type": "line", "xref": "x", "yref": "paper", "x0": x, "x1": x, "y0": 0, "y1": 1,
-            "line": {"color": color, "width": 2, "dash": dash}}
-
-
-def _hline(y: float, color: str, dash: str, yref: str = "y") -> dict:
-    return {"type": "line", "xref": "paper", "yref": yref, "x0": 0, "x1": 1, "y0": y, "y1": y,
-            "line": {"color": color, "width": 2, "dash": dash}}
-
-
-def _note(text: str, x: float, y: float, color: str, *, xref="x", yref="paper",
-          xanchor="left", yanchor="middle") -> dict:
-    """A label; on a log axis ``x`` or ``y`` is log₁₀ of the value (Plotly's convention)."""
-    return {"x": x, "y": y, "xref": xref, "yref": yref, "text": text, "showarrow": False,
-            "xanchor": xanchor, "yanchor": yanchor,
-            "xshift": {"left": 4, "right": -4}.get(xanchor, 0),
-            "font": {"color": color, "size": 13}, "bgcolor": "rgba(255,255,255,0.85)"}
-
 
 LOG_BA = {"type": "log", "exponentformat": "power", "dtick": 2, "range": [0, 10]}
 TWO_PANELS = ([0.55, 1.0], [0.0, 0.45])   # y domains: top, bottom
 
 
-def _ba_lines(core: _Core, T: dict, label_y: float = 0.02) -> tuple[list, list]:
+def _ba_lines(core: PaperResults, T: dict, label_y: float = 0.02) -> tuple[list, list]:
     """Vertical lines and labels at the current and the critical b/a (log b/a axis)."""
     shapes, notes = [], []
-    ba, crit = core.params["ba"], core.crit
+    ba, crit = core.params.ba, core.crit
     if ba > 0:
-        shapes.append(_vline(ba, VERMILLION, "solid"))
-        notes.append(_note(T["current"], math.log10(ba), label_y, VERMILLION,
+        shapes.append(pk.vline(ba, VERMILLION, "solid"))
+        notes.append(pk.note(T["current"], math.log10(ba), label_y, VERMILLION,
                            yanchor="bottom"))
     if SWEEP_BA[0] < crit < SWEEP_BA[-1]:
-        shapes.append(_vline(crit, GREEN, "dot"))
+        shapes.append(pk.vline(crit, GREEN, "dot"))
         right = math.log10(crit) > 6.0          # left of the line near the axis' end
-        notes.append(_note(f"{T['critical']} {fmt(crit)} kg²", math.log10(crit), 0.98, GREEN,
+        notes.append(pk.note(f"{T['critical']} {fmt(crit)} kg²", math.log10(crit), 0.98, GREEN,
                            yanchor="top", xanchor="right" if right else "left"))
     return shapes, notes
 
@@ -428,7 +326,7 @@ def _title(T: dict, key: str, what_key: str, **fields) -> str:
 
 def _entry(key, title, caption, equations, data, layout, columns) -> PaperFigure:
     layout.setdefault("margin", {"l": 72, "r": 24, "t": 78, "b": 56})
-    figure = {"data": data, "layout": _layout(title, **layout)}
+    figure = {"data": data, "layout": pk.layout(title, **layout)}
     return PaperFigure(key=key, graph_id=paper_graph_id(key), title=title, caption=caption,
                        equations=equations, figure=figure,
                        columns={k: np.asarray(v, dtype=float) for k, v in columns.items()})
@@ -439,29 +337,29 @@ B_HOVER = "b/a = %{x:.4~g} kg²"
 
 # ------------------------------------------------------------------------------ the figures
 
-def _fig_2_1(core: _Core, T: dict) -> PaperFigure:
+def _fig_2_1(core: PaperResults, T: dict) -> PaperFigure:
     """v and w of (2·7), (2·8) against b/a, for a = 1 (P scales with a)."""
-    sw, ba, reg = core.sweep, core.params["ba"], core.reg
+    sw, ba, reg = core.sweep, core.params.ba, core.reg
     data = [
-        _line(T["v"], core.grid, sw.v, BLUE, _hover(B_HOVER, "v = %{y:.4g} s/m²")),
-        _line(T["w"], core.grid, sw.w, ORANGE, _hover(B_HOVER, "w = %{y:.4g} s²/m²"),
+        pk.line(T["v"], core.grid, sw.v, BLUE, pk.hover(B_HOVER, "v = %{y:.4g} s/m²")),
+        pk.line(T["w"], core.grid, sw.w, ORANGE, pk.hover(B_HOVER, "w = %{y:.4g} s²/m²"),
               dash="dash", yaxis="y2"),
     ]
     shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
     if ba > 0:
         name = T["current_ba"].format(ba=fmt(ba))
-        data += [_points(name, [ba], [reg.v], VERMILLION,
-                         _hover(T["h_current"], B_HOVER, "v = %{y:.4g} s/m²")),
-                 _points(name, [ba], [reg.w], VERMILLION,
-                         _hover(T["h_current"], B_HOVER, "w = %{y:.4g} s²/m²"), yaxis="y2",
+        data += [pk.points(name, [ba], [reg.v], VERMILLION,
+                         pk.hover(T["h_current"], B_HOVER, "v = %{y:.4g} s/m²")),
+                 pk.points(name, [ba], [reg.w], VERMILLION,
+                         pk.hover(T["h_current"], B_HOVER, "w = %{y:.4g} s²/m²"), yaxis="y2",
                          showlegend=False)]
         now = T["c_2-1_now"].format(ba=fmt(ba), v=fmt(float(reg.v)), w=fmt(float(reg.w)))
     else:
         now = T["c_off"]
-    layout = {"xaxis": _axis(T["ax_ba"], anchor="y2", **LOG_BA),
-              "yaxis": _axis(T["ax_v"], type="log", exponentformat="power",
+    layout = {"xaxis": pk.axis(T["ax_ba"], anchor="y2", **LOG_BA),
+              "yaxis": pk.axis(T["ax_v"], type="log", exponentformat="power",
                              domain=TWO_PANELS[0]),
-              "yaxis2": _axis(T["ax_w"], type="log", exponentformat="power",
+              "yaxis2": pk.axis(T["ax_w"], type="log", exponentformat="power",
                               domain=TWO_PANELS[1]),
               "shapes": shapes, "annotations": notes}
     return _entry("2-1", _title(T, "2-1", "t_2-1"),
@@ -470,30 +368,25 @@ def _fig_2_1(core: _Core, T: dict) -> PaperFigure:
                   {"b/a [kg²]": core.grid, "v [s/m²]": sw.v, "w [s²/m²]": sw.w})
 
 
-def _locus_view(core: _Core) -> tuple[list, list]:
+def _locus_view(core: PaperResults) -> tuple[list, list]:
     """Axis ranges of the locus: its complex part, the passive poles, the double pole and
     the slow real branch, with the fast real pole allowed to leave on the left."""
     p = core.sweep.poles
-    pts = [core.passive.poles.ravel(), p[np.abs(p.imag) > 0], p[:, 0]]   # p[:, 0]: slow
-    pts = np.concatenate([np.atleast_1d(x) for x in pts])
-    left = 1.6 * float(np.min(pts.real))
-    top = float(np.max(np.abs(pts.imag)))
-    span = max(-left, top, 1e-9)
-    half = 1.15 * max(top, 0.3 * span)
-    return [left - 0.05 * span, 0.1 * span], [-half, half]
+    return pk.locus_view([core.passive.poles.ravel(), p[np.abs(p.imag) > 0], p[:, 0]],
+                         reach=1.6)                                  # p[:, 0]: slow
 
 
-def _fig_3_1(core: _Core, T: dict) -> PaperFigure:
+def _fig_3_1(core: PaperResults, T: dict) -> PaperFigure:
     """Both closed-loop poles (3·6) over b/a, the passive poles and the double pole (3·7)."""
-    sw, ba, crit = core.sweep, core.params["ba"], core.crit
+    sw, ba, crit = core.sweep, core.params.ba, core.crit
     lam = sw.poles
-    hover = _hover("b/a = %{customdata:.4~g} kg²", "λ = %{x:.4g} %{y:+.4g}i rad/s")
+    hover = pk.hover("b/a = %{customdata:.4~g} kg²", "λ = %{x:.4g} %{y:+.4g}i rad/s")
     data = [
-        _line(T["branch1"], lam[:, 0].real, lam[:, 0].imag, BLUE, hover, customdata=core.grid),
-        _line(T["branch2"], lam[:, 1].real, lam[:, 1].imag, SKY, hover, dash="dash",
+        pk.line(T["branch1"], lam[:, 0].real, lam[:, 0].imag, BLUE, hover, customdata=core.grid),
+        pk.line(T["branch2"], lam[:, 1].real, lam[:, 1].imag, SKY, hover, dash="dash",
               customdata=core.grid),
-        {**_points(T["passive_poles"], core.passive.poles.real, core.passive.poles.imag, BLACK,
-                   _hover(T["h_passive"], "λ = %{x:.4g} %{y:+.4g}i rad/s"), symbol="x-thin",
+        {**pk.points(T["passive_poles"], core.passive.poles.real, core.passive.poles.imag, BLACK,
+                   pk.hover(T["h_passive"], "λ = %{x:.4g} %{y:+.4g}i rad/s"), symbol="x-thin",
                    size=14),
          "marker": {"symbol": "x-thin", "size": 14, "color": BLACK,
                     "line": {"width": 3, "color": BLACK}}},
@@ -501,8 +394,8 @@ def _fig_3_1(core: _Core, T: dict) -> PaperFigure:
     if SWEEP_BA[0] < crit < SWEEP_BA[-1]:
         i = int(np.searchsorted(core.grid, crit))
         double = float(lam[i, 0].real)
-        data.append(_points(T["double_pole"], [double], [0.0], GREEN,
-                            _hover(f"{T['critical']} = {fmt(crit)} kg²", T["h_double"]
+        data.append(pk.points(T["double_pole"], [double], [0.0], GREEN,
+                            pk.hover(f"{T['critical']} = {fmt(crit)} kg²", T["h_double"]
                                    + " λ = %{x:.4g} rad/s"), symbol="diamond", size=13))
         crit_text = T["c_3-1_crit"].format(ba=fmt(crit), lam=fmt(double))
     elif math.isinf(crit):
@@ -516,8 +409,8 @@ def _fig_3_1(core: _Core, T: dict) -> PaperFigure:
     if ba > 0:
         cp = core.reg.poles
         # an open marker is stroked in marker.color
-        data.append({**_points(T["current_poles"], cp.real, cp.imag, VERMILLION,
-                               _hover(T["current_ba"].format(ba=fmt(ba)),
+        data.append({**pk.points(T["current_poles"], cp.real, cp.imag, VERMILLION,
+                               pk.hover(T["current_ba"].format(ba=fmt(ba)),
                                       "λ = %{x:.4g} %{y:+.4g}i rad/s")),
                      "marker": {"symbol": "circle-open", "size": 16, "color": VERMILLION,
                                 "line": {"width": 3, "color": VERMILLION}}})
@@ -528,8 +421,8 @@ def _fig_3_1(core: _Core, T: dict) -> PaperFigure:
                               "arrowcolor": VERMILLION, "xanchor": "left",
                               "text": T["off_view"].format(lam=fmt(pole.real)),
                               "font": {"color": VERMILLION}, "bgcolor": "rgba(255,255,255,0.85)"})
-    layout = {"xaxis": _axis(T["ax_re"], range=xr),
-              "yaxis": _axis(T["ax_im"], range=yr, scaleanchor="x", scaleratio=1),
+    layout = {"xaxis": pk.axis(T["ax_re"], range=xr),
+              "yaxis": pk.axis(T["ax_im"], range=yr, scaleanchor="x", scaleratio=1),
               "annotations": notes}
     cols = {"b/a [kg²]": core.grid, "Re λ₁ [rad/s]": lam[:, 0].real,
             "Im λ₁ [rad/s]": lam[:, 0].imag, "Re λ₂ [rad/s]": lam[:, 1].real,
@@ -539,34 +432,34 @@ def _fig_3_1(core: _Core, T: dict) -> PaperFigure:
                   data, layout, cols)
 
 
-def _fig_3_2(core: _Core, T: dict) -> PaperFigure:
+def _fig_3_2(core: PaperResults, T: dict) -> PaperFigure:
     """f_q (3·8) and ζ_q (3·9) against κ₁, over the b/a sweep (log–log, two panels)."""
-    sw, ba, reg = core.sweep, core.params["ba"], core.reg
+    sw, ba, reg = core.sweep, core.params.ba, core.reg
     k1 = sw.kappa1
     data = [
-        _line(T["f_q"], k1, sw.f_q, BLUE, _hover("κ₁ = %{x:.4g}", "f_q = %{y:.4g} Hz")),
-        _line(T["zeta_q"], k1, sw.zeta_q, ORANGE, _hover("κ₁ = %{x:.4g}", "ζ_q = %{y:.4g}"),
+        pk.line(T["f_q"], k1, sw.f_q, BLUE, pk.hover("κ₁ = %{x:.4g}", "f_q = %{y:.4g} Hz")),
+        pk.line(T["zeta_q"], k1, sw.zeta_q, ORANGE, pk.hover("κ₁ = %{x:.4g}", "ζ_q = %{y:.4g}"),
               dash="dash", yaxis="y2"),
     ]
     shapes, notes = [], []
     if ba > 0:
         name = T["current_ba"].format(ba=fmt(ba))
-        data += [_points(name, [reg.kappa1], [reg.f_q], VERMILLION,
-                         _hover(T["h_current"], "κ₁ = %{x:.4g}", "f_q = %{y:.4g} Hz")),
-                 _points(name, [reg.kappa1], [reg.zeta_q], VERMILLION,
-                         _hover(T["h_current"], "κ₁ = %{x:.4g}", "ζ_q = %{y:.4g}"),
+        data += [pk.points(name, [reg.kappa1], [reg.f_q], VERMILLION,
+                         pk.hover(T["h_current"], "κ₁ = %{x:.4g}", "f_q = %{y:.4g} Hz")),
+                 pk.points(name, [reg.kappa1], [reg.zeta_q], VERMILLION,
+                         pk.hover(T["h_current"], "κ₁ = %{x:.4g}", "ζ_q = %{y:.4g}"),
                          yaxis="y2", showlegend=False)]
-        shapes.append(_vline(float(reg.kappa1), VERMILLION, "solid"))
+        shapes.append(pk.vline(float(reg.kappa1), VERMILLION, "solid"))
         now = T["c_3-2_now"].format(k1=fmt(float(reg.kappa1)), fq=fmt(float(reg.f_q)),
                                     zq=fmt(float(reg.zeta_q)))
     else:
         now = T["c_off"]
-    shapes.append(_hline(1.0, GREY, "dot", "y2"))
-    notes.append(_note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2",
+    shapes.append(pk.hline(1.0, GREY, "dot", "y2"))
+    notes.append(pk.note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2",
                        yanchor="bottom"))
-    layout = {"xaxis": _axis(T["ax_kappa1"], anchor="y2", type="log", exponentformat="power"),
-              "yaxis": _axis(T["ax_fq_short"], domain=TWO_PANELS[0], rangemode="tozero"),
-              "yaxis2": _axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
+    layout = {"xaxis": pk.axis(T["ax_kappa1"], anchor="y2", type="log", exponentformat="power"),
+              "yaxis": pk.axis(T["ax_fq_short"], domain=TWO_PANELS[0], rangemode="tozero"),
+              "yaxis2": pk.axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
               "shapes": shapes, "annotations": notes}
     return _entry("3-2", _title(T, "3-2", "t_3-2"),
                   T["c_3-2"].format(eq=EQUATIONS["3-2"], m=fmt(core.s.m), now=now),
@@ -574,34 +467,34 @@ def _fig_3_2(core: _Core, T: dict) -> PaperFigure:
                   {"κ₁ [–]": k1, "f_q [Hz]": sw.f_q, "ζ_q [–]": sw.zeta_q})
 
 
-def _fig_3_3(core: _Core, T: dict) -> PaperFigure:
+def _fig_3_3(core: PaperResults, T: dict) -> PaperFigure:
     """f_q, f_dq (3·8), (3·10) and ζ_q (3·9) against b/a (two panels)."""
-    sw, ba, reg = core.sweep, core.params["ba"], core.reg
+    sw, ba, reg = core.sweep, core.params.ba, core.reg
     data = [
-        _line(T["f_q"], core.grid, sw.f_q, BLUE, _hover(B_HOVER, "f_q = %{y:.4g} Hz")),
-        _line(T["f_dq"], core.grid, sw.f_dq, PURPLE, _hover(B_HOVER, "f_dq = %{y:.4g} Hz"),
+        pk.line(T["f_q"], core.grid, sw.f_q, BLUE, pk.hover(B_HOVER, "f_q = %{y:.4g} Hz")),
+        pk.line(T["f_dq"], core.grid, sw.f_dq, PURPLE, pk.hover(B_HOVER, "f_dq = %{y:.4g} Hz"),
               dash="dot"),
-        _line(T["zeta_q"], core.grid, sw.zeta_q, ORANGE, _hover(B_HOVER, "ζ_q = %{y:.4g}"),
+        pk.line(T["zeta_q"], core.grid, sw.zeta_q, ORANGE, pk.hover(B_HOVER, "ζ_q = %{y:.4g}"),
               dash="dash", yaxis="y2"),
     ]
     shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
     if ba > 0:
         name = T["current_ba"].format(ba=fmt(ba))
-        data += [_points(name, [ba, ba], [reg.f_q, reg.f_dq], VERMILLION,
-                         _hover(T["h_current"], B_HOVER, "f = %{y:.4g} Hz")),
-                 _points(name, [ba], [reg.zeta_q], VERMILLION,
-                         _hover(T["h_current"], B_HOVER, "ζ_q = %{y:.4g}"), yaxis="y2",
+        data += [pk.points(name, [ba, ba], [reg.f_q, reg.f_dq], VERMILLION,
+                         pk.hover(T["h_current"], B_HOVER, "f = %{y:.4g} Hz")),
+                 pk.points(name, [ba], [reg.zeta_q], VERMILLION,
+                         pk.hover(T["h_current"], B_HOVER, "ζ_q = %{y:.4g}"), yaxis="y2",
                          showlegend=False)]
         now = T["c_3-3_now"].format(ba=fmt(ba), fq=fmt(float(reg.f_q)),
                                     zq=fmt(float(reg.zeta_q)), fdq=fmt(float(reg.f_dq)))
     else:
         now = T["c_off"]
-    shapes.append(_hline(1.0, GREY, "dot", "y2"))
-    notes.append(_note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2",
+    shapes.append(pk.hline(1.0, GREY, "dot", "y2"))
+    notes.append(pk.note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2",
                        yanchor="bottom"))
-    layout = {"xaxis": _axis(T["ax_ba"], anchor="y2", **LOG_BA),
-              "yaxis": _axis(T["ax_freq"], domain=TWO_PANELS[0], rangemode="tozero"),
-              "yaxis2": _axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
+    layout = {"xaxis": pk.axis(T["ax_ba"], anchor="y2", **LOG_BA),
+              "yaxis": pk.axis(T["ax_freq"], domain=TWO_PANELS[0], rangemode="tozero"),
+              "yaxis2": pk.axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
               "shapes": shapes, "annotations": notes}
     return _entry("3-3", _title(T, "3-3", "t_3-3"),
                   T["c_3-3"].format(eq=EQUATIONS["3-3"], now=now), ("3·8", "3·9", "3·10"),
@@ -610,28 +503,19 @@ def _fig_3_3(core: _Core, T: dict) -> PaperFigure:
                    "ζ_q [–]": sw.zeta_q})
 
 
-def _kappa1_range(zeta: float, kappa1_now: float) -> float:
-    """End of the κ₁ axis of Fig. 3-4: 10 + 4c with c = 1/(4ζ²), where the branch has come
-    within ~10 % of c to its asymptote (κ₂ − κ₁ − c ≈ −c(2 + c)/(2(κ₁ + 1 + c))), and the
-    current point."""
-    end = 10.0 + 1.0 / (zeta * zeta) if zeta > 0 else 10.0
-    return max(end, 1.2 * kappa1_now)
-
-
-def _fig_3_4(core: _Core, T: dict) -> PaperFigure:
+def _fig_3_4(core: PaperResults, T: dict) -> PaperFigure:
     """κ₂ against κ₁: the branch of the hyperbola (3·11) from b/a = 0, and its asymptote."""
-    z, m, ba, reg = core.s.zeta, core.s.m, core.params["ba"], core.reg
-    end = _kappa1_range(z, float(reg.kappa1))
-    k1_axis = np.linspace(0.0, end, KAPPA_POINTS)
-    sw = regulate(core.s, k1_axis * (k1_axis + 2.0) * m * m)   # b/a = κ₁(κ₁ + 2)m² (3·3)
+    z, ba, reg = core.s.zeta, core.params.ba, core.reg
+    end = float(core.kappa_axis[-1])
+    sw = core.kappa_sweep                     # at b/a = κ₁(κ₁ + 2)m² (3·3)
     k1, k2 = sw.kappa1, sw.kappa2
     c = 0.25 / (z * z) if z > 0 else math.inf                 # 1/(4ζ²), inf at ζ = 0
     asym = k1 + c
-    hover = _hover("κ₁ = %{x:.4g}", "κ₂ = %{y:.4g}", "b/a = %{customdata:.4~g} kg²")
+    hover = pk.hover("κ₁ = %{x:.4g}", "κ₂ = %{y:.4g}", "b/a = %{customdata:.4~g} kg²")
     data, notes = [], []
     drawn = np.isfinite(k2) & (z > 0)          # at ζ = 0 only b/a = 0 is finite: no curve
-    data.append(_line(T["hyperbola"], k1, k2, BLUE, hover, customdata=sw.ba, mask=drawn))
-    data.append(_line(T["asymptote"], k1, asym, GREY, _hover("κ₁ = %{x:.4g}",
+    data.append(pk.line(T["hyperbola"], k1, k2, BLUE, hover, customdata=sw.ba, mask=drawn))
+    data.append(pk.line(T["asymptote"], k1, asym, GREY, pk.hover("κ₁ = %{x:.4g}",
                                                               "κ₁ + 1/(4ζ²) = %{y:.4g}"),
                       dash="dash", width=2.5, mask=np.isfinite(asym)))
     if z > 0:
@@ -646,72 +530,71 @@ def _fig_3_4(core: _Core, T: dict) -> PaperFigure:
         caption = T["c_3-4"].format(eq=EQUATIONS["3-4"], zeta=fmt(z), rhs=fmt(rhs), c=fmt(c),
                                     now=now)
         top = 1.02 * (end + c)                   # the asymptote's end: above the branch
-        yaxis = _axis(T["ax_kappa2"], range=[0.0, top], scaleanchor="x", scaleratio=1,
+        yaxis = pk.axis(T["ax_kappa2"], range=[0.0, top], scaleanchor="x", scaleratio=1,
                       constrain="domain")
     else:
-        notes.append(_note(T["k2_unbounded"], 0.5, 0.5, ORANGE, xref="paper",
+        notes.append(pk.note(T["k2_unbounded"], 0.5, 0.5, ORANGE, xref="paper",
                            xanchor="center"))
         caption = T["c_3-4_zero"].format(eq=EQUATIONS["3-4"])
-        yaxis = _axis(T["ax_kappa2"], range=[0.0, end], scaleanchor="x", scaleratio=1,
+        yaxis = pk.axis(T["ax_kappa2"], range=[0.0, end], scaleanchor="x", scaleratio=1,
                       constrain="domain")
     if ba > 0 and math.isfinite(float(reg.kappa2)):
-        data.append(_points(T["current_ba"].format(ba=fmt(ba)), [reg.kappa1], [reg.kappa2],
-                            VERMILLION, _hover(T["h_current"], "κ₁ = %{x:.4g}",
+        data.append(pk.points(T["current_ba"].format(ba=fmt(ba)), [reg.kappa1], [reg.kappa2],
+                            VERMILLION, pk.hover(T["h_current"], "κ₁ = %{x:.4g}",
                                                "κ₂ = %{y:.4g}")))
-    layout = {"xaxis": _axis(T["ax_kappa1"], range=[0.0, end], constrain="domain"),
+    layout = {"xaxis": pk.axis(T["ax_kappa1"], range=[0.0, end], constrain="domain"),
               "yaxis": yaxis, "annotations": notes}
     return _entry("3-4", _title(T, "3-4", "t_3-4"), caption, ("3·11",), data,
                   layout, {"κ₁ [–]": k1, "κ₂ [–]": k2, "κ₁ + 1/(4ζ²) [–]": asym})
 
 
-def _fig_3_5(core: _Core, T: dict) -> PaperFigure:
+def _fig_3_5(core: PaperResults, T: dict) -> PaperFigure:
     """κ₁ and κ₂ (3·3) against b/a (log–log)."""
-    sw, ba, reg = core.sweep, core.params["ba"], core.reg
+    sw, ba, reg = core.sweep, core.params.ba, core.reg
     k2 = sw.kappa2
     data = [
-        _line(T["kappa1"], core.grid, sw.kappa1, BLUE, _hover(B_HOVER, "κ₁ = %{y:.4g}")),
-        _line(T["kappa2"], core.grid, k2, ORANGE, _hover(B_HOVER, "κ₂ = %{y:.4g}"),
+        pk.line(T["kappa1"], core.grid, sw.kappa1, BLUE, pk.hover(B_HOVER, "κ₁ = %{y:.4g}")),
+        pk.line(T["kappa2"], core.grid, k2, ORANGE, pk.hover(B_HOVER, "κ₂ = %{y:.4g}"),
               dash="dash", mask=np.isfinite(k2) & (k2 > 0)),
     ]
     shapes, notes = _ba_lines(core, T)
     if ba > 0:
         ys = [reg.kappa1] + ([reg.kappa2] if math.isfinite(float(reg.kappa2)) else [])
-        data.append(_points(T["current_ba"].format(ba=fmt(ba)), [ba] * len(ys), ys, VERMILLION,
-                            _hover(T["h_current"], B_HOVER, "κ = %{y:.4g}")))
+        data.append(pk.points(T["current_ba"].format(ba=fmt(ba)), [ba] * len(ys), ys, VERMILLION,
+                            pk.hover(T["h_current"], B_HOVER, "κ = %{y:.4g}")))
         now = T["c_3-5_now"].format(ba=fmt(ba), k1=fmt(float(reg.kappa1)),
                                     k2=fmt(float(reg.kappa2)))
     else:
         now = T["c_off"]
     if core.s.zeta == 0:
-        notes.append(_note(T["k2_unbounded"], 0.02, 0.5, ORANGE, xref="paper"))
-    layout = {"xaxis": _axis(T["ax_ba"], **LOG_BA),
-              "yaxis": _axis(T["ax_kappa"], type="log", exponentformat="power"),
+        notes.append(pk.note(T["k2_unbounded"], 0.02, 0.5, ORANGE, xref="paper"))
+    layout = {"xaxis": pk.axis(T["ax_ba"], **LOG_BA),
+              "yaxis": pk.axis(T["ax_kappa"], type="log", exponentformat="power"),
               "shapes": shapes, "annotations": notes}
     return _entry("3-5", _title(T, "3-5", "t_3-5"),
                   T["c_3-5"].format(eq=EQUATIONS["3-5"], now=now), ("3·3",), data, layout,
                   {"b/a [kg²]": core.grid, "κ₁ [–]": sw.kappa1, "κ₂ [–]": k2})
 
 
-def _fig_3_6(core: _Core, T: dict) -> PaperFigure:
+def _fig_3_6(core: PaperResults, T: dict) -> PaperFigure:
     """ζ_q of the undamped system (ζ = 0) against b/a (3·12), and its limit 1/√2."""
-    undamped = Suspension(core.s.m, core.s.f_n, 0.0)
-    sw = regulate(undamped, SWEEP_BA)
-    ba = core.params["ba"]
-    data = [_line(T["zq_undamped"], SWEEP_BA, sw.zeta_q, BLUE,
-                  _hover(B_HOVER, "ζ_q = %{y:.5g}"))]
-    shapes = [_hline(SQRT_HALF, GREY, "dash")]
-    notes = [_note(T["limit"], 0.0, SQRT_HALF, GREY, xref="paper", yref="y",
+    sw = core.undamped
+    ba = core.params.ba
+    data = [pk.line(T["zq_undamped"], SWEEP_BA, sw.zeta_q, BLUE,
+                  pk.hover(B_HOVER, "ζ_q = %{y:.5g}"))]
+    shapes = [pk.hline(SQRT_HALF, GREY, "dash")]
+    notes = [pk.note(T["limit"], 0.0, SQRT_HALF, GREY, xref="paper", yref="y",
                    yanchor="bottom")]
     if ba > 0:
-        now_zq = float(regulate(undamped, ba).zeta_q)
-        data.append(_points(T["current_ba"].format(ba=fmt(ba)), [ba], [now_zq], VERMILLION,
-                            _hover(T["h_current"], B_HOVER, "ζ_q = %{y:.5g}")))
-        shapes.append(_vline(ba, VERMILLION, "solid"))
+        now_zq = float(core.undamped_now.zeta_q)
+        data.append(pk.points(T["current_ba"].format(ba=fmt(ba)), [ba], [now_zq], VERMILLION,
+                            pk.hover(T["h_current"], B_HOVER, "ζ_q = %{y:.5g}")))
+        shapes.append(pk.vline(ba, VERMILLION, "solid"))
         now = T["c_3-6_now"].format(ba=fmt(ba), zq=fmt(now_zq))
     else:
         now = T["c_off"]
-    layout = {"xaxis": _axis(T["ax_ba"], **LOG_BA),
-              "yaxis": _axis(T["ax_zq"], range=[0.0, 0.8]),
+    layout = {"xaxis": pk.axis(T["ax_ba"], **LOG_BA),
+              "yaxis": pk.axis(T["ax_zq"], range=[0.0, 0.8]),
               "shapes": shapes, "annotations": notes}
     return _entry("3-6", _title(T, "3-6", "t_3-6"),
                   T["c_3-6"].format(eq=EQUATIONS["3-6"], m=fmt(core.s.m), now=now),
@@ -719,37 +602,37 @@ def _fig_3_6(core: _Core, T: dict) -> PaperFigure:
                   {"b/a [kg²]": SWEEP_BA, "ζ_q (ζ = 0) [–]": sw.zeta_q})
 
 
-def _fig_3_7(core: _Core, T: dict) -> PaperFigure:
+def _fig_3_7(core: PaperResults, T: dict) -> PaperFigure:
     """κ₂ (3·3) and ζ_q (3·9) against the passive ζ at the current b/a (one ζ sweep)."""
-    s, ba, reg = core.s, core.params["ba"], core.reg
-    sw = regulate_zeta(s.m, s.f_n, ZETA_SWEEP, ba)
+    s, ba, reg = core.s, core.params.ba, core.reg
+    sw = core.zeta_sweep
     k2 = sw.kappa2
     data = [
-        _line(T["kappa2"], ZETA_SWEEP, k2, ORANGE, _hover("ζ = %{x:.4g}", "κ₂ = %{y:.4g}"),
+        pk.line(T["kappa2"], ZETA_SWEEP, k2, ORANGE, pk.hover("ζ = %{x:.4g}", "κ₂ = %{y:.4g}"),
               dash="dash", mask=np.isfinite(k2) & (k2 > 0)),
-        _line(T["zeta_q"], ZETA_SWEEP, sw.zeta_q, BLUE, _hover("ζ = %{x:.4g}",
+        pk.line(T["zeta_q"], ZETA_SWEEP, sw.zeta_q, BLUE, pk.hover("ζ = %{x:.4g}",
                                                              "ζ_q = %{y:.4g}"), yaxis="y2"),
     ]
     name = T["current_zeta"].format(zeta=fmt(s.zeta))
-    hover = _hover(T["h_current"], "ζ = %{x:.4g}", "%{y:.4g}")
+    hover = pk.hover(T["h_current"], "ζ = %{x:.4g}", "%{y:.4g}")
     if math.isfinite(float(reg.kappa2)) and reg.kappa2 > 0:
-        data.append(_points(name, [s.zeta], [reg.kappa2], VERMILLION, hover))
-    data.append(_points(name, [s.zeta], [reg.zeta_q], VERMILLION, hover, yaxis="y2",
+        data.append(pk.points(name, [s.zeta], [reg.kappa2], VERMILLION, hover))
+    data.append(pk.points(name, [s.zeta], [reg.zeta_q], VERMILLION, hover, yaxis="y2",
                         showlegend=len(data) == 2))
     shapes = [{"type": "line", "xref": "x", "yref": "paper", "x0": s.zeta, "x1": s.zeta,
                "y0": 0, "y1": 1, "line": {"color": VERMILLION, "width": 2}},
               {"type": "line", "xref": "x", "yref": "y2", "x0": 0.0, "y0": 0.0, "x1": 2.0,
                "y1": 2.0, "line": {"color": GREY, "width": 2, "dash": "dot"}},
-              _hline(1.0, GREY, "dot", "y2")]
-    notes = [_note(T["zq_passive"], 2.0, 2.0, GREY, yref="y2", xanchor="right",
+              pk.hline(1.0, GREY, "dot", "y2")]
+    notes = [pk.note(T["zq_passive"], 2.0, 2.0, GREY, yref="y2", xanchor="right",
                    yanchor="top"),                      # below the line, at its end
-             _note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2", yanchor="bottom")]
+             pk.note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2", yanchor="bottom")]
     if ba == 0:
-        notes.append(_note(T["k2_zero"], 0.5, 0.78, ORANGE, xref="paper", xanchor="center"))
-    layout = {"xaxis": _axis(T["ax_zeta"], anchor="y2", range=[0.0, 2.0]),
-              "yaxis": _axis(T["ax_kappa2_short"], type="log", exponentformat="power",
+        notes.append(pk.note(T["k2_zero"], 0.5, 0.78, ORANGE, xref="paper", xanchor="center"))
+    layout = {"xaxis": pk.axis(T["ax_zeta"], anchor="y2", range=[0.0, 2.0]),
+              "yaxis": pk.axis(T["ax_kappa2_short"], type="log", exponentformat="power",
                              dtick=1, domain=TWO_PANELS[0]),   # decades only
-              "yaxis2": _axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
+              "yaxis2": pk.axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
               "shapes": shapes, "annotations": notes}
     caption = T["c_3-7"].format(eq=EQUATIONS["3-7"], k1=fmt(float(reg.kappa1)),
                                 fq=fmt(float(reg.f_q)), zeta=fmt(s.zeta),
@@ -759,36 +642,32 @@ def _fig_3_7(core: _Core, T: dict) -> PaperFigure:
                   {"ζ [–]": ZETA_SWEEP, "κ₂ [–]": k2, "ζ_q [–]": sw.zeta_q})
 
 
-def _fig_4(core: _Core, T: dict, key: str) -> PaperFigure:
+def _fig_4(core: PaperResults, T: dict, key: str) -> PaperFigure:
     """One case of Table 4-1: ẋ₂ (4·3) with the regulator against the uncontrolled system,
     on one time grid that resolves both."""
-    case = PRESETS[f"Fig. {key}"]
-    s, Z = core.s, core.params["Z"]
-    ba, f_in = case["ba"], case["f_in"]
-    t = response_grid(regulate(s, np.array([0.0, ba])), f_in, WAVE_SAMPLES)
-    ctrl = half_sine_response(s, ba, f_in, Z, t)
-    unc = half_sine_response(s, 0.0, f_in, Z, t)
+    case = core.cases[key]
+    s, ba, f_in, t = core.s, case.ba, case.f_in, case.t
+    ctrl, unc = case.controlled, case.uncontrolled
     regulated = T["regulated"] if ba > 0 else T["regulated_off"]
     # unified hover lists both curves at one t: each line names its curve
-    data = [_line(T["uncontrolled"], t, unc.acceleration, GREY,
-                  _hover(T["uncontrolled"] + ": ẋ₂ = %{y:.4g} m/s²"), width=2.5),
-            _line(regulated, t, ctrl.acceleration, BLUE,
-                  _hover(regulated + ": ẋ₂ = %{y:.4g} m/s²"))]
+    data = [pk.line(T["uncontrolled"], t, unc.acceleration, GREY,
+                  pk.hover(T["uncontrolled"] + ": ẋ₂ = %{y:.4g} m/s²"), width=2.5),
+            pk.line(regulated, t, ctrl.acceleration, BLUE,
+                  pk.hover(regulated + ": ẋ₂ = %{y:.4g} m/s²"))]
     tau = ctrl.tau
     shapes = [{"type": "rect", "xref": "x", "yref": "paper", "x0": 0.0, "x1": tau, "y0": 0,
                "y1": 1, "fillcolor": ORANGE, "opacity": 0.12, "line": {"width": 0},
                "layer": "below"}]
-    notes = [{**_note(T["pulse"].format(tau=fmt(tau)), 0.0, 0.98, "#8a5a00", yanchor="top"),
+    notes = [{**pk.note(T["pulse"].format(tau=fmt(tau)), 0.0, 0.98, "#8a5a00", yanchor="top"),
               "bgcolor": "rgba(0,0,0,0)"}]
-    layout = {"xaxis": _axis(T["ax_t"], range=[0.0, float(t[-1])]),
-              "yaxis": _axis(T["ax_acc"]), "hovermode": "x unified",
+    layout = {"xaxis": pk.axis(T["ax_t"], range=[0.0, float(t[-1])]),
+              "yaxis": pk.axis(T["ax_acc"]), "hovermode": "x unified",
               "shapes": shapes, "annotations": notes}
-    p = core.params
     caption = T["c_4"].format(
         eq=EQUATIONS["4"], ba=fmt(ba), f_in=fmt(f_in), tau=fmt(tau), m=fmt(s.m),
-        f_n=fmt(s.f_n), zeta=fmt(s.zeta), Z=fmt(p["Z"]),
-        pc=fmt(response_metrics(ctrl).peak_acceleration),
-        pu=fmt(response_metrics(unc).peak_acceleration))
+        f_n=fmt(s.f_n), zeta=fmt(s.zeta), Z=fmt(core.params.Z),
+        pc=fmt(case.m_controlled.peak_acceleration),
+        pu=fmt(case.m_uncontrolled.peak_acceleration))
     if ba == 0:
         caption += T["c_4_off"]
     return _entry(key, _title(T, key, "t_4", ba=fmt(ba), f_in=fmt(f_in)), caption,
@@ -801,16 +680,15 @@ _BUILDERS = {"2-1": _fig_2_1, "3-1": _fig_3_1, "3-2": _fig_3_2, "3-3": _fig_3_3,
              "3-4": _fig_3_4, "3-5": _fig_3_5, "3-6": _fig_3_6, "3-7": _fig_3_7}
 
 
-def paper_figures(params: dict, lang: str = "en") -> list[PaperFigure]:
-    """Every figure of the paper for one set of dashboard parameters, in the paper's order.
+def paper_figures(bundle: Bundle, lang: str = "en") -> list[PaperFigure]:
+    """Every figure of the paper for one state, in the paper's order.
 
     Parameters
     ----------
-    params : dict
-        ``zeta`` [-], ``m`` [kg], ``f_n`` [Hz], ``ba`` [kg²] (0 = regulator off),
-        ``f_in`` [Hz] and ``Z`` [N], as :func:`suspdash.ui.urlstate.defaults`.
-        Figs. 4-2…4-7 take b/a and f_in from Table 4-1 instead (``PRESETS``) and
-        the other four from ``params``.
+    bundle : Bundle
+        The state's core results; its ``paper`` part is used. Figs. 4-2…4-7 take
+        b/a and f_in from Table 4-1 instead (``PRESETS``) and the other four
+        parameters from the state.
     lang : str
         ``"en"`` or ``"ja"``; anything else gives English.
 
@@ -819,13 +697,9 @@ def paper_figures(params: dict, lang: str = "en") -> list[PaperFigure]:
     list of PaperFigure
         One per key of :data:`PAPER_KEYS`, in that order.
 
-    Raises
-    ------
-    ParameterError
-        If a parameter is out of the core's range.
     """
     T = TEXT.get(lang, TEXT["en"])
-    core = _core(params)
+    core = bundle.paper
     out = [_BUILDERS[key](core, T) if key in _BUILDERS else _fig_4(core, T, key)
            for key in PAPER_KEYS]
     return out

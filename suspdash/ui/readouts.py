@@ -1,4 +1,4 @@
-"""Results → the readout panel (plain Dash components)."""
+"""Live results → the readout panel (plain Dash components)."""
 
 from __future__ import annotations
 
@@ -6,9 +6,9 @@ import math
 
 from dash import html
 
-from .figures import Results
 from .format import fmt, fmt_pole
 from .i18n import tr
+from .results import LiveResults
 
 
 def _row(label, unit, *cells):
@@ -23,9 +23,9 @@ def _change(new: float, old: float) -> str:
     return f"{pct:+.1f} %".replace("-", "−")
 
 
-def _rows(res: Results, lang: str) -> tuple[list, list]:
+def _rows(res: LiveResults, lang: str) -> tuple[list, list]:
     """(label, unit, value cells) of the regulator table and of the comparison table."""
-    r, ba = res.reg, res.params["ba"]
+    r, ba = res.reg, res.params.ba
     crit = res.critical_ba
     if math.isinf(crit):
         crit_text = tr(lang, "ro_crit_never")
@@ -63,7 +63,7 @@ def _rows(res: Results, lang: str) -> tuple[list, list]:
     return reg_rows, cmp_rows
 
 
-def readouts(res: Results, lang: str = "en") -> list:
+def readouts(res: LiveResults, lang: str = "en") -> list:
     """Regulator values and the controlled-vs-passive comparison tables, in ``lang``."""
     reg_rows, cmp_rows = _rows(res, lang)
     return [
@@ -79,7 +79,7 @@ def readouts(res: Results, lang: str = "en") -> list:
     ]
 
 
-def readout_updates(res: Results, lang: str = "en") -> list[tuple[tuple, str]]:
+def readout_updates(res: LiveResults, lang: str = "en") -> list[tuple[tuple, str]]:
     """(location, text) of every value cell of :func:`readouts`, for a ``dash.Patch``.
 
     The tables' shape depends on the language only, so after the first render a change

@@ -296,29 +296,36 @@ def _guard_callbacks(app) -> None:
             return None
         if not request.is_json:
             return refuse(415, "Content-Type must be application/json")
-        encoding = request.headers.get("Content-Encoding", "").strip().lower()
-        if request.content_length is None and len(request.get_data()) >= MAX_BODY_BYTES:
-            # chunked: werkzeug stops reading at the limit and returns what it has; the
-            # rest is still unread, so the body is at least too large
-            raise RequestEntityTooLarge(f"the body reaches {MAX_BODY_BYTES} bytes")
-        try:
-            if encoding in ("", "identity"):
-                body = request.get_json(silent=True)   # cached: Dash reuses the parse
-                if body is None:
-                    return refuse(400, "the body is not JSON (or is null)")
-            elif encoding == "gzip":                   # Dash's compressed payloads
-                body = _gunzip_json(request.get_data())
-            else:
-                return refuse(415, "Content-Encoding must be gzip or none")
-        except ValueError as err:
-            return refuse(400, str(err))
-        except RecursionError:
-            return refuse(400, "the body nests arrays/objects too deeply")
+        body, refusal = _request_body(request, RequestEntityTooLarge)
+        if refusal:
+            return refuse(*refusal)
         if isinstance(body, dict) and (body.get("streamDownlink") is not None
                                        or body.get("streamCancel") is not None):
             return None   # Dash's stream control messages: Dash answers them (403 here)
         problem = callback_body_problem(body, app.callback_map)
         return refuse(400, problem) if problem else None
+
+
+def _request_body(request, too_large) -> tuple[object, tuple[int, str] | None]:
+    """(the parsed JSON body, None), or (None, (status, reason)) to refuse it."""
+    encoding = request.headers.get("Content-Encoding", "").strip().lower()
+    if request.content_length is None and len(request.get_data()) >= MAX_BODY_BYTES:
+        # chunked: werkzeug stops reading at the limit and returns what it has; the
+        # rest is still unread, so the body is at least too large
+        raise too_large(f"the body reaches {MAX_BODY_BYTES} bytes")
+    try:
+        if encoding in ("", "identity"):
+            body = request.get_json(silent=True)   # cached: Dash reuses the parse
+            if body is None:
+                return None, (400, "the body is not JSON (or is null)")
+            return body, None
+        if encoding == "gzip":                     # Dash's compressed payloads
+            return _gunzip_json(request.get_data()), None
+        return None, (415, "Content-Encoding must be gzip or none")
+    except ValueError as err:
+        return None, (400, str(err))
+    except RecursionError:
+        return None, (400, "the body nests arrays/objects too deeply")
 
 
 def harden(app, settings: Settings) -> None:

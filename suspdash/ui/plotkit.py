@@ -1,0 +1,160 @@
+"""The plotting kit shared by the live, paper and Design figures.
+
+Palette, font, axes, layout, typed-array packing, lines, markers, reference lines,
+labels and the pole-locus view. Figures are plain dicts (no go.Figure validation on
+the hot path). Arrays go over the wire as little-endian float32 base64 (``bdata``):
+seven significant digits, far below a pixel; readouts and exports carry float64.
+"""
+
+from __future__ import annotations
+
+import base64
+import math
+
+import numpy as np
+
+__all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "ORANGE", "PURPLE", "SKY", "VERMILLION",
+           "apply_updates", "axis", "finite", "hline", "hover", "layout", "line", "locus_view",
+           "note", "pack", "pack2", "points", "vlabel", "vline"]
+
+# Okabe–Ito: distinguishable with every common colour-vision deficiency.
+BLUE, ORANGE, VERMILLION, GREEN, GREY, SKY, PURPLE, BLACK = (
+    "#0072B2", "#E69F00", "#D55E00", "#009E73", "#8c8c8c", "#56B4E9", "#CC79A7", "#000000")
+FONT = {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, 'Hiragino Sans', 'Yu Gothic', "
+                  "'Noto Sans JP', 'Noto Sans CJK JP', sans-serif", "size": 14}
+LABEL_BG = "rgba(255,255,255,0.85)"
+
+
+# -- packing --------------------------------------------------------------------------------
+
+def pack(values) -> dict:
+    """A float array as Plotly's typed-array JSON (float32, base64)."""
+    arr = np.ascontiguousarray(values, dtype="<f4")
+    return {"dtype": "f4", "bdata": base64.b64encode(arr.tobytes()).decode("ascii")}
+
+
+def pack2(values) -> dict:
+    """A 2-D float array (rows × columns) as typed-array JSON, e.g. customdata."""
+    arr = np.ascontiguousarray(values, dtype="<f4")
+    return {**pack(arr.ravel()), "shape": f"{arr.shape[0]}, {arr.shape[1]}"}
+
+
+def apply_updates(fig, updates):
+    """Apply (path, value) updates to a plain-dict figure or a dash.Patch; return it."""
+    for path, value in updates:
+        node = fig
+        for key in path[:-1]:
+            node = node[key]
+        node[path[-1]] = value
+    return fig
+
+
+# -- axes and layout ------------------------------------------------------------------------
+
+def axis(title: str, **extra) -> dict:
+    """A framed axis with outside ticks and a light grid."""
+    return {"title": {"text": title, "standoff": 8}, "showline": True, "linewidth": 1,
+            "linecolor": "#444", "mirror": True, "ticks": "outside", "gridcolor": "#e6e6e6",
+            "zeroline": False, "automargin": True, **extra}
+
+
+def layout(title: str, **extra) -> dict:
+    """The common layout: font, white background, a left-aligned title, the legend above."""
+    return {"font": FONT, "paper_bgcolor": "white", "plot_bgcolor": "white",
+            "margin": {"l": 64, "r": 24, "t": 78, "b": 56}, "hovermode": "closest",
+            "title": {"text": title, "x": 0, "xref": "paper", "y": 0.985, "yref": "container",
+                      "yanchor": "top", "font": {"size": 16}},
+            "legend": {"orientation": "h", "y": 1.0, "yanchor": "bottom", "x": 0,
+                       "bgcolor": "rgba(255,255,255,0.8)", "font": {"size": 13}},
+            **extra}
+
+
+# -- traces ---------------------------------------------------------------------------------
+
+def hover(*lines: str) -> str:
+    """A hover template of ``lines``, without the trace-name box."""
+    return "<br>".join(lines) + "<extra></extra>"
+
+
+def finite(*arrays) -> np.ndarray:
+    """Where every one of ``arrays`` is finite (for ``mask``)."""
+    keep = np.ones(np.shape(arrays[0]), bool)
+    for a in arrays:
+        keep &= np.isfinite(np.asarray(a, float))
+    return keep
+
+
+def line(name, x, y, color, hovertemplate, *, dash=None, width=3, yaxis="y",
+         customdata=None, mask=None) -> dict:
+    """A curve as packed float32 arrays; ``mask`` leaves out points the axes cannot show."""
+    x, y = np.asarray(x), np.asarray(y)
+    if mask is not None:
+        x, y = x[mask], y[mask]
+        customdata = None if customdata is None else np.asarray(customdata)[mask]
+    trace = {"type": "scatter", "mode": "lines", "name": name, "x": pack(x), "y": pack(y),
+             "line": {"color": color, "width": width, **({"dash": dash} if dash else {})},
+             "hovertemplate": hovertemplate, "xaxis": "x", "yaxis": yaxis}
+    if customdata is not None:
+        trace["customdata"] = pack(customdata)
+    return trace
+
+
+def points(name, x, y, color, hovertemplate, *, symbol="circle", size=12, yaxis="y",
+           showlegend=True, outline=BLACK, outline_width=1.5) -> dict:
+    """Marker points at full precision (the current parameters, a double pole …)."""
+    return {"type": "scatter", "mode": "markers", "name": name,
+            "x": [float(v) for v in x], "y": [float(v) for v in y],
+            "marker": {"symbol": symbol, "size": size, "color": color,
+                       "line": {"width": outline_width, "color": outline}},
+            "hovertemplate": hovertemplate, "xaxis": "x", "yaxis": yaxis,
+            "showlegend": showlegend}
+
+
+# -- reference lines and labels -------------------------------------------------------------
+
+def vline(x: float, color: str, dash: str) -> dict:
+    """A vertical line across the plot at ``x`` (data units of the x axis)."""
+    return {"type": "line", "xref": "x", "yref": "paper", "x0": x, "x1": x, "y0": 0, "y1": 1,
+            "line": {"color": color, "width": 2, "dash": dash}}
+
+
+def hline(y: float, color: str, dash: str, yref: str = "y") -> dict:
+    """A horizontal line across the plot at ``y``."""
+    return {"type": "line", "xref": "paper", "yref": yref, "x0": 0, "x1": 1, "y0": y, "y1": y,
+            "line": {"color": color, "width": 2, "dash": dash}}
+
+
+def note(text: str, x: float, y: float, color: str, *, xref="x", yref="paper",
+         xanchor="left", yanchor="middle", size=13) -> dict:
+    """A label; on a log axis ``x`` or ``y`` is log₁₀ of the value (Plotly's convention)."""
+    return {"x": x, "y": y, "xref": xref, "yref": yref, "text": text, "showarrow": False,
+            "xanchor": xanchor, "yanchor": yanchor,
+            "xshift": {"left": 4, "right": -4}.get(xanchor, 0),
+            "font": {"color": color, "size": size}, "bgcolor": LABEL_BG}
+
+
+def vlabel(x: float, text: str, color: str, y: float) -> dict:
+    """A label beside a vertical line at b/a = x on a log b/a axis: left of the line in
+    the right part of the axis (past 10⁶), so that it is not cut off at the edge."""
+    right = math.log10(x) > 6.0
+    return {"x": math.log10(x), "xref": "x", "y": y, "yref": "paper", "text": text,
+            "showarrow": False, "xanchor": "right" if right else "left",
+            "xshift": -4 if right else 4, "font": {"color": color, "size": 13},
+            "bgcolor": LABEL_BG}
+
+
+# -- the pole locus -------------------------------------------------------------------------
+
+def locus_view(pts, reach: float) -> tuple[list, list]:
+    """Axis ranges [x], [y] of a pole locus [rad/s] showing every pole of ``pts``.
+
+    The left end is ``reach`` × the leftmost of them (so a real branch runs on out of
+    view), the right end a tenth of the span past the imaginary axis, and the y range
+    symmetric with room above the highest pole.
+    """
+    pts = np.concatenate([np.atleast_1d(p) for p in pts])
+    left = reach * float(np.min(pts.real))
+    top = float(np.max(np.abs(pts.imag)))
+    span = max(-left, top, 1e-9)
+    half = 1.15 * max(top, 0.3 * span)
+    return [left - 0.05 * span, 0.1 * span], [-half, half]

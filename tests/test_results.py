@@ -1,0 +1,156 @@
+"""The results step: the only UI module that calls the core, and each computation once.
+
+The calls are counted around one callback (and one export) by wrapping every core
+function the results step imports: no computation runs twice with the same
+arguments, and each runs exactly as often as the bundle's parts need.
+"""
+
+from __future__ import annotations
+
+import ast
+import collections
+import hashlib
+import inspect
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import suspdash as sd
+from suspdash.ui import callbacks, results
+from suspdash.ui.export import export_file
+from suspdash.ui.results import Bundle, Params
+from suspdash.ui.urlstate import defaults, encode_query
+
+UI = Path(results.__file__).parent
+#: The core's computing functions: every public function of the package.
+COMPUTING = {name for name in sd.__all__ if inspect.isfunction(getattr(sd, name))}
+#: Core calls per part of a bundle. The paper: six regulators and the six cases of
+#: Table 4-1, each with a grid (over a regulator pair per distinct b/a: 10⁵ serves
+#: three) and the regulated response (but 4-5, where b/a = 0); the passive response
+#: once per f_in and grid (at the defaults 4-5…4-7 share one: four in all).
+LIVE = {"regulate": 2, "response_grid": 1, "half_sine_response": 2, "response_metrics": 2,
+        "critical_ba": 1, "half_sine_force": 1}
+PAPER = {"regulate": 6 + 4, "critical_ba": 1, "regulate_zeta": 1, "response_grid": 6,
+         "half_sine_response": 9, "response_metrics": 9}
+EQUATIONS = {"regulate": 3, "critical_ba": 1}
+
+
+def _key(value):
+    if isinstance(value, np.ndarray):
+        return ("array", value.shape, hashlib.sha1(np.ascontiguousarray(value)).hexdigest())
+    if isinstance(value, (list, tuple)):
+        return tuple(_key(v) for v in value)
+    return repr(value)
+
+
+@pytest.fixture
+def calls(monkeypatch):
+    """Every call of a core function made through the results step: name → [args]."""
+    seen = collections.defaultdict(list)
+    for name in COMPUTING & set(vars(results)):
+        real = getattr(results, name)
+
+        def counted(*args, _real=real, _name=name, **kw):
+            seen[_name].append(_key((args, sorted(kw.items()))))
+            return _real(*args, **kw)
+
+        monkeypatch.setattr(results, name, counted)
+    return seen
+
+
+def _counts(seen) -> dict:
+    return {name: len(args) for name, args in seen.items()}
+
+
+def _no_repeats(seen) -> None:
+    for name, args in seen.items():
+        dup = [a for a, n in collections.Counter(args).items() if n > 1]
+        assert not dup, f"{name} ran {len(dup)} time(s) more than once with the same arguments"
+
+
+def _plus(*parts: dict) -> dict:
+    out = collections.Counter()
+    for p in parts:
+        out.update(p)
+    return dict(out)
+
+
+def test_one_live_update_runs_each_core_computation_once(calls):
+    out = callbacks.update(None, encode_query(defaults()), [0.3, 300, 1, 5, 2], [None] * 5,
+                           29.42, ["on"], None)
+    assert out["figures"]["locus"]["data"]
+    assert _counts(calls) == LIVE
+    _no_repeats(calls)
+    calls.clear()                      # a slider step: the same, as Patches
+    moved = callbacks.update("slider-ba.value", out["url"], [0.3, 300, 1, 6.0, 2], [None] * 5,
+                             29.42, ["on"], out["store"])
+    assert moved["url"].endswith("ba=1e6&fin=2&Z=29.42")
+    assert _counts(calls) == LIVE
+    _no_repeats(calls)
+
+
+def test_each_tab_runs_its_part_once(calls):
+    store = {"params": defaults(), "lang": "en"}
+    callbacks.paper_outputs(store)
+    assert _counts(calls) == PAPER
+    _no_repeats(calls)
+    calls.clear()
+    callbacks.equations_output(store)
+    assert _counts(calls) == EQUATIONS
+    _no_repeats(calls)
+
+
+@pytest.mark.parametrize(("kind", "parts"), [("csv", (LIVE, PAPER)), ("json", (LIVE, PAPER)),
+                                             ("html", (LIVE, PAPER, EQUATIONS))])
+def test_one_export_runs_the_core_once_per_result_it_needs(calls, kind, parts):
+    name, content, _ = export_file(kind, Bundle.of(defaults()))
+    assert content and name.endswith({"csv": ".zip", "json": ".json", "html": ".html"}[kind])
+    assert _counts(calls) == _plus(*parts)
+
+
+def test_the_design_part_runs_once_per_bundle(calls):
+    b = Bundle.of(defaults(), {"form": "stroke", "sigma": 2.0})
+    assert b.design is b.design
+    assert calls["lq_regulate"] and len(calls["lq_regulate"]) == 2      # sweep, current b/a
+    _no_repeats(calls)
+
+
+def _core_imports(path: Path) -> set[str]:
+    """Names a module imports from the core package (``from .. import x``,
+    ``from ..regulator import x``, ``import suspdash``)."""
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.ImportFrom):
+            mod = node.module or ""
+            from_core = (node.level == 2) or (node.level == 0 and mod.split(".")[0] ==
+                                              "suspdash" and not mod.startswith("suspdash.ui"))
+            if from_core:
+                names |= {a.name for a in node.names}
+        elif isinstance(node, ast.Import):
+            names |= {a.name for a in node.names if a.name.split(".")[0] == "suspdash"
+                      and not a.name.startswith("suspdash.ui")}
+    return names
+
+
+def test_only_the_results_step_imports_the_cores_computing_functions():
+    core_modules = {p.stem for p in UI.parent.glob("*.py")}
+    offenders = {}
+    for path in sorted(UI.glob("*.py")):
+        if path.name == "results.py":
+            continue
+        bad = _core_imports(path) & (COMPUTING | core_modules | {"suspdash"})
+        if bad:
+            offenders[path.name] = sorted(bad)
+    assert not offenders, offenders
+    assert _core_imports(UI / "results.py") & COMPUTING     # the check can see an import
+
+
+def test_params_are_checked_by_the_cores_rules():
+    p = Params.of(defaults())
+    assert p.suspension == sd.Suspension(300.0, 1.0, 0.3)
+    assert Params.of(p.as_dict()) == p
+    for bad in ({"m": -250.0}, {"ba": -1.0}, {"f_in": 0.0}, {"Z": float("nan")},
+                {"zeta": -0.1}):
+        with pytest.raises(sd.ParameterError):
+            Params.of({**defaults(), **bad})
