@@ -117,7 +117,6 @@ TEXT: dict[str, tuple[str, str]] = {
     "locus_branch": ("{lam} over b/a", "b/a に対する {lam}"),
     "passive_poles": ("passive poles", "原系の根"),
     "current_ba": ("current b/a", "現在の b/a"),
-    "current_ba_is": ("current b/a = {ba} kg²", "現在の b/a = {ba} kg²"),
     "critical_ba": ("critical b/a (3·7)", "臨界 b/a (3·7)"),
     "critical_ba_is": ("critical b/a = {ba} kg²", "臨界 b/a = {ba} kg²"),
     "double_pole": ("double pole λ = {lam} rad/s", "重根 λ = {lam} rad/s"),
@@ -177,24 +176,6 @@ TEXT: dict[str, tuple[str, str]] = {
                      "b/a = {ba} kg² のレギュレータと表示区間の乗り心地"),
     "d_crest": ("crest factor", "波高率"),
     "d_band": ("ISO 2631-1 comfort reaction", "ISO 2631-1 の快適性の目安"),
-    # equations panel (headings and words; the mathematics is the same)
-    "eq_intro": ("The closed-form solution with the current numbers substituted "
-                 "(a = 1). Where the print differs from the derivation, the correction is "
-                 "shown next to the equation.",
-                 "現在の数値を代入した閉形式解 (a = 1)。印刷と導出が異なる式には、"
-                 "その訂正を併記します。"),
-    "eq_riccati": ("Riccati solution P (2·7)–(2·10)", "リカッチ方程式の解 P (2·7)–(2·10)"),
-    "eq_gains": ("Feedback gains (3·1)–(3·3)", "フィードバック係数 (3·1)–(3·3)"),
-    "eq_poles": ("Closed-loop poles (3·6)", "閉ループの特性根 (3·6)"),
-    "eq_critical": ("Critical b/a (3·7)", "臨界 b/a (3·7)"),
-    "eq_freq": ("Natural frequency, damping ratio, damped frequency (3·8)–(3·10)",
-                "固有振動数, 減衰比, 減衰固有振動数 (3·8)–(3·10)"),
-    "eq_erratum": ("Erratum", "正誤"),
-    "eq_printed": ("printed", "印刷"),
-    "eq_correct": ("correct", "正"),
-    "eq_none_real": ("the poles never turn real at ζ = 0", "ζ = 0 では実根にならない"),
-    "eq_already_real": ("ζ ≥ 1: the passive poles are already real",
-                        "ζ ≥ 1: 原系の根が既に実根"),
 }
 
 
