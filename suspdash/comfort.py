@@ -36,14 +36,16 @@ K_WK = 1.0
 #: Integration time of the running RMS behind MTVV (ISO 2631-1 6.3.1, τ = 1 s). [s]
 RUNNING_RMS_TIME = 1.0
 
-#: ISO 2631-1 Annex C: (lower, upper [m/s²], English, Japanese). The bands overlap.
-COMFORT_BANDS: tuple[tuple[float, float, str, str], ...] = (
-    (0.0, 0.315, "not uncomfortable", "不快でない"),
-    (0.315, 0.63, "a little uncomfortable", "少し不快"),
-    (0.5, 1.0, "fairly uncomfortable", "かなり不快"),
-    (0.8, 1.6, "uncomfortable", "不快"),
-    (1.25, 2.5, "very uncomfortable", "非常に不快"),
-    (2.0, math.inf, "extremely uncomfortable", "極めて不快"),
+#: ISO 2631-1 Annex C: (lower, upper [m/s²], name), mildest first. The bands overlap. A name
+#: is the standard's English wording with "_" for each space, an identifier for the UI to
+#: word in its language.
+COMFORT_BANDS: tuple[tuple[float, float, str], ...] = (
+    (0.0, 0.315, "not_uncomfortable"),
+    (0.315, 0.63, "a_little_uncomfortable"),
+    (0.5, 1.0, "fairly_uncomfortable"),
+    (0.8, 1.6, "uncomfortable"),
+    (1.25, 2.5, "very_uncomfortable"),
+    (2.0, math.inf, "extremely_uncomfortable"),
 )
 
 
@@ -214,7 +216,7 @@ class ComfortMetrics:
     mtvv: float                #: max of the 1 s running RMS (6.3.1) [m/s²]
     crest_factor: float        #: max|a_w(t)| / a_w (6.2.1) [-]; 0 for a zero record
     duration: float            #: t[-1] − t[0] [s]
-    bands: tuple[tuple[str, str], ...]   #: Annex C reactions that apply to a_w, (English, 日本語)
+    bands: tuple[str, ...]     #: names of the Annex C reactions that apply to a_w
     t: np.ndarray              #: sample times [s]
     weighted: np.ndarray       #: a_w(t) [m/s²]
     running_rms: np.ndarray    #: 1 s running RMS at t (a_w = 0 before t[0]) [m/s²]
@@ -231,25 +233,25 @@ class ComfortMetrics:
         return self.vdv / den if den > 0 else 0.0
 
 
-def comfort_bands(a_w: float) -> tuple[tuple[str, str], ...]:
+def comfort_bands(a_w: float) -> tuple[str, ...]:
     """The ISO 2631-1 Annex C comfort reactions for a weighted RMS ``a_w`` [m/s²].
 
-    The bands overlap; every one that contains ``a_w`` is returned, mildest first, as
-    (English, 日本語) pairs. Bounds: a_w < 0.315 is "not uncomfortable", a_w > 2 "extremely
-    uncomfortable", the others include both ends.
+    The bands overlap; the name of every one that contains ``a_w`` is returned, mildest
+    first (the names of :data:`COMFORT_BANDS`). Bounds: a_w < 0.315 is "not uncomfortable",
+    a_w > 2 "extremely uncomfortable", the others include both ends.
 
     Examples
     --------
-    >>> [en for en, ja in comfort_bands(0.9)]
-    ['fairly uncomfortable', 'uncomfortable']
+    >>> comfort_bands(0.9)
+    ('fairly_uncomfortable', 'uncomfortable')
     """
     a = check_scalar(a_w, "a_w", "m/s²", lower=0)
     out = []
     last = len(COMFORT_BANDS) - 1
-    for i, (lo, hi, en, ja) in enumerate(COMFORT_BANDS):
+    for i, (lo, hi, name) in enumerate(COMFORT_BANDS):
         inside = a < hi if i == 0 else (a > lo if i == last else lo <= a <= hi)
         if inside:
-            out.append((en, ja))
+            out.append(name)
     return tuple(out)
 
 
@@ -331,8 +333,8 @@ def comfort_metrics(t, acc) -> ComfortMetrics:
     >>> import numpy as np
     >>> t = np.linspace(0.0, 60.0, 24001)
     >>> c = comfort_metrics(t, np.sin(2 * np.pi * 2.0 * t))      # 1 m/s² at 2 Hz
-    >>> round(c.a_w, 3), [en for en, ja in c.bands]            # |W_k(2 Hz)|/√2 = 0.376
-    (0.376, ['a little uncomfortable'])
+    >>> round(c.a_w, 3), c.bands                               # |W_k(2 Hz)|/√2 = 0.376
+    (0.376, ('a_little_uncomfortable',))
     """
     t, acc = _check_record(t, acc, "acc")
     return weighted_metrics(t, weighted_acceleration(t, acc))

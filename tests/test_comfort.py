@@ -21,6 +21,8 @@ from suspdash.comfort import (
     weighted_metrics,
     wk_response,
 )
+from suspdash.ui.design import BAND_KEYS
+from suspdash.ui.i18n import tr
 
 # ISO 2631-1:1997 Table 3, Wk (the standard lists ×1000), as the issue quotes it
 TABLE_3 = [(0.5, 0.418), (1.0, 0.482), (2.0, 0.531), (4.0, 0.967), (5.0, 1.039),
@@ -269,7 +271,7 @@ def test_zero_record():
     t = np.linspace(0.0, 2.0, 11)
     c = comfort_metrics(t, np.zeros(11))
     assert (c.a_w, c.vdv, c.mtvv, c.crest_factor, c.mtvv_ratio, c.vdv_ratio) == (0,) * 6
-    assert c.bands == (("not uncomfortable", "不快でない"),)
+    assert c.bands == ("not_uncomfortable",)
 
 
 # ------------------------------------------------------------ bands
@@ -290,10 +292,21 @@ def test_zero_record():
     (9.0, ["extremely uncomfortable"]),
 ])
 def test_comfort_bands_iso_2631_1_annex_c(a_w, names):
+    """The core names the bands (the standard's wording, "_" for spaces); the UI words them."""
     got = comfort_bands(a_w)
-    assert [en for en, _ in got] == names
-    for en, ja in got:
-        assert ja and ja != en and not ja.isascii()
+    assert got == tuple(n.replace(" ", "_") for n in names)
+    assert [tr("en", BAND_KEYS[b]) for b in got] == names
+    for b in got:
+        ja = tr("ja", BAND_KEYS[b])
+        assert ja and not ja.isascii()
+
+
+def test_every_band_is_worded_in_the_ui_as_the_standard_words_it():
+    """ISO 2631-1:1997 Annex C, in its order; every name has one UI key."""
+    assert [tr("en", BAND_KEYS[name]) for _, _, name in comfort.COMFORT_BANDS] == [
+        "not uncomfortable", "a little uncomfortable", "fairly uncomfortable",
+        "uncomfortable", "very uncomfortable", "extremely uncomfortable"]
+    assert set(BAND_KEYS) == {name for _, _, name in comfort.COMFORT_BANDS}
 
 
 def test_every_value_has_a_band():

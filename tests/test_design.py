@@ -11,8 +11,9 @@ from dash import no_update
 from dash.exceptions import PreventUpdate
 
 import suspdash as sd
+from suspdash.ui import i18n
 from suspdash.ui.callbacks import DESIGN_GRAPHS, design_outputs
-from suspdash.ui.design import FREQS, SAMPLES
+from suspdash.ui.design import BAND_KEYS, FREQS, SAMPLES
 from suspdash.ui.figures import SWEEP_BA
 from suspdash.ui.urlstate import defaults, encode_query, parse_design
 
@@ -87,7 +88,7 @@ def test_the_waveforms_and_the_weighted_ones_are_the_cores():
     from suspdash.ui.format import fmt
     for value in (cm.a_w, cm.vdv, cm.mtvv, cm.crest_factor):
         assert fmt(value) in text
-    assert cm.bands[0][0] in text
+    assert i18n.tr("en", BAND_KEYS[cm.bands[0]]) in text
     assert message == [] and disabled is True
 
 

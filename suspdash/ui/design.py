@@ -34,10 +34,18 @@ from .format import fmt, fmt_pole
 from .i18n import tr
 from .urlstate import DESIGN_DEFAULTS
 
-__all__ = ["DESIGN_DEFAULTS", "FORMS", "FREQS", "DesignView", "design_view", "settle_line"]
+__all__ = ["BAND_KEYS", "DESIGN_DEFAULTS", "FORMS", "FREQS", "DesignView", "design_view",
+           "settle_line"]
 
 #: Cost formulations: (a) the paper's, (b) the true acceleration, (c) (b) plus stroke.
 FORMS = ("paper", "true", "stroke")
+#: The i18n key of each ISO 2631-1 Annex C band (the names of suspdash.comfort.COMFORT_BANDS).
+BAND_KEYS = {"not_uncomfortable": "band_not_uncomfortable",
+             "a_little_uncomfortable": "band_a_little_uncomfortable",
+             "fairly_uncomfortable": "band_fairly_uncomfortable",
+             "uncomfortable": "band_uncomfortable",
+             "very_uncomfortable": "band_very_uncomfortable",
+             "extremely_uncomfortable": "band_extremely_uncomfortable"}
 #: Frequencies of the response plot [Hz]: below the slowest to past the fastest slider f_n.
 FREQS = np.logspace(-1.0, 2.0, 400)
 SAMPLES = 2001
@@ -257,7 +265,6 @@ def _frequency(s, k1, k2, paper, form, f_in, Z, show_paper, show_wk, lang) -> di
 def _readouts(now, paper, s, rows, ba, form, lang) -> list:
     (r_c, c_c), (r_p, c_p), (r_0, c_0) = rows
     m_c, m_p, m_0 = (response_metrics(r, ba=ba) for r in (r_c, r_p, r_0))
-    i = 1 if lang == "ja" else 0
 
     def row(label, unit, *cells):
         return html.Tr([html.Th(label, scope="row"), *[html.Td(c) for c in cells],
@@ -284,6 +291,6 @@ def _readouts(now, paper, s, rows, ba, form, lang) -> list:
             row("VDV", "m/s^1.75", *(fmt(c.vdv) for c in (c_c, c_p, c_0))),
             row("MTVV (1 s)", "m/s²", *(fmt(c.mtvv) for c in (c_c, c_p, c_0))),
             row(tr(lang, "d_crest"), "–", *(fmt(c.crest_factor) for c in (c_c, c_p, c_0))),
-            row(tr(lang, "d_band"), "", *(" / ".join(b[i] for b in c.bands)
+            row(tr(lang, "d_band"), "", *(" / ".join(tr(lang, BAND_KEYS[b]) for b in c.bands)
                                           for c in (c_c, c_p, c_0))),
         ])])]

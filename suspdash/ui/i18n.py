@@ -176,6 +176,14 @@ TEXT: dict[str, tuple[str, str]] = {
                      "b/a = {ba} kg² のレギュレータと表示区間の乗り心地"),
     "d_crest": ("crest factor", "波高率"),
     "d_band": ("ISO 2631-1 comfort reaction", "ISO 2631-1 の快適性の目安"),
+    # ISO 2631-1:1997 Annex C comfort reactions (suspdash.comfort.COMFORT_BANDS' names);
+    # the English is the standard's wording
+    "band_not_uncomfortable": ("not uncomfortable", "不快でない"),
+    "band_a_little_uncomfortable": ("a little uncomfortable", "少し不快"),
+    "band_fairly_uncomfortable": ("fairly uncomfortable", "かなり不快"),
+    "band_uncomfortable": ("uncomfortable", "不快"),
+    "band_very_uncomfortable": ("very uncomfortable", "非常に不快"),
+    "band_extremely_uncomfortable": ("extremely uncomfortable", "極めて不快"),
 }
 
 
