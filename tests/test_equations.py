@@ -21,7 +21,8 @@ import pytest
 
 import suspdash as sd
 from suspdash.ui import equations as eq
-from suspdash.ui.equations import ERRATA, TEXT, equations_markdown, equations_text
+from suspdash.ui.equations import ERRATA, equations_markdown, equations_text
+from suspdash.ui.i18n import TEXT, tr
 
 ERRATA_MD = Path(__file__).resolve().parent.parent / "docs" / "errata.md"
 
@@ -270,7 +271,7 @@ def test_regimes_are_named():
     for case, key in expect.items():
         for lang in LANGS:
             poles = next(i for i in equations_text(CASES[case], lang) if i["key"] == "poles")
-            assert TEXT[key][LANGS.index(lang)] in poles["substituted"]
+            assert tr(lang, "eq_" + key) in poles["substituted"]
 
 
 # ------------------------------------------------------------------------------ errata
@@ -302,7 +303,7 @@ def test_every_erratum_of_docs_is_known():
 @pytest.mark.parametrize("lang", LANGS)
 def test_every_erratum_is_next_to_its_equation(case, lang):
     """Each erratum appears once, in the section that shows the equation it corrects."""
-    params, i = CASES[case], LANGS.index(lang)
+    params = CASES[case]
     items = equations_text(params, lang)
     md = dict(markdown_sections(equations_markdown(params, lang)))
     for key in errata_md_keys():
@@ -312,11 +313,11 @@ def test_every_erratum_is_next_to_its_equation(case, lang):
         item = holders[0]
         numbers = re.findall(r"\d·\d+", key)
         assert any(f"({n})" in item["symbolic"] for n in numbers), (key, item["symbolic"])
-        for part in (e.label[i], e.printed_text, e.correct_text, e.why[i]):
+        for part in (tr(lang, e.label), e.printed_text, e.correct_text, tr(lang, e.why)):
             assert part in item["erratum"]
         quote = [ln for ln in md[item["title"]].splitlines() if ln.startswith("> ")]
         assert any(f"${e.printed_tex}$" in q and f"${e.correct_tex}$" in q
-                   and eq._md(e.label[i]) in q for q in quote), key
+                   and eq._md(tr(lang, e.label)) in q for q in quote), key
     assert all((it["erratum"] is None) == (not it["errata"]) for it in items)
 
 
@@ -423,8 +424,11 @@ def test_english_has_no_japanese(case):
 
 
 def test_every_string_has_both_languages():
-    for key, pair in TEXT.items():
+    keys = [key for key in TEXT if key.startswith("eq_")]
+    assert len(keys) > 50
+    for key in keys:
+        pair = TEXT[key]
         assert len(pair) == 2 and all(p.strip() for p in pair), key
         assert pair[0] != pair[1] or not re.search(r"[A-Za-z]{3,}", pair[0]), key
     for key, e in ERRATA.items():
-        assert all(s.strip() for s in (*e.label, *e.why)), key
+        assert e.label in keys and e.why in keys, key

@@ -11,10 +11,10 @@ import pytest
 
 import suspdash as sd
 from suspdash.ui import figures
+from suspdash.ui.i18n import strings
 from suspdash.ui.paper import (
     EQUATIONS,
     PAPER_KEYS,
-    TEXT,
     WAVE_SAMPLES,
     ZETA_SWEEP,
     PaperFigure,
@@ -339,11 +339,12 @@ def visible_strings(node, key=None):
 
 
 def test_text_has_the_same_keys_and_fields_in_both_languages():
-    assert TEXT["en"].keys() == TEXT["ja"].keys()
+    text = {lang: strings(lang, "p_") for lang in ("en", "ja")}
+    assert text["en"].keys() == text["ja"].keys() and len(text["en"]) > 50
     fields = string.Formatter()
-    for key in TEXT["en"]:
-        en = {f for _, f, _, _ in fields.parse(TEXT["en"][key]) if f}
-        ja = {f for _, f, _, _ in fields.parse(TEXT["ja"][key]) if f}
+    for key in text["en"]:
+        en = {f for _, f, _, _ in fields.parse(text["en"][key]) if f}
+        ja = {f for _, f, _, _ in fields.parse(text["ja"][key]) if f}
         assert en == ja, key
     for formula in EQUATIONS.values():        # shared by both languages: symbols only
         assert not english_words(formula), formula

@@ -9,8 +9,8 @@ definitions applied to their fields) and formats it with :func:`.format.fmt`.
 
 Each erratum of docs/errata.md is shown next to the equation it corrects: the printed
 form, the correct form and a short reason (:data:`ERRATA`, keyed by the table's first
-column). Words come in (English, Japanese) pairs (:data:`TEXT`); the symbols are the
-same in both languages.
+column). Words are in :data:`suspdash.ui.i18n.TEXT` (keys ``eq_…``; the sections and notes
+below name them without the prefix); the symbols are the same in both languages.
 
 Markdown notes: dcc.Markdown parses ``$...$`` and ``$$...$$`` with remark-math, which
 keeps the TeX raw (no emphasis inside), so display math is written as a ``$$`` fence on
@@ -27,94 +27,9 @@ from ..errors import check_scalar
 from ..model import Suspension
 from ..regulator import critical_ba, regulate
 from .format import fmt
+from .i18n import tr
 
-__all__ = ["ERRATA", "TEXT", "equations_markdown", "equations_text"]
-
-#: (English, Japanese) pairs of every word of the panel.
-TEXT: dict[str, tuple[str, str]] = {
-    "intro": ("The regulator's closed form with the current numbers substituted, a = 1 "
-              "(P scales with a, the gains do not). Each equation is followed by the same with "
-              "numbers; where the paper's print disagrees with the derivation, the erratum is "
-              "shown next to the equation.",
-              "現在の数値を代入したレギュレータの閉形式解 (a = 1。P は a に比例し、"
-              "フィードバック係数は a によらない)。各式の下に数値を代入した式を示す。"
-              "印刷された式が導出と一致しない箇所には、その式の横に正誤を示す。"),
-    # section titles
-    "t_given": ("Parameters, ω and β", "パラメータ, ω と β"),
-    "t_R": ("Constants R₁, R₂, R₃ of the Riccati solution (2·10), (2·14), (2·20)",
-            "リカッチ方程式の解の定数 R₁, R₂, R₃ (2·10), (2·14), (2·20)"),
-    "t_P": ("Riccati solution P (2·6)–(2·9), a = 1", "リカッチ方程式の解 P (2·6)–(2·9), a = 1"),
-    "t_det": ("P is positive definite: |P| and F(ζ) (2·13), (2·23)",
-              "P の正定性: |P| と F(ζ) (2·13), (2·23)"),
-    "t_gains": ("Feedback gains k₁, k₂ (3·1)–(3·2)", "フィードバック係数 k₁, k₂ (3·1)–(3·2)"),
-    "t_kappa": ("Gain multipliers κ₁, κ₂ (3·3)", "フィードバック係数倍率 κ₁, κ₂ (3·3)"),
-    "t_Aq": ("Closed-loop system matrix A_q (3·4)–(3·5)",
-             "レギュレータ付きのシステム行列 A_q (3·4)–(3·5)"),
-    "t_poles": ("Closed-loop poles λ₁,₂ (3·6)", "閉ループの特性根 λ₁,₂ (3·6)"),
-    "t_critical": ("Critical b/a: the poles turn real (3·7)",
-                   "臨界 b/a: 特性根が実根になる点 (3·7)"),
-    "t_fq": ("Natural frequency f_q (3·8)", "固有振動数 f_q (3·8)"),
-    "t_zq": ("Damping ratio ζ_q (3·9)", "減衰比 ζ_q (3·9)"),
-    "t_fdq": ("Damped frequency f_dq (3·10)", "減衰固有振動数 f_dq (3·10)"),
-    "t_undamped": ("The undamped system (ζ = 0) at the same b/a (3·12)–(3·13)",
-                   "同じ b/a での非減衰系 (ζ = 0) (3·12)–(3·13)"),
-    "t_limit": ("κ₂ over ζ_q for large ζ (3·14)", "ζ が大きいときの κ₂/ζ_q (3·14)"),
-    "t_laplace": ("Laplace transform of the response to the half-sine force (4·1)",
-                  "正弦半波の力に対する応答のラプラス変換 (4·1)"),
-    "t_djk": ("Response constants D, J, K (4·2)", "応答の定数 D, J, K (4·2)"),
-    "t_accel": ("Sprung-mass acceleration ẋ₂ (4·3)–(4·4)", "ばね上加速度 ẋ₂ (4·3)–(4·4)"),
-    # notes next to an equation
-    "n_off": ("regulator off (b/a = 0): every gain is 0 and the equations describe the "
-              "passive system",
-              "レギュレータ オフ (b/a = 0): フィードバック係数はすべて 0 で、各式は原系を表す"),
-    "n_R2_inf": ("ζ = 0: c = 0, so R₂ is unbounded; ζR₂ = R₃ stays finite (2·14)",
-                 "ζ = 0 では c = 0 のため R₂ は発散する。ζR₂ = R₃ は有限 (2·14)"),
-    "n_zeta0_P": ("at ζ = 0, ζ(R₂ − 1) and ζ(R₂ − R₁) both equal ζR₂ (2·14)",
-                  "ζ = 0 では ζ(R₂ − 1), ζ(R₂ − R₁) はいずれも ζR₂ に等しい (2·14)"),
-    "n_F0": ("at ζ = 0, F(0) = R₁² − 1 = β (2·15)", "ζ = 0 では F(0) = R₁² − 1 = β (2·15)"),
-    "n_posdef": ("q and |P| are positive: P is positive definite (2·11)–(2·23)",
-                 "q と |P| が正: P は正定 (2·11)–(2·23)"),
-    "n_P_zero": ("b/a = 0: P = 0 (no control)", "b/a = 0: P = 0 (制御なし)"),
-    "n_kappa2_inf": ("c = 2ζmω = 0 at ζ = 0: κ₂ is unbounded",
-                     "ζ = 0 では c = 2ζmω = 0 のため κ₂ は発散する"),
-    "n_under": ("underdamped: a complex pair", "不足減衰: 共役複素根"),
-    "n_critdamped": ("critically damped: a double real pole", "臨界減衰: 実の重根"),
-    "n_over": ("overdamped: two real poles; the slow one from λ₁λ₂ = ω²R₁, without "
-               "cancellation",
-               "過減衰: 相異なる二つの実根。遅い根は λ₁λ₂ = ω²R₁ から桁落ちなく求める"),
-    "n_never": ("ζ = 0: the poles never turn real (ζ_q stays below 1/√2, (3·12))",
-                "ζ = 0: 特性根は実根にならない (ζ_q は 1/√2 未満, (3·12))"),
-    "n_already": ("ζ ≥ 1: the passive poles are already real", "ζ ≥ 1: 原系の根が既に実根"),
-    "n_no_fdq": ("not underdamped ((ζR₂)² ≥ R₁): no damped oscillation",
-                 "不足減衰でない ((ζR₂)² ≥ R₁): 減衰振動しない"),
-    "n_undamped": ("the same b/a applied to the undamped passive system; ζ_q tends to 1/√2 "
-                   "as b/a grows",
-                   "同じ b/a を非減衰の原系に適用した場合。b/a を大きくすると ζ_q → 1/√2"),
-    "n_limit_zeta0": ("not defined at ζ = 0 (c = 0)", "ζ = 0 では定義されない (c = 0)"),
-    "n_D0": ("D = 0 (ζ = 0 and b/a = 0): K and ZΩ/(2Dm) are unbounded; the response is the "
-             "limit D → 0",
-             "D = 0 (ζ = 0 かつ b/a = 0): K と ZΩ/(2Dm) は発散し、応答は D → 0 の極限で求める"),
-    "n_Jcrit": ("critically damped (J = 0): (4·3) is taken in the limit J → 0",
-                "臨界減衰 (J = 0): (4·3) は J → 0 の極限で求める"),
-    "n_Jover": ("J = iμ: cos Jt and sin(Jt)/J become cosh μt and sinh(μt)/μ",
-                "J = iμ: cos Jt, sin(Jt)/J は cosh μt, sinh(μt)/μ になる"),
-    "n_S": ("S = 0 until the pulse ends (t ≤ τ), then 1 (4·4); (4·3) is printed for an "
-            "underdamped loop",
-            "S はパルス終了 (t ≤ τ) まで 0、その後 1 (4·4)。(4·3) は不足減衰の場合の式"),
-    "n_coef13": ("the coefficient of the first and the third term of (4·3)",
-                 "(4·3) の第一項と第三項の係数"),
-    "n_coef2": ("the coefficient of the second term of (4·3)", "(4·3) の第二項の係数"),
-    # erratum notes: {label}, {printed}, {correct}, {why}
-    "erratum_md": ("**Erratum {label}.** Printed: {printed}; correct: {correct}. {why}",
-                   "**正誤 {label}** 印刷: {printed}、正しくは {correct}。{why}"),
-    "erratum_text": ("Erratum {label}: printed {printed}; correct {correct}. {why}",
-                     "正誤 {label}: 印刷 {printed}、正しくは {correct}。{why}"),
-}
-
-
-def _tr(lang: str, key: str) -> str:
-    """``key`` in ``lang``; any language but "ja" reads English."""
-    return TEXT[key][1 if lang == "ja" else 0]
+__all__ = ["ERRATA", "equations_markdown", "equations_text"]
 
 
 # ------------------------------------------------------------------------------ errata
@@ -123,32 +38,27 @@ def _tr(lang: str, key: str) -> str:
 class Erratum:
     """One row of docs/errata.md: the printed and the correct form, and why."""
 
-    label: tuple[str, str]     #: where, (English, Japanese)
+    label: str                 #: where: an i18n key
     printed_tex: str
     correct_tex: str
     printed_text: str
     correct_text: str
-    why: tuple[str, str]       #: one short reason, (English, Japanese)
+    why: str                   #: one short reason: an i18n key
 
 
 #: The rows of docs/errata.md's table, keyed by its first column.
 ERRATA: dict[str, Erratum] = {
     "(2·8), (2·10)": Erratum(
-        ("(2·8), (2·10)", "(2·8), (2·10)"),
+        "eq_err_R2_label",
         r"R_2 = \sqrt{1 + \frac{b}{am^2} + \frac{1}{2\zeta^2}}"
         r"\left(\sqrt{1 + \frac{b}{am^2}} - 1\right)",
         r"R_2 = \sqrt{1 + \frac{b}{am^2} + \frac{1}{2\zeta^2}"
         r"\left(\sqrt{1 + \frac{b}{am^2}} - 1\right)} = \sqrt{R_1^2 + \frac{R_1 - 1}{2\zeta^2}}",
         "R₂ = √(1 + b/(am²) + 1/(2ζ²))·(√(1 + b/(am²)) − 1)",
         "R₂ = √(1 + b/(am²) + (√(1 + b/(am²)) − 1)/(2ζ²)) = √(R₁² + (R₁ − 1)/(2ζ²))",
-        ("The radical covers the product: only then is w = 2am²ζω(R₂ − 1) the positive root "
-         "of the (2,2) entry of (2·5), w² + 4ζωam²w − am²(2v + 4bζ²ω²) = 0; R₃ = ζR₂ of "
-         "(2·20) agrees.",
-         "根号は積全体にかかる。そのときに限り w = 2am²ζω(R₂ − 1) が (2·5) の (2,2) 成分 "
-         "w² + 4ζωam²w − am²(2v + 4bζ²ω²) = 0 の正の根になる。(2·20) の R₃ = ζR₂ も"
-         "これと一致する。")),
+        "eq_err_R2_why"),
     "(2·9), expanded form": Erratum(
-        ("(2·9), expanded form", "(2·9) の展開形"),
+        "eq_err_q_label",
         r"q = 2am^2\zeta\omega^3\sqrt{1 + \tfrac{b}{am^2}}\left(\sqrt{1 + \tfrac{b}{am^2}"
         r" + \tfrac{1}{2\zeta^2}}\left(\sqrt{1 + \tfrac{b}{am^2}} - 1\right)"
         r" - \sqrt{1 + \tfrac{b}{am^2}}\right)",
@@ -159,108 +69,85 @@ ERRATA: dict[str, Erratum] = {
         " − √(1 + b/(am²)))",
         "q = 2am²ζω³√(1 + b/(am²))·(√(1 + b/(am²) + (√(1 + b/(am²)) − 1)/(2ζ²))"
         " − √(1 + b/(am²))) = 2am²ζω³R₁(R₂ − R₁)",
-        ("The same misplaced radical as R₂ in (2·8), (2·10); the short form "
-         "2am²ζω³R₁(R₂ − R₁) is right.",
-         "(2·8), (2·10) の R₂ と同じく根号の範囲の誤り。短い形 2am²ζω³R₁(R₂ − R₁) は正しい。")),
+        "eq_err_q_why"),
     "(3·2), symbol list": Erratum(
-        ("(3·2), symbol list", "(3·2), 記号表"),
+        "eq_err_k2_label",
         r"k_1\ [\mathrm{N\,s/m}]",
         r"k_2\ [\mathrm{N\,s/m}]",
         "k₁ [N·s/m]",
         "k₂ [N·s/m]",
-        ("The symbol list names k₁ twice; the velocity gain is k₂ of (3·1), (3·2).",
-         "記号表で k₁ が二度現れる。速度のフィードバック係数は (3·1), (3·2) の k₂ である。")),
+        "eq_err_k2_why"),
     "(2·13)": Erratum(
-        ("(2·13)", "(2·13)"),
+        "eq_err_F_label",
         r"F = \frac{q\omega - v^2}{(am^2\omega^2)^2}",
         r"F = \frac{qw - v^2}{(am^2\omega^2)^2} = \frac{\lvert P\rvert}{(am^2\omega^2)^2}",
         "F = (qω − v²)/(am²ω²)²",
         "F = (qw − v²)/(am²ω²)² = |P|/(am²ω²)²",
-        ("|P| = qw − v²; the right-hand side 4ζ²R₁(R₂ − R₁)(R₂ − 1) − (R₁ − 1)² follows only "
-         "with w.",
-         "|P| = qw − v² であり、右辺 4ζ²R₁(R₂ − R₁)(R₂ − 1) − (R₁ − 1)² は w のときにのみ"
-         "得られる。")),
+        "eq_err_F_why"),
     "(3·5)": Erratum(
-        ("(3·5)", "(3·5)"),
+        "eq_err_Aq_label",
         r"A_q = \begin{pmatrix} -\omega^2 - \frac{0}{am^2} & -2\zeta\omega - \frac{1}{am^2}"
         r"\end{pmatrix}",
         r"A_q = \begin{pmatrix} 0 & 1 \\ -\omega^2 - \frac{v}{am^2} & "
         r"-2\zeta\omega - \frac{w}{am^2} \end{pmatrix}",
         "A_q = (−ω² − 0/(am²), −2ζω − 1/(am²))",
         "A_q = [[0, 1], [−ω² − v/(am²), −2ζω − w/(am²)]]",
-        ("A_q = A − BR⁻¹BᵀP with BᵀP = (v, w)/m: the first row (0, 1) is lost and v, w are "
-         "misread as 0, 1.",
-         "A_q = A − BR⁻¹BᵀP, BᵀP = (v, w)/m。第一行 (0, 1) が欠け、v, w が 0, 1 と"
-         "誤読されている。")),
+        "eq_err_Aq_why"),
     "(3·9), last form": Erratum(
-        ("(3·9), last form", "(3·9) 最後の形"),
+        "eq_err_zq_label",
         r"\zeta_q = \sqrt{1 + \kappa_1 + \frac{1}{2\zeta^2}\left(1 - \frac{1}{\kappa_1}"
         r"\right)}\,\zeta",
         r"\zeta_q = \sqrt{1 + \kappa_1 + \frac{1}{2\zeta^2}\left(1 - \frac{1}{1 + \kappa_1}"
         r"\right)}\,\zeta",
         "ζ_q = √(1 + κ₁ + (1/(2ζ²))(1 − 1/κ₁))·ζ",
         "ζ_q = √(1 + κ₁ + (1/(2ζ²))(1 − 1/(1 + κ₁)))·ζ",
-        ("ζ_q² = ζ²R₂²/R₁ = ζ²(R₁ + (R₁ − 1)/(2ζ²R₁)) and (R₁ − 1)/R₁ = 1 − 1/(1 + κ₁); "
-         "(3·12) prints this factor correctly.",
-         "ζ_q² = ζ²R₂²/R₁ = ζ²(R₁ + (R₁ − 1)/(2ζ²R₁)) かつ (R₁ − 1)/R₁ = 1 − 1/(1 + κ₁)。"
-         "(3·12) ではこの因子が正しく印刷されている。")),
+        "eq_err_zq_why"),
     "(3·13), last form": Erratum(
-        ("(3·13), last form", "(3·13) 最後の形"),
+        "eq_err_fdq0_label",
         r"f_{dq} = \sqrt{\frac{\kappa_1}{2}}\,f_n",
         r"f_{dq} = \sqrt{\frac{1 + R_1}{2}}\,f_n = \sqrt{1 + \frac{\kappa_1}{2}}\,f_n",
         "f_dq = √(κ₁/2)·f_n",
         "f_dq = √((1 + R₁)/2)·f_n = √(1 + κ₁/2)·f_n",
-        ("(1 + R₁)/2 = (2 + κ₁)/2 = 1 + κ₁/2; the middle form is right.",
-         "(1 + R₁)/2 = (2 + κ₁)/2 = 1 + κ₁/2。中間の形は正しい。")),
+        "eq_err_fdq0_why"),
     "(3·14)": Erratum(
-        ("(3·14)", "(3·14)"),
+        "eq_err_limit_label",
         r"\frac{\kappa_2}{\zeta_q} = \sqrt{\frac{R_1}{\zeta}}\left(1 - \frac{1}{R_2}\right)",
         r"\frac{\kappa_2}{\zeta_q} = \frac{\sqrt{R_1}}{\zeta}\left(1 - \frac{1}{R_2}\right)",
         "κ₂/ζ_q = √(R₁/ζ)·(1 − 1/R₂)",
         "κ₂/ζ_q = (√R₁/ζ)·(1 − 1/R₂)",
-        ("κ₂/ζ_q = (R₂ − 1)√R₁/(ζR₂); the limit 0 is unaffected.",
-         "κ₂/ζ_q = (R₂ − 1)√R₁/(ζR₂)。極限値 0 は変わらない。")),
+        "eq_err_limit_why"),
     "(4·1), 2nd row": Erratum(
-        ("(4·1), 2nd row", "(4·1) 2 行目"),
+        "eq_err_X2_label",
         r"X_2(s) = \cdots\frac{s}{s + (\pi/\tau)^2}\left(1 + e^{-\tau s}\right)",
         r"X_2(s) = \cdots\frac{s}{s^2 + (\pi/\tau)^2}\left(1 + e^{-\tau s}\right)",
         "X₂(s) = …·s/(s + (π/τ)²)·(1 + exp(−τs))",
         "X₂(s) = …·s/(s² + (π/τ)²)·(1 + exp(−τs))",
-        ("X₂ = sX₁, and the half-sine's transform has s² + (π/τ)².",
-         "X₂ = sX₁ であり、正弦半波の変換は s² + (π/τ)² を含む。")),
+        "eq_err_X2_why"),
     "(4·2), J": Erratum(
-        ("(4·2), J", "(4·2) J"),
+        "eq_err_J_label",
         r"J = \sqrt{-\left(\zeta\omega + \frac{w}{2am^2}\right)^2 + \omega^2 + \frac{v}{2am^2}}",
         r"J = \sqrt{-\left(\zeta\omega + \frac{w}{2am^2}\right)^2 + \omega^2 + \frac{v}{am^2}}"
         r" = \sqrt{\omega^2 R_1 - D^2}",
         "J = √(−(ζω + w/(2am²))² + ω² + v/(2am²))",
         "J = √(−(ζω + w/(2am²))² + ω² + v/(am²)) = √(ω²R₁ − D²)",
-        ("The characteristic polynomial is s² + (2ζω + w/(am²))s + ω² + v/(am²) (3·4); the "
-         "printed second form √(ω²R₁ − (ζωR₂)²) is right.",
-         "特性多項式は s² + (2ζω + w/(am²))s + ω² + v/(am²) (3·4)。印刷の二番目の形 "
-         "√(ω²R₁ − (ζωR₂)²) は正しい。")),
+        "eq_err_J_why"),
     "(4·2), K": Erratum(
-        ("(4·2), K", "(4·2) K"),
+        "eq_err_K_label",
         r"K = \cdots = \frac{\omega_{dq}^2 - \omega_{in}^2}{2\omega\zeta_q\sqrt{R_1}}",
         r"K = \frac{\omega^2 R_1 - \omega_{in}^2}{2\zeta\omega R_2}"
         r" = \frac{\omega_q^2 - \omega_{in}^2}{2\omega\zeta_q\sqrt{R_1}}",
         "K = … = (ω_dq² − ω_in²)/(2ωζ_q√R₁)",
         "K = (ω²R₁ − ω_in²)/(2ζωR₂) = (ω_q² − ω_in²)/(2ωζ_q√R₁)",
-        ("ω²R₁ = ω_q², not ω_dq² = ω_q²(1 − ζ_q²).",
-         "ω²R₁ は ω_q² であり、ω_dq² = ω_q²(1 − ζ_q²) ではない。")),
+        "eq_err_K_why"),
     "(4·3), 3rd term": Erratum(
-        ("(4·3), 3rd term", "(4·3) 第 3 項"),
+        "eq_err_accel_label",
         r"-\frac{\pi/\tau}{K^2 + (\pi/\tau)^2}\left\{e^{-Dt}\cos Jt"
         r" + S e^{-D(t-\tau)}\cos J(t-\tau)\right\}",
         r"-\frac{(\pi/\tau)^2}{K^2 + (\pi/\tau)^2}\left\{e^{-Dt}\cos Jt"
         r" + S e^{-D(t-\tau)}\cos J(t-\tau)\right\}",
         "−((π/τ)/(K² + (π/τ)²))·{exp(−Dt)·cos Jt + S·exp(−D(t − τ))·cos J(t − τ)}",
         "−((π/τ)²/(K² + (π/τ)²))·{exp(−Dt)·cos Jt + S·exp(−D(t − τ))·cos J(t − τ)}",
-        ("Partial fractions of s²/((s² + 2Ds + ω_q²)(s² + Ω²)) give −Ω²/(2D(K² + Ω²)) for "
-         "(s + D)/((s + D)² + J²); only then is ẋ₂(0) = 0, as f(0) = 0 and x(0) = 0 require.",
-         "s²/((s² + 2Ds + ω_q²)(s² + Ω²)) の部分分数展開で (s + D)/((s + D)² + J²) の係数は "
-         "−Ω²/(2D(K² + Ω²))。このときに限り、f(0) = 0, x(0) = 0 から要求される ẋ₂(0) = 0 "
-         "が成り立つ。")),
+        "eq_err_accel_why"),
 }
 
 
@@ -365,13 +252,13 @@ class _Line:
     tex: str
     text: str
     tag: str = ""              #: the paper's equation number, e.g. "2·10"
-    note: str | None = None    #: a TEXT key, shown after the equation
+    note: str | None = None    #: an i18n key without "eq_", shown after the equation
 
 
 @dataclass(frozen=True)
 class _Section:
     key: str
-    title: str                 #: a TEXT key
+    title: str                 #: an i18n key without "eq_"
     symbolic: list[_Line]
     substituted: list[_Line]
     errata: tuple[str, ...] = field(default=())
@@ -742,16 +629,16 @@ def _display(tex: str, tag: str = "") -> str:
 
 
 def _erratum_md(key: str, lang: str) -> str:
-    e, i = ERRATA[key], 1 if lang == "ja" else 0
-    return "> " + _tr(lang, "erratum_md").format(
-        label=_md(e.label[i]), printed="$" + e.printed_tex + "$",
-        correct="$" + e.correct_tex + "$", why=_md(e.why[i]))
+    e = ERRATA[key]
+    return "> " + tr(lang, "eq_erratum_md").format(
+        label=_md(tr(lang, e.label)), printed="$" + e.printed_tex + "$",
+        correct="$" + e.correct_tex + "$", why=_md(tr(lang, e.why)))
 
 
 def _erratum_text(key: str, lang: str) -> str:
-    e, i = ERRATA[key], 1 if lang == "ja" else 0
-    return _tr(lang, "erratum_text").format(label=e.label[i], printed=e.printed_text,
-                                            correct=e.correct_text, why=e.why[i])
+    e = ERRATA[key]
+    return tr(lang, "eq_erratum_text").format(label=tr(lang, e.label), printed=e.printed_text,
+                                              correct=e.correct_text, why=tr(lang, e.why))
 
 
 def equations_markdown(params: dict, lang: str = "en") -> str:
@@ -780,13 +667,13 @@ def equations_markdown(params: dict, lang: str = "en") -> str:
     """
     n = _numbers(params)
     tex = n.tex()
-    parts = [_md(_tr(lang, "intro"))]
+    parts = [_md(tr(lang, "eq_intro"))]
     for sec in _sections(n):
-        parts.append("### " + _md(_tr(lang, sec.title)))
+        parts.append("### " + _md(tr(lang, "eq_" + sec.title)))
         for line in sec.symbolic + sec.substituted:
             parts.append(_display(line.tex % tex, line.tag))
             if line.note:
-                parts.append(_md(_tr(lang, line.note)))
+                parts.append(_md(tr(lang, "eq_" + line.note)))
         parts += [_erratum_md(key, lang) for key in sec.errata]
     return "\n\n".join(parts) + "\n"
 
@@ -824,10 +711,11 @@ def equations_text(params: dict, lang: str = "en") -> list[dict]:
         out = []
         for line in group:
             text = line.text % values + (f"  ({line.tag})" if line.tag else "")
-            out.append(text + (" — " + _tr(lang, line.note) if line.note else ""))
+            out.append(text + (" — " + tr(lang, "eq_" + line.note) if line.note else ""))
         return "\n".join(out)
 
-    return [{"key": sec.key, "title": _tr(lang, sec.title), "symbolic": lines(sec.symbolic),
+    return [{"key": sec.key, "title": tr(lang, "eq_" + sec.title),
+             "symbolic": lines(sec.symbolic),
              "substituted": lines(sec.substituted),
              "erratum": "\n".join(_erratum_text(k, lang) for k in sec.errata) or None,
              "errata": list(sec.errata)}

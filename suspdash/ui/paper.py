@@ -12,8 +12,8 @@ Every sweep is one vectorised core call: the b/a sweep (Figs. 2-1, 3-1, 3-2,
 Fig. 3-7 ζ (:func:`suspdash.regulate_zeta`); Figs. 4-2…4-7 are the six cases
 of Table 4-1 with the current m, f_n, ζ and Z.
 
-Every user-visible string is in :data:`TEXT` (English and Japanese, the same
-keys); formulas, which are symbols only and the same in both languages, are in
+Every user-visible string is in :data:`suspdash.ui.i18n.TEXT` (keys ``p_…``);
+formulas, which are symbols only and the same in both languages, are in
 :data:`EQUATIONS`.
 """
 
@@ -49,9 +49,10 @@ from .figures import (
     pack,
 )
 from .format import fmt
+from .i18n import strings
 from .urlstate import PRESETS
 
-__all__ = ["EQUATIONS", "PAPER_KEYS", "TEXT", "ZETA_SWEEP", "PaperFigure", "paper_figures",
+__all__ = ["EQUATIONS", "PAPER_KEYS", "ZETA_SWEEP", "PaperFigure", "paper_figures",
            "paper_graph_id"]
 
 #: The paper's figures, in its order (Fig. 4-1, the input pulse, is drawn in every 4-x).
@@ -115,215 +116,6 @@ EQUATIONS = {
     "4": "(4·1) X(s) = L[x(t)], f(t) = Z sin(πt/τ) (0 ≤ t ≤ τ); (4·2) D = ζωR₂, "
          "J = √(ω²R₁ − D²), K = (ω²R₁ − (π/τ)²)/(2D); (4·3) ẋ₂(t); "
          "(4·4) S = 0 (t ≤ τ), 1 (t > τ).",
-}
-
-#: Every user-visible string, English and Japanese, with the same keys. Paper symbols
-#: (ζ, κ₁, b/a, f_q, …) and units are the same in both languages.
-TEXT: dict[str, dict[str, str]] = {
-    "en": {
-        "fig": "Fig. {key}  {what}",
-        # titles
-        "t_2-1": "v, w against b/a (2·7), (2·8)",
-        "t_3-1": "Root locus over b/a (3·6)",
-        "t_3-2": "f_q, ζ_q against κ₁ (3·8), (3·9)",
-        "t_3-3": "f_q, ζ_q, f_dq against b/a (3·8)–(3·10)",
-        "t_3-4": "κ₂ against κ₁: a hyperbola (3·11)",
-        "t_3-5": "κ₁, κ₂ against b/a (3·3)",
-        "t_3-6": "ζ_q of the undamped system, ζ = 0 (3·12)",
-        "t_3-7": "κ₂, ζ_q against ζ at b/a = {ba} kg² (3·3), (3·9)",
-        "t_4": "Acceleration ẋ₂: b/a = {ba} kg², f_in = {f_in} Hz (4·3)",
-        # axes
-        "ax_ba": "weight ratio b/a [kg²]",
-        "ax_v": "v [s/m²]",
-        "ax_w": "w [s²/m²]",
-        "ax_re": "real part Re λ [rad/s]",
-        "ax_im": "imaginary part Im λ [rad/s]",
-        "ax_kappa": "gain multipliers κ₁, κ₂ [–]",
-        "ax_kappa1": "stiffness multiplier κ₁ [–]",
-        "ax_kappa2": "damping multiplier κ₂ [–]",
-        "ax_freq": "f_q, f_dq [Hz]",
-        "ax_zq": "damping ratio ζ_q [–]",
-        "ax_zq_short": "ζ_q [–]",
-        "ax_fq_short": "f_q [Hz]",
-        "ax_kappa2_short": "κ₂ [–]",
-        "ax_zeta": "passive damping ratio ζ [–]",
-        "ax_t": "time t [s]",
-        "ax_acc": "acceleration ẋ₂ [m/s²]",
-        # traces
-        "v": "v (2·7)",
-        "w": "w (2·8)",
-        "branch1": "branch λ₁",
-        "branch2": "branch λ₂",
-        "passive_poles": "passive (b/a = 0)",
-        "current_poles": "current b/a",
-        "double_pole": "critical b/a (3·7)",
-        "f_q": "f_q (3·8)",
-        "f_dq": "f_dq (3·10)",
-        "zeta_q": "ζ_q (3·9)",
-        "kappa1": "κ₁ = k₁/k (3·3)",
-        "kappa2": "κ₂ = k₂/c (3·3)",
-        "hyperbola": "branch of (3·11), b/a ≥ 0",
-        "asymptote": "45° asymptote κ₂ = κ₁ + 1/(4ζ²)",
-        "zq_undamped": "ζ_q at ζ = 0 (3·12)",
-        "regulated": "with regulator",
-        "regulated_off": "with regulator (off: b/a = 0)",
-        "uncontrolled": "uncontrolled (b/a = 0)",
-        "current_ba": "current b/a = {ba} kg²",
-        "current_zeta": "current ζ = {zeta}",
-        # hover
-        "h_current": "current",
-        "h_passive": "passive pole",
-        "h_double": "double pole",
-        # lines and notes
-        "critical": "critical b/a",
-        "current": "current",
-        "limit": "limit 1/√2 ≈ 0.7071 (b/a → ∞)",
-        "zq_one": "ζ_q = 1: critically damped",
-        "zq_passive": "ζ_q = ζ (no control)",
-        "pulse": "half-sine force, τ = {tau} s",
-        "k2_unbounded": "κ₂ unbounded at ζ = 0: c = 2ζmω = 0",
-        "k2_zero": "regulator off (b/a = 0): κ₂ = 0 for every ζ",
-        "off_view": "λ₂ = {lam} rad/s (off view)",
-        # captions
-        "c_2-1": "{eq} Values for a = 1 N⁻²s⁻¹ (P scales with a, the gains do not); the "
-                 "printed (2·8) and (2·10) misplace R₂'s radical, R₂ is as derived "
-                 "(docs/errata.md). {now}",
-        "c_2-1_now": "At the current b/a = {ba} kg²: v = {v} s/m², w = {w} s²/m².",
-        "c_3-1": "{eq} As b/a grows the poles leave the passive pair; Im λ₁ rises while "
-                 "R₁ < 1/(4ζ²) (only if ζ < 1/2), then falls to 0 at the critical b/a, "
-                 "beyond which both poles are real. {crit} Equal scales on both axes.",
-        "c_3-1_crit": "Here the critical b/a is {ba} kg² (double pole λ = {lam} rad/s).",
-        "c_3-1_outside": "Here the critical b/a is {ba} kg², outside the range shown.",
-        "c_3-1_never": "At ζ = 0 the poles never turn real.",
-        "c_3-1_zero": "At ζ ≥ 1 the poles are real from b/a = 0.",
-        "c_3-2": "{eq} κ₁ over the b/a range 1…10¹⁰ kg² for m = {m} kg; f_q does not depend "
-                 "on ζ. The printed last form of (3·9) has 1 − 1/κ₁ for 1 − 1/(1 + κ₁) "
-                 "(docs/errata.md). {now}",
-        "c_3-2_now": "At the current b/a: κ₁ = {k1}, f_q = {fq} Hz, ζ_q = {zq}.",
-        "c_3-3": "{eq} f_dq is 0 from the critical b/a on (ζ_q ≥ 1). {now}",
-        "c_3-3_now": "At the current b/a = {ba} kg²: f_q = {fq} Hz, ζ_q = {zq}, "
-                     "f_dq = {fdq} Hz.",
-        "c_3-4": "{eq} For ζ = {zeta}: (1/(2ζ²))(1 + 1/(8ζ²)) = {rhs}, and the asymptote "
-                 "passes through (0, 1/(4ζ²)) = (0, {c}) at 45° (equal scales). {now}",
-        "c_3-4_zero": "{eq} At ζ = 0, c = 2ζmω = 0 and κ₂ = k₂/c is unbounded: there is no "
-                      "curve (ζR₂ stays finite, (2·14)).",
-        "c_3-4_now": "Current point: κ₁ = {k1}, κ₂ = {k2}.",
-        "c_3-5": "{eq} Both grow with b/a, as v and w do (Fig. 2-1). {now}",
-        "c_3-5_now": "At the current b/a = {ba} kg²: κ₁ = {k1}, κ₂ = {k2}.",
-        "c_3-6": "{eq} The passive system without damping (ζ = 0, m = {m} kg; f_n does not "
-                 "enter); ζ_q stays below 1/√2 for every b/a. {now}",
-        "c_3-6_now": "At the current b/a = {ba} kg²: ζ_q = {zq}.",
-        "c_3-7": "{eq} κ₁ = {k1} and f_q = {fq} Hz do not depend on ζ; κ₂ falls and ζ_q "
-                 "rises with ζ. At the current ζ = {zeta}: κ₂ = {k2}, ζ_q = {zq}.",
-        "c_4": "{eq} The third term's factor is (π/τ)², not π/τ (docs/errata.md). Table 4-1: "
-               "b/a = {ba} kg², f_in = {f_in} Hz (τ = {tau} s), with the current m = {m} kg, "
-               "f_n = {f_n} Hz, ζ = {zeta}, Z = {Z} N. Peak |ẋ₂|: {pc} m/s² with the "
-               "regulator, {pu} m/s² uncontrolled.",
-        "c_4_off": " Table 4-1 prints b/a = 0 for Fig. 4-5, so both curves coincide "
-                   "(docs/errata.md).",
-        "c_off": "The regulator is off (b/a = 0).",
-        # columns
-        "col_regulated": "ẋ₂ with regulator [m/s²]",
-        "col_uncontrolled": "ẋ₂ uncontrolled [m/s²]",
-    },
-    "ja": {
-        "fig": "図{key}  {what}",
-        "t_2-1": "b/a に対する v, w (2·7), (2·8)",
-        "t_3-1": "b/a に対する根軌跡 (3·6)",
-        "t_3-2": "κ₁ に対する f_q, ζ_q (3·8), (3·9)",
-        "t_3-3": "b/a に対する f_q, ζ_q, f_dq (3·8)–(3·10)",
-        "t_3-4": "κ₁ に対する κ₂: 双曲線 (3·11)",
-        "t_3-5": "b/a に対する κ₁, κ₂ (3·3)",
-        "t_3-6": "非減衰系 (ζ = 0) の ζ_q (3·12)",
-        "t_3-7": "b/a = {ba} kg² での ζ に対する κ₂, ζ_q (3·3), (3·9)",
-        "t_4": "ばね上加速度 ẋ₂: b/a = {ba} kg², f_in = {f_in} Hz (4·3)",
-        "ax_ba": "重み比 b/a [kg²]",
-        "ax_v": "v [s/m²]",
-        "ax_w": "w [s²/m²]",
-        "ax_re": "実部 Re λ [rad/s]",
-        "ax_im": "虚部 Im λ [rad/s]",
-        "ax_kappa": "倍率 κ₁、κ₂ [–]",
-        "ax_kappa1": "ばね定数倍率 κ₁ [–]",
-        "ax_kappa2": "減衰比倍率 κ₂ [–]",
-        "ax_freq": "f_q, f_dq [Hz]",
-        "ax_zq": "減衰比 ζ_q [–]",
-        "ax_zq_short": "ζ_q [–]",
-        "ax_fq_short": "f_q [Hz]",
-        "ax_kappa2_short": "κ₂ [–]",
-        "ax_zeta": "原系の減衰比 ζ [–]",
-        "ax_t": "時間 t [s]",
-        "ax_acc": "ばね上加速度 ẋ₂ [m/s²]",
-        "v": "v (2·7)",
-        "w": "w (2·8)",
-        "branch1": "λ₁ の軌跡",
-        "branch2": "λ₂ の軌跡",
-        "passive_poles": "原系 (b/a = 0)",
-        "current_poles": "現在の b/a",
-        "double_pole": "臨界 b/a (3·7)",
-        "f_q": "f_q (3·8)",
-        "f_dq": "f_dq (3·10)",
-        "zeta_q": "ζ_q (3·9)",
-        "kappa1": "κ₁ = k₁/k (3·3)",
-        "kappa2": "κ₂ = k₂/c (3·3)",
-        "hyperbola": "(3·11) の双曲線の一分支 (b/a ≥ 0)",
-        "asymptote": "45° の漸近線 κ₂ = κ₁ + 1/(4ζ²)",
-        "zq_undamped": "ζ = 0 での ζ_q (3·12)",
-        "regulated": "レギュレータ付き",
-        "regulated_off": "レギュレータ付き (オフ: b/a = 0)",
-        "uncontrolled": "制御なし (b/a = 0)",
-        "current_ba": "現在の b/a = {ba} kg²",
-        "current_zeta": "現在の ζ = {zeta}",
-        "h_current": "現在値",
-        "h_passive": "原系の特性根",
-        "h_double": "重根",
-        "critical": "臨界 b/a",
-        "current": "現在値",
-        "limit": "極限 1/√2 ≈ 0.7071 (b/a → ∞)",
-        "zq_one": "ζ_q = 1: 臨界減衰",
-        "zq_passive": "ζ_q = ζ (制御なし)",
-        "pulse": "正弦半波の入力 (τ = {tau} s)",
-        "k2_unbounded": "ζ = 0 では κ₂ は無限大: c = 2ζmω = 0",
-        "k2_zero": "レギュレータ オフ (b/a = 0): 全ての ζ で κ₂ = 0",
-        "off_view": "λ₂ = {lam} rad/s (表示範囲外)",
-        "c_2-1": "{eq} a = 1 N⁻²s⁻¹ の場合の値 (P は a に比例し、ゲインは a によらない)。"
-                 "印刷された (2·8)、(2·10) は R₂ の根号の範囲が誤っており、導出どおりの R₂ "
-                 "を用いる (正誤表 docs/errata.md)。{now}",
-        "c_2-1_now": "現在の b/a = {ba} kg² では v = {v} s/m²、w = {w} s²/m²。",
-        "c_3-1": "{eq} b/a と共に特性根は原系の位置から離れる。Im λ₁ は R₁ < 1/(4ζ²) の間 "
-                 "(ζ < 1/2 の場合のみ) 上昇した後に減少し、臨界 b/a で 0 となり、それを越えると"
-                 "両根とも実数になる。{crit}両軸は等尺。",
-        "c_3-1_crit": "この場合の臨界 b/a は {ba} kg² (重根 λ = {lam} rad/s)。",
-        "c_3-1_outside": "この場合の臨界 b/a は {ba} kg² で、表示範囲の外にある。",
-        "c_3-1_never": "ζ = 0 では特性根は実数にならない。",
-        "c_3-1_zero": "ζ ≥ 1 では b/a = 0 から特性根は実数。",
-        "c_3-2": "{eq} κ₁ の範囲は m = {m} kg で b/a = 1…10¹⁰ kg² に対応する。f_q は ζ に"
-                 "よらない。印刷された (3·9) の最後の形は 1 − 1/(1 + κ₁) が 1 − 1/κ₁ と"
-                 "なっている (正誤表 docs/errata.md)。{now}",
-        "c_3-2_now": "現在の b/a では κ₁ = {k1}、f_q = {fq} Hz、ζ_q = {zq}。",
-        "c_3-3": "{eq} 臨界 b/a 以上 (ζ_q ≥ 1) では f_dq = 0。{now}",
-        "c_3-3_now": "現在の b/a = {ba} kg² では f_q = {fq} Hz、ζ_q = {zq}、f_dq = {fdq} Hz。",
-        "c_3-4": "{eq} ζ = {zeta} では (1/(2ζ²))(1 + 1/(8ζ²)) = {rhs} であり、漸近線は "
-                 "(0, 1/(4ζ²)) = (0, {c}) を通る 45° の直線 (両軸は等尺)。{now}",
-        "c_3-4_zero": "{eq} ζ = 0 では c = 2ζmω = 0 のため κ₂ = k₂/c は無限大となり、曲線は"
-                      "描けない (ζR₂ は有限、(2·14))。",
-        "c_3-4_now": "現在点: κ₁ = {k1}、κ₂ = {k2}。",
-        "c_3-5": "{eq} κ₁、κ₂ とも b/a と共に増加し、v、w (図2-1) と同様に動く。{now}",
-        "c_3-5_now": "現在の b/a = {ba} kg² では κ₁ = {k1}、κ₂ = {k2}。",
-        "c_3-6": "{eq} 減衰のない原系 (ζ = 0、m = {m} kg。f_n にはよらない)。ζ_q は全ての "
-                 "b/a で 1/√2 未満。{now}",
-        "c_3-6_now": "現在の b/a = {ba} kg² では ζ_q = {zq}。",
-        "c_3-7": "{eq} κ₁ = {k1} と f_q = {fq} Hz は ζ によらない。ζ と共に κ₂ は減少し、"
-                 "ζ_q は増加する。現在の ζ = {zeta} では κ₂ = {k2}、ζ_q = {zq}。",
-        "c_4": "{eq} 第三項の係数は π/τ ではなく (π/τ)² (正誤表 docs/errata.md)。表4-1 の "
-               "b/a = {ba} kg²、f_in = {f_in} Hz (τ = {tau} s) に、現在の m = {m} kg、"
-               "f_n = {f_n} Hz、ζ = {zeta}、Z = {Z} N を用いる。|ẋ₂| の最大値は"
-               "レギュレータ付きで {pc} m/s²、制御なしで {pu} m/s²。",
-        "c_4_off": "表4-1 では図4-5 の b/a が 0 と印刷されているため、二本の曲線は一致する"
-                   " (正誤表 docs/errata.md)。",
-        "c_off": "レギュレータはオフ (b/a = 0)。",
-        "col_regulated": "ẋ₂ レギュレータ付き [m/s²]",
-        "col_uncontrolled": "ẋ₂ 制御なし [m/s²]",
-    },
 }
 
 
@@ -824,7 +616,7 @@ def paper_figures(params: dict, lang: str = "en") -> list[PaperFigure]:
     ParameterError
         If a parameter is out of the core's range.
     """
-    T = TEXT.get(lang, TEXT["en"])
+    T = strings(lang, "p_")
     core = _core(params)
     out = [_BUILDERS[key](core, T) if key in _BUILDERS else _fig_4(core, T, key)
            for key in PAPER_KEYS]
