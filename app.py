@@ -7,6 +7,7 @@ import os
 from dash import Dash
 
 from suspdash.ui.callbacks import register
+from suspdash.ui.i18n import tr
 from suspdash.ui.layout import build_layout
 from suspdash.ui.serving import Settings, harden
 
@@ -20,7 +21,7 @@ def create_app(settings: Settings | None = None) -> Dash:
     settings = Settings.from_env() if settings is None else settings
     app = Dash(
         __name__,
-        title="suspdash: LQ optimal suspension regulator",
+        title=tr("en", "page_title"),   # assets/suspdash.js follows the language
         update_title=None,
         compress=True,
         health_endpoint="health",

@@ -1,15 +1,18 @@
-"""English/日本語: every string exists in both languages, and the Japanese has no English left."""
+"""English/日本語: every string exists in both languages, and the Japanese has no English left;
+one table and one tr(), every key of it read somewhere and every key read defined."""
 
 from __future__ import annotations
 
+import ast
 import re
 import string
+from pathlib import Path
 
 import pytest
 
-from suspdash.ui import ids
+from suspdash.ui import design, i18n, ids, layout
 from suspdash.ui.callbacks import translate, update
-from suspdash.ui.i18n import TEXT, tr
+from suspdash.ui.i18n import TEXT, strings, tr
 from suspdash.ui.layout import build_layout
 from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_choices, parse_query
 
@@ -116,3 +119,143 @@ def test_both_languages_hold_the_same_numbers(key):
     en, ja = TEXT[key]
     numbers = lambda s: sorted(re.findall(r"\d+(?:\.\d+)?", s))  # noqa: E731
     assert numbers(en) == numbers(ja), key
+
+
+# ---------------------------------------------------------------- one table, one tr
+
+ROOT = Path(__file__).resolve().parent.parent
+TABLE = ROOT / "suspdash" / "ui" / "i18n.py"
+#: Every module of the app but the table itself.
+SOURCES = [p for p in sorted((ROOT / "suspdash").rglob("*.py")) if p != TABLE] + [ROOT / "app.py"]
+#: Modules that name the keys of one section without its prefix (paper.py's
+#: T = strings(lang, "p_"); equations.py's tr(lang, "eq_" + …) of its sections and notes).
+SHORT_NAMES = {ROOT / "suspdash" / "ui" / "paper.py": "p_",
+               ROOT / "suspdash" / "ui" / "equations.py": "eq_"}
+_JS_STRING = re.compile(r'"((?:[^"\\\n]|\\.)*)"|\'((?:[^\'\\\n]|\\.)*)\'')
+_JS_COMMENT = re.compile(r"^\s*//.*$|/\*.*?\*/", re.MULTILINE | re.DOTALL)
+
+
+def _tree(path: Path) -> ast.Module:
+    return ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+
+
+def _literals(tree: ast.AST) -> set[str]:
+    return {n.value for n in ast.walk(tree) if isinstance(n, ast.Constant)
+            and isinstance(n.value, str)}
+
+
+def _constant_keys(node: ast.AST) -> list[str]:
+    """The keys a key expression can take if it is spelled out (a literal, or a choice of
+    literals); [] when it is computed."""
+    if isinstance(node, ast.Constant) and isinstance(node.value, str):
+        return [node.value]
+    if isinstance(node, ast.IfExp):
+        return _constant_keys(node.body) + _constant_keys(node.orelse)
+    return []
+
+
+def _keys_read() -> set[str]:
+    """Every string that could be a key where it is read: the string literals of the app's
+    modules (with the section's prefix in the modules of SHORT_NAMES) and of assets/*.js."""
+    found = set()
+    for path in SOURCES:
+        literals = _literals(_tree(path))
+        found |= literals
+        if path in SHORT_NAMES:
+            found |= {SHORT_NAMES[path] + s for s in literals}
+    for path in sorted((ROOT / "assets").glob("*.js")):
+        code = _JS_COMMENT.sub("", path.read_text(encoding="utf-8"))
+        found |= {a or b for a, b in _JS_STRING.findall(code)}
+    return found
+
+
+def test_every_key_is_read_somewhere():
+    """A key built at run time is spelled out where it is chosen (design.FORM_NAMES,
+    design.BAND_KEYS, layout.FORM_LABELS …), so a key no literal names is dead."""
+    read = _keys_read()
+    dead = sorted(key for key in TEXT if key not in read)
+    assert not dead, f"keys of i18n.TEXT that nothing reads: {dead}"
+
+
+def test_every_key_read_is_defined():
+    missing = []
+    for path in SOURCES:
+        tree = _tree(path)
+        where = path.relative_to(ROOT)
+        for node in ast.walk(tree):
+            keys = []
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+                if node.func.id == "tr" and len(node.args) >= 2:
+                    keys = _constant_keys(node.args[1])
+                elif node.func.id == "strings" and len(node.args) >= 2:
+                    prefix = _constant_keys(node.args[1])
+                    assert prefix and any(k.startswith(prefix[0]) for k in TEXT), where
+            if path in SHORT_NAMES:
+                prefix = SHORT_NAMES[path]
+                if (isinstance(node, ast.Subscript) and isinstance(node.value, ast.Name)
+                        and node.value.id == "T"):                      # paper: T["…"]
+                    keys = [prefix + k for k in _constant_keys(node.slice)]
+                elif isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+                    if node.func.id == "_Section" and len(node.args) >= 2:   # its title
+                        keys = [prefix + k for k in _constant_keys(node.args[1])]
+                    elif node.func.id == "_Line":                       # its note
+                        keys = [prefix + k for kw in node.keywords if kw.arg == "note"
+                                for k in _constant_keys(kw.value)]
+            missing += [(str(where), node.lineno, k) for k in keys if k not in TEXT]
+    missing += [("design/layout", 0, k) for k in (*design.FORM_NAMES.values(),
+                                                  *design.BAND_KEYS.values(),
+                                                  *layout.FORM_LABELS.values()) if k not in TEXT]
+    assert not missing, missing
+
+
+def test_the_spelled_out_key_families_cover_their_choices():
+    from suspdash.comfort import COMFORT_BANDS
+    assert set(design.FORM_NAMES) == set(layout.FORM_LABELS) == set(design.FORMS)
+    assert set(design.BAND_KEYS) == {name for _, _, name in COMFORT_BANDS}
+
+
+def test_the_sections_are_merged_into_one_table_without_collisions():
+    sections = i18n._SECTIONS
+    assert [prefix for prefix, _ in sections] == ["", "p_", "eq_"]
+    assert len(TEXT) == sum(len(table) for _, table in sections)
+    for prefix, table in sections:
+        assert all(key.startswith(prefix) for key in table), prefix
+    # the live view's keys take neither prefix, so no key can be in two sections
+    assert not [k for k in sections[0][1] if k.startswith(("p_", "eq_"))]
+    with pytest.raises(ValueError, match="twice"):
+        i18n._merge((("", {"x": ("a", "b")}), ("", {"x": ("c", "d")})))
+    with pytest.raises(ValueError, match="prefix"):
+        i18n._merge((("", {"p_x": ("a", "b")}), ("p_", {"p_y": ("c", "d")})))
+
+
+def test_a_section_read_without_its_prefix_is_the_same_table():
+    for lang in ("en", "ja", "fr"):
+        paper = strings(lang, "p_")
+        assert paper["fig"] == tr(lang, "p_fig")
+        assert len(paper) == sum(k.startswith("p_") for k in TEXT)
+        assert strings(lang, "eq_")["intro"] == tr(lang, "eq_intro")
+
+
+def test_no_other_string_table_or_tr():
+    """Only i18n defines a string table, a tr, or picks a language's half of a pair."""
+    found = []
+    for path in SOURCES:
+        for node in ast.walk(_tree(path)):
+            if isinstance(node, ast.FunctionDef) and node.name in ("tr", "_tr"):
+                found.append((path.name, node.lineno, node.name))
+            elif isinstance(node, (ast.Assign, ast.AnnAssign)):
+                targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+                found += [(path.name, node.lineno, t.id) for t in targets
+                          if isinstance(t, ast.Name) and t.id == "TEXT"]
+            elif (isinstance(node, ast.Compare) and len(node.comparators) == 1
+                  and isinstance(node.comparators[0], ast.Constant)
+                  and node.comparators[0].value == "ja"):
+                found.append((path.name, node.lineno, "== 'ja'"))
+    assert not found, found
+
+
+def test_the_page_title_in_assets_is_the_tables():
+    """assets/suspdash.js sets document.title per language with the strings of page_title."""
+    js = (ROOT / "assets" / "suspdash.js").read_text(encoding="utf-8")
+    en, ja = TEXT["page_title"]
+    assert f'"{en}"' in js and f'"{ja}"' in js

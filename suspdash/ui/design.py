@@ -34,11 +34,13 @@ from .format import fmt, fmt_pole
 from .i18n import tr
 from .urlstate import DESIGN_DEFAULTS
 
-__all__ = ["BAND_KEYS", "DESIGN_DEFAULTS", "FORMS", "FREQS", "DesignView", "design_view",
-           "settle_line"]
+__all__ = ["BAND_KEYS", "DESIGN_DEFAULTS", "FORMS", "FORM_NAMES", "FREQS", "DesignView",
+           "design_view", "settle_line"]
 
 #: Cost formulations: (a) the paper's, (b) the true acceleration, (c) (b) plus stroke.
 FORMS = ("paper", "true", "stroke")
+#: The i18n key of each form's regulator, as legends and the readout table name it.
+FORM_NAMES = {"paper": "d_chosen_paper", "true": "d_chosen_true", "stroke": "d_chosen_stroke"}
 #: The i18n key of each ISO 2631-1 Annex C band (the names of suspdash.comfort.COMFORT_BANDS).
 BAND_KEYS = {"not_uncomfortable": "band_not_uncomfortable",
              "a_little_uncomfortable": "band_a_little_uncomfortable",
@@ -158,7 +160,7 @@ def _locus(s, sweep, paper_sweep, now, show_paper, zeta_min, t_s, lang) -> dict:
                          "showlegend": i == 0})
     for i in (0, 1):
         p = sweep.poles[:, i]
-        data.append({**_line(tr(lang, "d_chosen_" + now.form) if i == 0 else "", p.real,
+        data.append({**_line(tr(lang, FORM_NAMES[now.form]) if i == 0 else "", p.real,
                              p.imag, BLUE, 3, None, hover, customdata=SWEEP_BA),
                      "showlegend": i == 0})
     passive = regulate(s, 0.0).poles
@@ -232,7 +234,7 @@ def _frequency(s, k1, k2, paper, form, f_in, Z, show_paper, show_wk, lang) -> di
     if show_paper:
         data.append(_line(tr(lang, "d_paper"), f, np.abs(acceleration_response(
             s, f, float(paper.k1), float(paper.k2))), FAINT, 2.5, "dot", hover))
-    data.append(_line(tr(lang, "d_chosen_" + form), f, h_chosen, BLUE, 3, None, hover))
+    data.append(_line(tr(lang, FORM_NAMES[form]), f, h_chosen, BLUE, 3, None, hover))
     data.append(_line(tr(lang, "d_spectrum"), f, spectrum, ORANGE, 2, "dash",
                       "f = %{x:.4g} Hz<br>|F| = %{y:.4g} N·s", yaxis="y2"))
     layout = {
@@ -274,7 +276,7 @@ def _readouts(now, paper, s, rows, ba, form, lang) -> list:
              (now.poles, paper.poles, regulate(s, 0.0).poles)]
     return [html.Table(className="readout-table", id="design-readout", children=[
         html.Caption(tr(lang, "d_ro_caption", ba=fmt(ba))),
-        html.Thead(html.Tr([html.Th(""), html.Th(tr(lang, "d_chosen_" + form)),
+        html.Thead(html.Tr([html.Th(""), html.Th(tr(lang, FORM_NAMES[form])),
                             html.Th(tr(lang, "d_paper")), html.Th(tr(lang, "d_passive")),
                             html.Th("")])),
         html.Tbody([

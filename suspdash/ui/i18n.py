@@ -12,6 +12,10 @@ same in both. ``lang=ja`` in the link selects Japanese.
 - ``p_``: the paper's figures (:mod:`.paper` reads them through
   ``strings(lang, "p_")``, by the key without its prefix);
 - ``eq_``: the Equations panel and its errata (:mod:`.equations`).
+
+A key chosen at run time is spelled out in full where it is chosen (e.g.
+``design.FORM_NAMES``), so that tests/test_i18n.py finds every key in the
+source and fails on one that nothing reads.
 """
 
 from __future__ import annotations

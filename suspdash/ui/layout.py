@@ -40,6 +40,8 @@ LABELS = {
 SWEEP_SPEEDS = (("speed_slow", 0.05), ("speed_normal", 0.1), ("speed_fast", 0.2))
 SWEEP_TICK_MS = 200
 EXPORT_KINDS = (("csv", "export_csv"), ("json", "export_json"), ("html", "export_html"))
+#: The i18n key of each cost's choice label (design.FORMS).
+FORM_LABELS = {"paper": "d_form_paper", "true": "d_form_true", "stroke": "d_form_stroke"}
 
 
 def text(key: str, lang: str = "en", **props) -> html.Span:
@@ -213,7 +215,7 @@ def _design_tab() -> list:
 
 
 def form_options(lang: str) -> list[dict]:
-    return [{"label": tr(lang, f"d_form_{f}"), "value": f} for f in FORMS]
+    return [{"label": tr(lang, FORM_LABELS[f]), "value": f} for f in FORMS]
 
 
 def wk_options(lang: str) -> list[dict]:
