@@ -23,10 +23,20 @@ from .plotkit import BLACK, BLUE, GREEN, GREY, ORANGE, VERMILLION
 from .results import FREQS, SWEEP_BA, Bundle, DesignResults
 from .urlstate import DESIGN_DEFAULTS
 
-__all__ = ["DESIGN_DEFAULTS", "FORMS", "FREQS", "DesignView", "design_view", "settle_line"]
+__all__ = ["BAND_KEYS", "DESIGN_DEFAULTS", "FORMS", "FORM_NAMES", "FREQS", "DesignView",
+           "design_view", "settle_line"]
 
 #: Cost formulations: (a) the paper's, (b) the true acceleration, (c) (b) plus stroke.
 FORMS = ("paper", "true", "stroke")
+#: The i18n key of each form's regulator, as legends and the readout table name it.
+FORM_NAMES = {"paper": "d_chosen_paper", "true": "d_chosen_true", "stroke": "d_chosen_stroke"}
+#: The i18n key of each ISO 2631-1 Annex C band (the names of suspdash.comfort.COMFORT_BANDS).
+BAND_KEYS = {"not_uncomfortable": "band_not_uncomfortable",
+             "a_little_uncomfortable": "band_a_little_uncomfortable",
+             "fairly_uncomfortable": "band_fairly_uncomfortable",
+             "uncomfortable": "band_uncomfortable",
+             "very_uncomfortable": "band_very_uncomfortable",
+             "extremely_uncomfortable": "band_extremely_uncomfortable"}
 FAINT = "rgba(140,140,140,0.75)"
 SHADE = "rgba(213,94,0,0.10)"
 
@@ -61,11 +71,11 @@ def design_view(bundle: Bundle, lang: str = "en") -> DesignView:
         locus=_locus(d, show_paper, lang),
         accel=_waves(t, [(r_passive, "d_passive", GREY, 2.5, None),
                          *([(r_paper, "d_paper", FAINT, 2.5, "dot")] if show_paper else []),
-                         (r_chosen, "d_chosen_" + form, BLUE, 3, None)],
+                         (r_chosen, FORM_NAMES[form], BLUE, 3, None)],
                      "d_accel_title", "ẋ₂ [m/s²]", lang),
         weighted=_waves(t, [(c_passive, "d_passive", GREY, 2.5, None),
                             *([(c_paper, "d_paper", FAINT, 2.5, "dot")] if show_paper else []),
-                            (c_chosen, "d_chosen_" + form, BLUE, 3, None)],
+                            (c_chosen, FORM_NAMES[form], BLUE, 3, None)],
                         "d_weighted_title", "a_w(t) [m/s²]", lang, weighted=True),
         frequency=_frequency(d, show_paper, lang),
         readouts=_readouts(d, lang),
@@ -99,7 +109,7 @@ def _locus(d: DesignResults, show_paper: bool, lang: str) -> dict:
                          "showlegend": i == 0})
     for i in (0, 1):
         p = sweep.poles[:, i]
-        data.append({**_line(tr(lang, "d_chosen_" + now.form) if i == 0 else "", p.real,
+        data.append({**_line(tr(lang, FORM_NAMES[now.form]) if i == 0 else "", p.real,
                              p.imag, BLUE, 3, None, hover, customdata=SWEEP_BA),
                      "showlegend": i == 0})
     passive = d.passive.poles
@@ -170,7 +180,7 @@ def _frequency(d: DesignResults, show_paper: bool, lang: str) -> dict:
     data = [_line(tr(lang, "d_passive"), f, h_passive, GREY, 2.5, None, hover)]
     if show_paper:
         data.append(_line(tr(lang, "d_paper"), f, d.h_paper, FAINT, 2.5, "dot", hover))
-    data.append(_line(tr(lang, "d_chosen_" + form), f, h_chosen, BLUE, 3, None, hover))
+    data.append(_line(tr(lang, FORM_NAMES[form]), f, h_chosen, BLUE, 3, None, hover))
     data.append(_line(tr(lang, "d_spectrum"), f, spectrum, ORANGE, 2, "dash",
                       "f = %{x:.4g} Hz<br>|F| = %{y:.4g} N·s", yaxis="y2"))
     layout = {
@@ -204,7 +214,6 @@ def _readouts(d: DesignResults, lang: str) -> list:
     now, paper, s, ba, form = d.chosen, d.paper, d.s, d.params.ba, d.settings.form
     c_c, c_p, c_0 = d.comfort
     m_c, m_p, m_0 = d.metrics
-    i = 1 if lang == "ja" else 0
 
     def row(label, unit, *cells):
         return html.Tr([html.Th(label, scope="row"), *[html.Td(c) for c in cells],
@@ -214,7 +223,7 @@ def _readouts(d: DesignResults, lang: str) -> list:
              (now.poles, paper.poles, d.passive.poles)]
     return [html.Table(className="readout-table", id="design-readout", children=[
         html.Caption(tr(lang, "d_ro_caption", ba=fmt(ba))),
-        html.Thead(html.Tr([html.Th(""), html.Th(tr(lang, "d_chosen_" + form)),
+        html.Thead(html.Tr([html.Th(""), html.Th(tr(lang, FORM_NAMES[form])),
                             html.Th(tr(lang, "d_paper")), html.Th(tr(lang, "d_passive")),
                             html.Th("")])),
         html.Tbody([
@@ -231,6 +240,6 @@ def _readouts(d: DesignResults, lang: str) -> list:
             row("VDV", "m/s^1.75", *(fmt(c.vdv) for c in (c_c, c_p, c_0))),
             row("MTVV (1 s)", "m/s²", *(fmt(c.mtvv) for c in (c_c, c_p, c_0))),
             row(tr(lang, "d_crest"), "–", *(fmt(c.crest_factor) for c in (c_c, c_p, c_0))),
-            row(tr(lang, "d_band"), "", *(" / ".join(b[i] for b in c.bands)
+            row(tr(lang, "d_band"), "", *(" / ".join(tr(lang, BAND_KEYS[b]) for b in c.bands)
                                           for c in (c_c, c_p, c_0))),
         ])])]
