@@ -7,7 +7,7 @@ import numbers
 
 import numpy as np
 
-__all__ = ["ParameterError", "check_array", "check_scalar"]
+__all__ = ["ParameterError", "check_array", "check_instance", "check_scalar"]
 
 
 class ParameterError(ValueError):
@@ -31,6 +31,17 @@ def _describe(lower: float | None, strict: bool) -> str:
     if lower is None:
         return "a finite number"
     return f"a finite number {'>' if strict else '>='} {lower:g}"
+
+
+def check_instance(value, cls: type, name: str):
+    """Return ``value`` if it is a ``cls``, else raise TypeError naming ``name``.
+
+    An object argument (a :class:`~suspdash.Suspension`, a result) of the wrong type is a
+    programming error, not a bad number: TypeError, e.g. ``s must be a Suspension, got dict``.
+    """
+    if not isinstance(value, cls):
+        raise TypeError(f"{name} must be a {cls.__name__}, got {type(value).__name__}")
+    return value
 
 
 def check_scalar(value, name: str, unit: str, *, lower: float | None = None,

@@ -27,7 +27,7 @@ import math
 import numpy as np
 
 from .errors import ParameterError, check_array, check_scalar
-from .model import Suspension
+from .model import Suspension, check_suspension
 
 __all__ = ["acceleration_response", "acceleration_spectrum", "acceleration_state_space",
            "half_sine_spectrum"]
@@ -35,8 +35,7 @@ __all__ = ["acceleration_response", "acceleration_spectrum", "acceleration_state
 
 def _loop(s: Suspension, k1, k2) -> tuple[float, float]:
     """W = (k + k₁)/m and V = (c + k₂)/m of a stable closed loop, validated."""
-    if not isinstance(s, Suspension):
-        raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
+    check_suspension(s)
     k1 = check_scalar(k1, "k1", "N/m")
     k2 = check_scalar(k2, "k2", "N·s/m")
     if not s.k + k1 > 0:

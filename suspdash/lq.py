@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import ParameterError, check_array, check_scalar
-from .model import Suspension
+from .model import Suspension, check_suspension
 from .regulator import regulate
 
 __all__ = ["LQ_FORMS", "LQResult", "lq_regulate"]
@@ -177,8 +177,7 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
     >>> float(lq_regulate(s, 1e5, "stroke", stroke=1.0).k1)   # σ = 1 keeps the spring
     0.0
     """
-    if not isinstance(s, Suspension):
-        raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
+    check_suspension(s)
     if not isinstance(form, str) or form not in LQ_FORMS:
         raise ParameterError("form", "-", "one of 'paper', 'true', 'stroke'", form)
     if not isinstance(feedthrough, (bool, np.bool_)):

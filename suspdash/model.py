@@ -7,9 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import check_scalar
+from .errors import check_instance, check_scalar
 
-__all__ = ["Suspension"]
+__all__ = ["Suspension", "check_suspension"]
 
 
 @dataclass(frozen=True)
@@ -77,3 +77,11 @@ class Suspension:
         """Output matrix of (2·2)–(2·3): second row is the passive acceleration."""
         w = self.omega
         return np.array([[0.0, 0.0], [-w * w, -2.0 * self.zeta * w]])
+
+
+def check_suspension(s) -> Suspension:
+    """Return ``s`` if it is a :class:`Suspension`, else raise TypeError.
+
+    The one check of the core's ``s`` argument: ``s must be a Suspension, got dict``.
+    """
+    return check_instance(s, Suspension, "s")

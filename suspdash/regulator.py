@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import check_array, check_scalar
-from .model import Suspension
+from .model import Suspension, check_suspension
 
 __all__ = ["RegulatorResult", "ZetaSweep", "critical_ba", "regulate", "regulate_zeta",
            "riccati_F"]
@@ -156,8 +156,7 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
     ζ = 0 (2·14) are exact. Poles of an overdamped loop are computed as
     λ_fast = −ω(ζR₂ + √((ζR₂)² − R₁)), λ_slow = ω²R₁/λ_fast (no cancellation).
     """
-    if not isinstance(s, Suspension):
-        raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
+    check_suspension(s)
     ba_arr = check_array(ba, "ba", "kg²", lower=0)
     a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
     m, om, z = s.m, s.omega, s.zeta
@@ -338,8 +337,7 @@ def critical_ba(s: Suspension) -> float:
     b/a = κ₁*(κ₁* + 2)m², which has no cancellation near ζ = 1 (where (3·7)
     subtracts nearly equal numbers) nor for small ζ.
     """
-    if not isinstance(s, Suspension):
-        raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
+    check_suspension(s)
     z = s.zeta
     if z == 0:
         return math.inf

@@ -19,8 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import ParameterError, check_array, check_scalar
-from .model import Suspension
+from .errors import ParameterError, check_array, check_instance, check_scalar
+from .model import Suspension, check_suspension
 from .regulator import RegulatorResult, regulate
 
 __all__ = [
@@ -395,8 +395,7 @@ def response_grid(sweep: RegulatorResult, f_in: float, n: int = DEFAULT_SAMPLES)
     step up to that spacing, so fast transients (and their peaks) are
     sampled; the rest of the window is uniform.
     """
-    if not isinstance(sweep, RegulatorResult):
-        raise TypeError(f"sweep must be a RegulatorResult, got {type(sweep).__name__}")
+    check_instance(sweep, RegulatorResult, "sweep")
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
     if isinstance(n, bool) or not isinstance(n, int) or n < 101:
         raise ParameterError("n", "samples", "an integer >= 101", n)
@@ -505,8 +504,7 @@ def gain_response(s: Suspension, k1: float, k2: float, f_in: float, Z: float = 2
     ParameterError
         If a gain is not finite or the closed loop is not asymptotically stable.
     """
-    if not isinstance(s, Suspension):
-        raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
+    check_suspension(s)
     k1 = check_scalar(k1, "k1", "N/m")
     k2 = check_scalar(k2, "k2", "N·s/m")
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
@@ -768,8 +766,7 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     window (linear interpolation at the crossing); inf if the last sample is
     still outside the band. The cost is over [0, ∞), independent of the window.
     """
-    if not isinstance(resp, HalfSineResponse):
-        raise TypeError(f"resp must be a HalfSineResponse, got {type(resp).__name__}")
+    check_instance(resp, HalfSineResponse, "resp")
     ba = resp.ba if ba is None else check_scalar(ba, "ba", "kg²", lower=0)
     a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
     t, acc = resp.t, resp.acceleration
