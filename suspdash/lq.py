@@ -28,7 +28,7 @@ import numpy as np
 
 from .errors import ParameterError, check_array, check_scalar
 from .model import Suspension, check_suspension
-from .regulator import regulate
+from .regulator import _ARRAYS, _companion_loop, _safe_div, regulate
 
 __all__ = ["LQ_FORMS", "LQResult", "lq_regulate"]
 
@@ -69,13 +69,6 @@ class LQResult:
     def b(self) -> np.ndarray:
         """Output weight b = (b/a)·a. [s³/m²]"""
         return self.ba * self.a
-
-
-def _safe_div(num, den):
-    """num/den where den > 0, and 0 where num = den = 0 (b/a = 0 with ζ = 0: P = 0)."""
-    out = np.zeros(np.broadcast(num, den).shape)
-    np.divide(num, den, out=out, where=den > 0)
-    return out
 
 
 def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: float = 1.0,
@@ -213,9 +206,10 @@ def _closed_form(m: float, om: float, f_n: float, z: float, ba: np.ndarray, sigm
     """The fields of :class:`LQResult` from ``P`` on, for a 1-D ``ba``.
 
     The formulas of :func:`lq_regulate`'s Notes in units of ω, with sf = 1 + β (feedthrough)
-    or 1: W = ω²R₁'/sf, V = 2ωR₃ with R₃ = hypot(ζR₁/sf, √(κ'/(2sf))). Without feedthrough
-    and stroke every step is the one of :func:`suspdash.regulator._closed_form` (R₃ = ζR₂),
-    so (b) with D = 0 reproduces (a) bit for bit in all fields but P.
+    or 1: W = ω²R₁'/sf, V = 2ωR₃ with R₃ = hypot(ζR₁/sf, √(κ'/(2sf))). The closed loop is
+    :func:`suspdash.regulator._companion_loop`, the kernel of :func:`regulate` itself, so
+    without feedthrough and stroke (b) with D = 0 reproduces (a) bit for bit in all fields
+    but P (whose entries are rationalised here as for every form).
     """
     beta = ba / (m * m)                                          # b/(am²)
     one_b = 1.0 + beta
@@ -236,8 +230,8 @@ def _closed_form(m: float, om: float, f_n: float, z: float, ba: np.ndarray, sigm
         dW = kap
         zz_beta = z * z * beta
         zz_R1 = z * z * R1 * R1
-    R3 = np.hypot(z * R1 / sf, np.sqrt(0.5 * kap / sf))         # V/(2ω), no ζ² underflow
-    R3_minus_z = _safe_div((zz_beta + 0.5 * kap) / sf, R3 + z)  # (V − a₁)/(2ω)
+    cl = _companion_loop(_ARRAYS, m, om, f_n, z, R1, R1p, kap, dW, zz_beta, zz_R1, sf)
+    R3 = cl.R3
     # ρP in units of ω (ρ = 1/(m²R) = 1/(am²·sf)), then P = am²sf·ρP
     rp12 = om * om * kap / sf                                    # ā₀κ'
     rp22 = 2.0 * om * _safe_div((z * z * beta / sf + 0.5 * kap) / sf, R3 + z / sf)  # V − ā₁
@@ -248,31 +242,11 @@ def _closed_form(m: float, om: float, f_n: float, z: float, ba: np.ndarray, sigm
     P[..., 0, 0] = scale * rp11
     P[..., 0, 1] = P[..., 1, 0] = scale * rp12
     P[..., 1, 1] = scale * rp22
-    k1 = m * om * om * dW                                        # m(W − a₀)
-    k2 = 2.0 * m * om * R3_minus_z                               # m(V − a₁)
-    K = np.stack([k1, k2], axis=-1)
-
-    # poles of s² + Vs + W: 4W − V² = (4ω²/sf)·disc (cf. (3·10))
-    disc = 0.5 * (R1p + 1.0) - zz_R1
-    Wn = R1p / sf                                                # W/ω²
-    root = om * np.sqrt(np.abs(disc) / sf)
-    D = om * R3
-    under = disc > 0
-    poles = np.empty((*beta.shape, 2), dtype=complex)
-    poles[..., 0] = poles[..., 1] = -D
-    poles.imag[..., 0] = np.where(under, root, 0.0)
-    poles.imag[..., 1] = -poles.imag[..., 0]
-    if not np.all(under):                     # real pair: fast = −(D + root), slow = W/fast
-        over = ~under
-        fast = -(D + root)[over]
-        poles.real[..., 1][over] = fast
-        poles.real[..., 0][over] = om * om * R1p[over] / sf[over] / fast
-    sqrtW = np.sqrt(Wn)
     b = ba * a
     return dict(
-        P=P, K=K, k1=k1, k2=k2, k_total=m * om * om * Wn, c_total=2.0 * m * om * R3,
-        poles=poles, omega_q=om * sqrtW, f_q=f_n * sqrtW, zeta_q=R3 / sqrtW,
-        f_dq=f_n * np.sqrt(np.maximum(disc, 0.0) / sf),
+        P=P, K=np.stack([cl.k1, cl.k2], axis=-1), k1=cl.k1, k2=cl.k2,
+        k_total=m * om * om * cl.Wn, c_total=2.0 * m * om * R3, poles=cl.poles,
+        omega_q=cl.omega_q, f_q=cl.f_q, zeta_q=cl.zeta_q, f_dq=cl.f_dq,
         b_eff=b / sf,                                            # b/(1 + b/(am²)) with D
         R_eff=a * sf, q_s=sigma * b * om**4,
     )

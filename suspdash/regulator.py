@@ -9,7 +9,9 @@ is the same closed form vectorised over the passive damping ratio ζ at one b/a
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -100,26 +102,179 @@ class ZetaSweep:
         return 2.0 * math.pi * self.f_n
 
 
-def _F(kappa1, R1, R3, z):
-    """F(ζ) of (2·13), 4R₁(ζR₂−ζR₁)(ζR₂−ζ) − κ₁², in a form with no subtraction.
-
-    Substituting ζR₂ − ζR₁ = (κ₁/2)/(R₃ + ζR₁) and ζR₂ − ζ = (ζ²β + κ₁/2)/(R₃ + ζ)
-    and clearing the common κ₁² gives
-    F = κ₁²(R₁+1)(ζ²(R₁+1)/2 + ¼) / ((ζ²R₁ + ½ + ζR₃)(R₃ + ζR₁)(R₃ + ζ)).
-    """
-    zz = z * z
-    num = kappa1 * kappa1 * (R1 + 1.0) * (0.5 * zz * (R1 + 1.0) + 0.25)
-    den = (zz * R1 + 0.5 + z * R3) * (R3 + z * R1) * (R3 + z)
-    if isinstance(den, np.ndarray):
-        return _safe_div(num, den)
-    return num / den if den > 0 else 0.0      # b/a = 0 at ζ = 0: P = 0
-
-
 def _safe_div(num, den):
     """num/den where den > 0, and 0 where num = den = 0 (the b/a → 0 limits)."""
     out = np.zeros(np.broadcast(num, den).shape)
     np.divide(num, den, out=out, where=den > 0)
     return out
+
+
+def _div0(num: float, den: float) -> float:
+    """:func:`_safe_div` for Python floats."""
+    return num / den if den > 0 else 0.0
+
+
+def _pole_pair(D: float, root: float, under: bool, W: float) -> np.ndarray:
+    """λ₁, λ₂ of s² + 2Ds + W for one loop: −D ± i·root, or the real pair (3·6).
+
+    ``root`` is |J| (underdamped) or μ; a real pair is fast = −(D + μ), slow = W/fast (no
+    cancellation).
+    """
+    if under:
+        return np.array([complex(-D, root), complex(-D, -root)])
+    fast = -(D + root)
+    return np.array([complex(W / fast, 0.0), complex(fast, -0.0)])
+
+
+def _pole_pairs(D: np.ndarray, root: np.ndarray, under: np.ndarray,
+                W: np.ndarray) -> np.ndarray:
+    """:func:`_pole_pair` for arrays: shape (*D.shape, 2)."""
+    poles = np.empty((*D.shape, 2), dtype=complex)
+    poles[..., 0] = poles[..., 1] = -D
+    poles.imag[..., 0] = np.where(under, root, 0.0)
+    poles.imag[..., 1] = -poles.imag[..., 0]
+    if not np.all(under):                     # real pair: fast = −(D + root), slow = W/fast
+        over = ~under
+        fast = -(D + root)[over]
+        poles.real[..., 1][over] = fast
+        poles.real[..., 0][over] = W[over] / fast
+    return poles
+
+
+def _zeta_ratios(z: float, beta: float, R3: float, R3_minus_z: float) -> tuple[float, float]:
+    """R₂ = ζR₂/ζ and κ₂ = (ζR₂ − ζ)/ζ (3·3); at ζ = 0 (c = 0) unbounded once b/a > 0."""
+    if z > 0:
+        return R3 / z, R3_minus_z / z
+    return (math.inf, math.inf) if beta > 0 else (1.0, 0.0)
+
+
+def _zeta_ratio_arrays(z, beta, R3, R3_minus_z) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_zeta_ratios` for arrays."""
+    R2 = np.where(beta > 0, np.inf, 1.0)
+    kappa2 = np.where(beta > 0, np.inf, 0.0)
+    damped = z > 0
+    with np.errstate(over="ignore"):                             # tiny ζ: κ₂ → inf, rightly
+        np.divide(R3, z, out=R2, where=damped)
+        np.divide(R3_minus_z, z, out=kappa2, where=damped)
+    return R2, kappa2
+
+
+def _matrix(q, v, w) -> np.ndarray:
+    """[[q, v], [v, w]] with the shape of q (and two trailing axes)."""
+    P = np.empty((*np.shape(q), 2, 2))
+    P[..., 0, 0], P[..., 0, 1], P[..., 1, 0], P[..., 1, 1] = q, v, v, w
+    return P
+
+
+class _Ops(NamedTuple):
+    """The arithmetic of one evaluation path of the closed form.
+
+    The formulas are written once (:func:`_companion_loop`, :func:`_paper`); ``_FLOATS``
+    evaluates them in Python floats (one b/a: no array overhead, ``math.hypot``),
+    ``_ARRAYS`` in numpy arrays (a sweep). Each path's results are what they were when the
+    two were written out separately, bit for bit.
+    """
+
+    sqrt: Callable
+    hypot: Callable
+    abs: Callable
+    max0: Callable        # max(x, 0)
+    div0: Callable        # num/den, 0 where den = 0
+    poles: Callable       # (D, root, under, W) → λ₁, λ₂
+    zeta_ratios: Callable
+    matrix: Callable
+    out: Callable         # a result field
+
+
+_FLOATS = _Ops(math.sqrt, math.hypot, abs, lambda x: max(x, 0.0), _div0, _pole_pair,
+               _zeta_ratios, lambda q, v, w: np.array([[q, v], [v, w]]), np.float64)
+_ARRAYS = _Ops(np.sqrt, np.hypot, np.abs, lambda x: np.maximum(x, 0.0), _safe_div,
+               _pole_pairs, _zeta_ratio_arrays, _matrix, lambda x: x[()])
+
+
+class _Companion(NamedTuple):
+    """The closed loop s² + Vs + W of a companion-form CARE, V = 2ωR₃, W = ω²·Wn."""
+
+    R3: object            # V/(2ω); ζR₂ of (2·20) for the paper's cost [-]
+    R3_minus_z: object    # (V − a₁)/(2ω); ζR₂ − ζ for the paper's cost [-]
+    Wn: object            # W/ω² [-]
+    k1: object            # m(W − ω²) (3·2) [N/m]
+    k2: object            # m(V − 2ζω) (3·2) [N·s/m]
+    disc: object          # (4W − V²)·sf/(4ω²); R₁ − (ζR₂)² (3·10) for the paper's [-]
+    poles: object         # (3·6) [rad/s]
+    omega_q: object       # √W (3·8) [rad/s]
+    f_q: object           # [Hz]
+    zeta_q: object        # V/(2√W) (3·9) [-]
+    f_dq: object          # (3·10) [Hz]
+
+
+def _companion_loop(ops: _Ops, m: float, om: float, f_n: float, z, R1, R1p, kap, dW,
+                    zz_beta, zz_R1, sf) -> _Companion:
+    """The closed loop of the CARE for Ā = [[0, 1], [−ω²/sf, −2ζω/sf]], B = (0, 1/m)ᵀ.
+
+    The kernel that :func:`regulate` (sf = 1, R₁' = R₁, κ' = ΔW = κ₁: the paper's cost,
+    (3·2)–(3·10)) and :func:`suspdash.lq_regulate` (its Notes) share. Inputs, all
+    rationalised by the caller: R₁ = √(1+β), R₁' = √(1 + β + ε), κ' = R₁' − 1,
+    ΔW = W/ω² − 1, ``zz_beta`` = ζ²((1+β)/sf² − 1)·sf, ``zz_R1`` = ζ²R₁²/sf. Then
+    V = 2ωR₃ with R₃ = hypot(ζR₁/sf, √(κ'/(2sf))) (no ζ² underflow) and W = ω²R₁'/sf.
+    """
+    R3 = ops.hypot(z * R1 / sf, ops.sqrt(0.5 * kap / sf))       # ζR₂ (2·20), V/(2ω)
+    R3_minus_z = ops.div0((zz_beta + 0.5 * kap) / sf, R3 + z)   # ζR₂ − ζ, (V − a₁)/(2ω)
+    k1 = m * om * om * dW                                        # (3·2), m(W − a₀)
+    k2 = 2.0 * m * om * R3_minus_z                               # (3·2), m(V − a₁)
+    # (3·6): λ = ω(−R₃ ± √(−disc/sf)); the sign of the discriminant picks the regime
+    disc = 0.5 * (R1p + 1.0) - zz_R1                             # R₁ − (ζR₂)² (3·10)
+    Wn = R1p / sf                                                # W/ω²
+    root = om * ops.sqrt(ops.abs(disc) / sf)
+    D = om * R3
+    poles = ops.poles(D, root, disc > 0, om * om * R1p / sf)
+    sqrtW = ops.sqrt(Wn)
+    return _Companion(
+        R3=R3, R3_minus_z=R3_minus_z, Wn=Wn, k1=k1, k2=k2, disc=disc, poles=poles,
+        omega_q=om * sqrtW, f_q=f_n * sqrtW,                     # (3·8)
+        zeta_q=R3 / sqrtW,                                       # (3·9)
+        f_dq=f_n * ops.sqrt(ops.max0(disc) / sf),                # (3·10)
+    )
+
+
+def _F(ops: _Ops, kappa1, R1, R3, z):
+    """F(ζ) of (2·13), 4R₁(ζR₂−ζR₁)(ζR₂−ζ) − κ₁², in a form with no subtraction.
+
+    Substituting ζR₂ − ζR₁ = (κ₁/2)/(R₃ + ζR₁) and ζR₂ − ζ = (ζ²β + κ₁/2)/(R₃ + ζ)
+    and clearing the common κ₁² gives
+    F = κ₁²(R₁+1)(ζ²(R₁+1)/2 + ¼) / ((ζ²R₁ + ½ + ζR₃)(R₃ + ζR₁)(R₃ + ζ)).
+    At b/a = 0 with ζ = 0 the denominator vanishes with P = 0: F = 0.
+    """
+    zz = z * z
+    num = kappa1 * kappa1 * (R1 + 1.0) * (0.5 * zz * (R1 + 1.0) + 0.25)
+    den = (zz * R1 + 0.5 + z * R3) * (R3 + z * R1) * (R3 + z)
+    return ops.div0(num, den)
+
+
+def _paper(ops: _Ops, m: float, om: float, f_n: float, z, beta, a: float) -> dict:
+    """The fields of :class:`RegulatorResult` but ``suspension``, ``ba`` and ``a``.
+
+    The paper's closed form (2·7)–(3·10) in the arithmetic ``ops``; ``z`` (ζ) and ``beta``
+    (β = b/(am²)) are floats, or arrays of one shape.
+    """
+    R1 = ops.sqrt(1.0 + beta)
+    kappa1 = beta / (1.0 + R1)                                   # R₁ − 1 (3·3)
+    zz = z * z
+    cl = _companion_loop(ops, m, om, f_n, z, R1, R1, kappa1, kappa1, zz * beta,
+                         zz * R1 * R1, 1.0)
+    R3 = cl.R3
+    R3_minus_zR1 = ops.div0(0.5 * kappa1, R3 + z * R1)           # ζR₂ − ζR₁
+    R2, kappa2 = ops.zeta_ratios(z, beta, R3, cl.R3_minus_z)     # (3·3)
+    v = a * m * cl.k1                                            # (2·7)
+    w = a * m * cl.k2                                            # (2·8)
+    q = 2.0 * a * m * m * om**3 * R1 * R3_minus_zR1              # (2·9)
+    out = ops.out
+    return dict(
+        P=ops.matrix(q, v, w), q=out(q), v=out(v), w=out(w), R1=out(R1), R2=out(R2),
+        zeta_R2=out(R3), k1=out(cl.k1), k2=out(cl.k2), kappa1=out(kappa1),
+        kappa2=out(kappa2), poles=cl.poles, omega_q=out(cl.omega_q), f_q=out(cl.f_q),
+        zeta_q=out(cl.zeta_q), f_dq=out(cl.f_dq), F=out(_F(ops, kappa1, R1, R3, z)),
+    )
 
 
 def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
@@ -159,11 +314,12 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
     check_suspension(s)
     ba_arr = check_array(ba, "ba", "kg²", lower=0)
     a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
-    m, om, z = s.m, s.omega, s.zeta
-    if ba_arr.ndim == 0:
-        return _regulate_scalar(s, float(ba_arr), a)
-
-    fields = _closed_form(m, om, s.f_n, np.float64(z), ba_arr / (m * m), a)
+    m = s.m
+    if ba_arr.ndim == 0:                         # one b/a: Python floats, no array overhead
+        ba = float(ba_arr)
+        fields = _paper(_FLOATS, m, s.omega, s.f_n, s.zeta, ba / (m * m), a)
+        return RegulatorResult(suspension=s, ba=np.float64(ba), a=a, **fields)
+    fields = _closed_form(m, s.omega, s.f_n, np.float64(s.zeta), ba_arr / (m * m), a)
     return RegulatorResult(suspension=s, ba=ba_arr[()], a=a, **fields)
 
 
@@ -176,53 +332,7 @@ def _closed_form(m: float, om: float, f_n: float, z, beta, a: float) -> dict:
     the broadcast shape (0-d values for a 0-d shape).
     """
     z, beta = np.broadcast_arrays(np.asarray(z, dtype=float), np.asarray(beta, dtype=float))
-    R1 = np.sqrt(1.0 + beta)
-    kappa1 = beta / (1.0 + R1)                                   # R₁ − 1 (3·3)
-    R3 = np.hypot(z * R1, np.sqrt(0.5 * kappa1))                 # ζR₂ (2·20), no ζ² underflow
-    R3_minus_z = _safe_div(z * z * beta + 0.5 * kappa1, R3 + z)  # ζR₂ − ζ
-    R3_minus_zR1 = _safe_div(0.5 * kappa1, R3 + z * R1)          # ζR₂ − ζR₁
-
-    # ζ = 0 (c = 0): κ₂ and R₂ unbounded once b/a > 0; elsewhere R₂ = ζR₂/ζ, κ₂ = R₂ − 1 (3·3)
-    R2 = np.where(beta > 0, np.inf, 1.0)
-    kappa2 = np.where(beta > 0, np.inf, 0.0)
-    damped = z > 0
-    with np.errstate(over="ignore"):                             # tiny ζ: κ₂ → inf, rightly
-        np.divide(R3, z, out=R2, where=damped)
-        np.divide(R3_minus_z, z, out=kappa2, where=damped)
-
-    k1 = m * om * om * kappa1                                    # (3·2)
-    k2 = 2.0 * m * om * R3_minus_z                               # (3·2)
-    v = a * m * k1                                               # (2·7)
-    w = a * m * k2                                               # (2·8)
-    q = 2.0 * a * m * m * om**3 * R1 * R3_minus_zR1              # (2·9)
-    P = np.empty((*beta.shape, 2, 2))
-    P[..., 0, 0], P[..., 0, 1], P[..., 1, 0], P[..., 1, 1] = q, v, v, w
-    F = _F(kappa1, R1, R3, z)                                    # (2·13)
-
-    # (3·6): λ = ω(−ζR₂ ± √((ζR₂)² − R₁)); the sign of the discriminant picks the regime.
-    disc = 0.5 * (R1 + 1.0) - z * z * R1 * R1                    # R₁ − (ζR₂)² (3·10)
-    root = om * np.sqrt(np.abs(disc))
-    D = om * R3
-    under = disc > 0
-    poles = np.empty((*beta.shape, 2), dtype=complex)
-    poles[..., 0] = poles[..., 1] = -D
-    poles.imag[..., 0] = np.where(under, root, 0.0)
-    poles.imag[..., 1] = -poles.imag[..., 0]
-    if not np.all(under):                     # real pair: fast = −(D + root), slow = ω_q²/fast
-        over = ~under
-        fast = -(D + root)[over]
-        poles.real[..., 1][over] = fast
-        poles.real[..., 0][over] = om * om * R1[over] / fast
-
-    sqrtR1 = np.sqrt(R1)
-    return dict(
-        P=P, q=q[()], v=v[()], w=w[()], R1=R1[()], R2=R2[()], zeta_R2=R3[()], k1=k1[()],
-        k2=k2[()], kappa1=kappa1[()], kappa2=kappa2[()], poles=poles,
-        omega_q=(om * sqrtR1)[()], f_q=(f_n * sqrtR1)[()],         # (3·8)
-        zeta_q=(R3 / sqrtR1)[()],                                    # (3·9)
-        f_dq=(f_n * np.sqrt(np.maximum(disc, 0.0)))[()],             # (3·10)
-        F=F[()],
-    )
+    return _paper(_ARRAYS, m, om, f_n, z, beta, a)
 
 
 def regulate_zeta(m: float, f_n: float, zeta, ba: float, a: float = 1.0) -> ZetaSweep:
@@ -278,42 +388,6 @@ def regulate_zeta(m: float, f_n: float, zeta, ba: float, a: float = 1.0) -> Zeta
     if z.ndim == 0:                              # a scalar ζ gives 0-d fields, as in regulate
         fields = {k: (x[0] if k in ("P", "poles") else x[0][()]) for k, x in fields.items()}
     return ZetaSweep(m=m, f_n=f_n, ba=ba, a=a, zeta=z[()], **fields)
-
-
-def _regulate_scalar(s: Suspension, ba: float, a: float) -> RegulatorResult:
-    """:func:`regulate` for one b/a with Python floats: the same formulas, no array overhead."""
-    m, om, z = s.m, s.omega, s.zeta
-    beta = ba / (m * m)
-    R1 = math.sqrt(1.0 + beta)
-    kappa1 = beta / (1.0 + R1)                                   # R₁ − 1 (3·3)
-    R3 = math.hypot(z * R1, math.sqrt(0.5 * kappa1))             # ζR₂ (2·20)
-    R3_minus_z = (z * z * beta + 0.5 * kappa1) / (R3 + z) if R3 + z > 0 else 0.0
-    R3_minus_zR1 = 0.5 * kappa1 / (R3 + z * R1) if R3 + z * R1 > 0 else 0.0
-    if z > 0:
-        R2, kappa2 = R3 / z, R3_minus_z / z
-    else:
-        R2, kappa2 = (math.inf, math.inf) if beta > 0 else (1.0, 0.0)
-    k1 = m * om * om * kappa1                                    # (3·2)
-    k2 = 2.0 * m * om * R3_minus_z                               # (3·2)
-    v, w = a * m * k1, a * m * k2                                # (2·7), (2·8)
-    q = 2.0 * a * m * m * om**3 * R1 * R3_minus_zR1              # (2·9)
-    disc = 0.5 * (R1 + 1.0) - z * z * R1 * R1                    # R₁ − (ζR₂)² (3·10)
-    root = om * math.sqrt(abs(disc))
-    D = om * R3
-    if disc > 0:                                                 # (3·6)
-        poles = np.array([complex(-D, root), complex(-D, -root)])
-    else:
-        fast = -(D + root)
-        poles = np.array([complex(om * om * R1 / fast, 0.0), complex(fast, -0.0)])
-    sqrtR1 = math.sqrt(R1)
-    f = np.float64
-    return RegulatorResult(
-        suspension=s, ba=f(ba), a=a, P=np.array([[q, v], [v, w]]), q=f(q), v=f(v), w=f(w),
-        R1=f(R1), R2=f(R2), zeta_R2=f(R3), k1=f(k1), k2=f(k2), kappa1=f(kappa1),
-        kappa2=f(kappa2), poles=poles, omega_q=f(om * sqrtR1), f_q=f(s.f_n * sqrtR1),
-        zeta_q=f(R3 / sqrtR1), f_dq=f(s.f_n * math.sqrt(max(disc, 0.0))),
-        F=f(_F(kappa1, R1, R3, z)),
-    )
 
 
 def riccati_F(s: Suspension, ba) -> np.ndarray:
