@@ -23,6 +23,7 @@ from .frequency import (
     half_sine_spectrum,
 )
 from .lq import LQ_FORMS, LQResult, lq_regulate
+from .metrics import ResponseMetrics, response_metrics
 from .model import Suspension
 from .regulator import (
     RegulatorResult,
@@ -32,16 +33,8 @@ from .regulator import (
     regulate_zeta,
     riccati_F,
 )
-from .response import (
-    HalfSineResponse,
-    ResponseMetrics,
-    default_duration,
-    gain_response,
-    half_sine_force,
-    half_sine_response,
-    response_grid,
-    response_metrics,
-)
+from .response import HalfSineResponse, gain_response, half_sine_force, half_sine_response
+from .timegrid import default_duration, response_grid
 
 __all__ = [
     "LQ_FORMS",

@@ -15,7 +15,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .errors import check_array, check_scalar
+from .errors import ParameterError, check_array, check_scalar
 from .model import Suspension, check_suspension
 
 __all__ = ["RegulatorResult", "ZetaSweep", "critical_ba", "regulate", "regulate_zeta",
@@ -388,6 +388,14 @@ def regulate_zeta(m: float, f_n: float, zeta, ba: float, a: float = 1.0) -> Zeta
     if z.ndim == 0:                              # a scalar ζ gives 0-d fields, as in regulate
         fields = {k: (x[0] if k in ("P", "poles") else x[0][()]) for k, x in fields.items()}
     return ZetaSweep(m=m, f_n=f_n, ba=ba, a=a, zeta=z[()], **fields)
+
+
+def _regulate_one(s: Suspension, ba) -> RegulatorResult:
+    """:func:`regulate` for a single b/a; ParameterError for an array."""
+    reg = regulate(s, ba)
+    if reg.poles.ndim != 1:
+        raise ParameterError("ba", "kg²", "a single finite number >= 0", ba)
+    return reg
 
 
 def riccati_F(s: Suspension, ba) -> np.ndarray:
