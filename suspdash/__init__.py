@@ -22,6 +22,7 @@ from .frequency import (
     acceleration_state_space,
     half_sine_spectrum,
 )
+from .loop import ClosedLoop, closed_loop
 from .lq import LQ_FORMS, LQResult, lq_regulate
 from .metrics import ResponseMetrics, response_metrics
 from .model import Suspension
@@ -38,6 +39,7 @@ from .timegrid import default_duration, response_grid
 
 __all__ = [
     "LQ_FORMS",
+    "ClosedLoop",
     "ComfortMetrics",
     "HalfSineResponse",
     "LQResult",
@@ -49,6 +51,7 @@ __all__ = [
     "acceleration_response",
     "acceleration_spectrum",
     "acceleration_state_space",
+    "closed_loop",
     "comfort_bands",
     "comfort_metrics",
     "critical_ba",

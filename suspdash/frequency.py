@@ -33,7 +33,7 @@ __all__ = ["acceleration_response", "acceleration_spectrum", "acceleration_state
            "half_sine_spectrum"]
 
 
-def _loop(s: Suspension, k1, k2) -> tuple[float, float]:
+def _coefficients(s: Suspension, k1, k2) -> tuple[float, float]:
     """W = (k + k₁)/m and V = (c + k₂)/m of a stable closed loop, validated."""
     check_suspension(s)
     k1 = check_scalar(k1, "k1", "N/m")
@@ -73,7 +73,7 @@ def acceleration_state_space(s: Suspension, k1: float = 0.0, k2: float = 0.0):
     ParameterError
         If a gain is not finite or the closed loop is unstable (k + k₁ <= 0 or c + k₂ < 0).
     """
-    W, V = _loop(s, k1, k2)
+    W, V = _coefficients(s, k1, k2)
     A = np.array([[0.0, 1.0], [-W, -V]])
     return A, s.B, A[1:].copy(), np.array([[1.0 / s.m]])
 
@@ -114,7 +114,7 @@ def acceleration_response(s: Suspension, f_hz, k1: float = 0.0, k2: float = 0.0)
     >>> [round(float(x), 6) for x in abs(h) * s.m]   # 0 at DC, 1/(2ζ) at f_n, → 1
     [0.0, 1.666667, 1.000082]
     """
-    W, V = _loop(s, k1, k2)
+    W, V = _coefficients(s, k1, k2)
     f = _frequencies(f_hz)
     w = 2.0 * math.pi * f
     den = s.m * ((W - w * w) + 1j * (V * w))

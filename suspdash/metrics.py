@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import check_instance, check_scalar
-from .response import HalfSineResponse, _free_rows, _Loop, _sine_onset
+from .loop import ClosedLoop
+from .response import HalfSineResponse, _free_rows, _Pulse, _sine_onset
 
 __all__ = ["ResponseMetrics", "response_metrics"]
 
@@ -65,7 +66,7 @@ def _panels(t0: float, t1: float, rate: float) -> tuple[np.ndarray, np.ndarray]:
     return (nodes + t0 if t0 else nodes), weights
 
 
-def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, np.ndarray]:
+def _cost_nodes(loop: ClosedLoop, pulse: _Pulse) -> tuple[np.ndarray, np.ndarray]:
     """Composite 8-point Gauss–Legendre nodes and weights on [0, τ].
 
     The integrand is a quadratic form of x(t): products of the closed-loop modes and the
@@ -74,7 +75,7 @@ def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, np.ndarray]:
     so the quadrature is exact to rounding without 10⁶ panels for a fast, strongly damped
     loop under a long pulse.
     """
-    D, wq2, Om, tau = loop.D, loop.wq2, loop.Om, loop.tau
+    D, wq2, Om, tau = loop.D, loop.wq2, pulse.Om, pulse.tau
     fastest = max(math.sqrt(wq2) + D, Om)
     if D <= 0:                                     # undamped: nothing ever decays
         return _panels(0.0, tau, fastest)
@@ -99,11 +100,11 @@ def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
     (τ, ∞): x(τ)ᵀ X x(τ) with X from the closed-loop Lyapunov equation
     (X = P for the optimal loop).
     """
-    loop = resp._loop
+    loop = resp.loop
     om, z = resp.suspension.omega, resp.suspension.zeta
     b = ba * a
     c0, c1 = -om * om, -2.0 * z * om               # C's second row (2·2)
-    k1, k2 = loop.k1, loop.k2
+    k1, k2 = resp.k1, resp.k2
     rb, ra = math.sqrt(b), math.sqrt(a)
     r = np.array([[rb * c0, rb * c1], [ra * k1, ra * k2]]) @ x_nodes   # √b·y₂, −√a·u
     r *= r
@@ -194,7 +195,7 @@ def _peak(top: float, probes: list[float], at_probes: list[float], at_tau: float
     return best
 
 
-def _at(loop: _Loop, nodes: np.ndarray, probes: list[float]):
+def _at(loop: ClosedLoop, pulse: _Pulse, nodes: np.ndarray, probes: list[float]):
     """States at the cost nodes (in [0, τ]) and at the probes, and x(τ).
 
     One evaluation of the pulse's closed form takes the nodes, every probe (clipped to
@@ -202,11 +203,11 @@ def _at(loop: _Loop, nodes: np.ndarray, probes: list[float]):
     then gives the probes after τ. Returns the rows x₁, x₂ at the nodes, the lists x₁, x₂,
     ẋ₂ at the probes (zero before the pulse) and x(τ).
     """
-    tau = loop.tau
+    tau = pulse.tau
     nc = nodes.size
     clipped = [min(max(p, 0.0), tau) for p in probes]
-    onset = _sine_onset(np.concatenate([nodes, clipped, (tau,)]), loop.D, loop.wq2, loop.Om,
-                        loop.pref)
+    onset = _sine_onset(np.concatenate([nodes, clipped, (tau,)]), loop.D, loop.wq2, pulse.Om,
+                        pulse.pref)
     y1, y2 = float(onset[0, -1]), float(onset[1, -1])
     cols = list(zip(*onset[:, nc:-1].tolist(), strict=True))
     late = [k for k, p in enumerate(probes) if p > tau]
@@ -267,12 +268,12 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     ba = resp.ba if ba is None else check_scalar(ba, "ba", "kg²", lower=0)
     a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
     t, acc = resp.t, resp.acceleration
-    loop = resp._loop
-    n, tau = t.size, loop.tau
+    loop, pulse = resp.loop, resp._pulse
+    n, tau = t.size, pulse.tau
     controlled = bool(resp.k1 or resp.k2)
     # one evaluation of the closed form: the cost quadrature's nodes and three probes
     # around each sampled maximum (the true peak lies between samples)
-    t_cost, w_cost = _cost_nodes(loop)
+    t_cost, w_cost = _cost_nodes(loop, pulse)
     w_acc, w_x1 = np.abs(acc), np.abs(resp.displacement)
     p_acc = _peak_probes(t, w_acc, tau)
     p_x1 = _peak_probes(t, w_x1, tau, 1)
@@ -282,14 +283,14 @@ def response_metrics(resp: HalfSineResponse, ba: float | None = None,
     else:
         p_u = []
     na, ns = len(p_acc), len(p_x1)
-    x_nodes, (x1p, x2p, accp), (x1_tau, x2_tau) = _at(loop, t_cost, p_acc + p_x1 + p_u)
+    x_nodes, (x1p, x2p, accp), (x1_tau, x2_tau) = _at(loop, pulse, t_cost, p_acc + p_x1 + p_u)
     seen = 1.0 if n and t[0] <= tau <= t[-1] else 0.0     # the kink counts only in the window
     peak = _peak(float(w_acc[w_acc.argmax()]), p_acc, accp[:na],
                  seen * (-loop.wq2 * x1_tau - 2.0 * loop.D * x2_tau))
     stroke = _peak(float(w_x1[w_x1.argmax()]), p_x1, x1p[na:na + ns], seen * x1_tau)
     control = 0.0
     if controlled:
-        k1, k2 = loop.k1, loop.k2
+        k1, k2 = resp.k1, resp.k2
         control = _peak(float(w_u[w_u.argmax()]), p_u,
                         [-(k1 * u1 + k2 * u2) for u1, u2 in
                          zip(x1p[na + ns:], x2p[na + ns:], strict=True)],

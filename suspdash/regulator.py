@@ -16,6 +16,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .errors import ParameterError, check_array, check_scalar
+from .loop import ClosedLoop
 from .model import Suspension, check_suspension
 
 __all__ = ["RegulatorResult", "ZetaSweep", "critical_ba", "regulate", "regulate_zeta",
@@ -60,6 +61,46 @@ class RegulatorResult:
     def decay(self) -> np.ndarray:
         """D = ζωR₂ of (4·2): the real part of −λ for an underdamped pair. [1/s]"""
         return -0.5 * (self.poles[..., 0] + self.poles[..., 1]).real
+
+    @property
+    def discriminant(self) -> np.ndarray:
+        """R₁ − (ζR₂)² = J²/ω² (3·6), (3·10), exactly as the poles were formed. [unitless]
+
+        Evaluated as ½(R₁ + 1) − ζ²R₁² (no cancellation in ζR₂); the shape of ``ba``.
+        Its sign is :attr:`regime`: > 0 complex poles, 0 a double pole, < 0 a real pair.
+        """
+        z = self.suspension.zeta
+        return 0.5 * (self.R1 + 1.0) - z * z * self.R1 * self.R1
+
+    @property
+    def regime(self):
+        """"under", "critical" or "over": the sign of :attr:`discriminant` (3·6), (3·7).
+
+        A str for one b/a, an array of str with the shape of ``ba`` for a sweep. This is
+        the regime of :attr:`poles` (complex exactly when "under"). The response's
+        :attr:`ClosedLoop.regime <suspdash.ClosedLoop.regime>`, from J² = ω_q² − D², is
+        the same but within rounding of the critical b/a (3·7).
+        """
+        d = self.discriminant
+        names = np.where(d > 0, "under", np.where(d == 0, "critical", "over"))
+        return str(names) if names.ndim == 0 else names
+
+    @property
+    def loop(self) -> ClosedLoop:
+        """The closed loop (3·5) of a single-b/a result: D = ζωR₂ (4·2), ω_q² = ω²R₁ (3·4).
+
+        The loop :func:`suspdash.half_sine_response` runs through; its
+        :attr:`~suspdash.ClosedLoop.decay_window` is the default window after the pulse.
+
+        Raises
+        ------
+        ParameterError
+            For a sweep over b/a (regulate one b/a for its loop).
+        """
+        if np.ndim(self.ba) != 0:
+            raise ParameterError("ba", "kg²", "a single finite number >= 0 for .loop", self.ba)
+        return ClosedLoop(float(self.suspension.omega * self.zeta_R2),
+                          float(self.omega_q) ** 2)
 
 
 @dataclass(frozen=True)

@@ -19,10 +19,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import ParameterError, check_array, check_scalar
+from .errors import check_array, check_scalar
+from .loop import ClosedLoop, closed_loop
 from .model import Suspension, check_suspension
 from .regulator import RegulatorResult, _regulate_one
-from .timegrid import DECAY_E_FOLDS, DEFAULT_SAMPLES, MAX_PERIODS, _tail
+from .timegrid import _default_grid
 
 __all__ = ["HalfSineResponse", "gain_response", "half_sine_force", "half_sine_response"]
 
@@ -30,29 +31,17 @@ _EPS = float(np.finfo(float).eps)
 
 
 @dataclass(frozen=True)
-class _Loop:
-    """Scalars of one closed loop and one pulse, and the state at τ (computed once)."""
+class _Pulse:
+    """Scalars of one half-sine pulse Z·sin(Ωt) on [0, τ] for a mass m."""
 
-    D: float       # ζωR₂ (4·2) [1/s]
-    wq2: float     # ω_q² = ω²R₁ (3·4) [1/s²]
     Om: float      # Ω = π/τ [rad/s]
     tau: float     # [s]
     pref: float    # ZΩ/m [N/(kg·s)]
-    k1: float
-    k2: float
-
-    @property
-    def j2(self) -> float:
-        return self.wq2 - self.D * self.D
 
 
-def _make_loop(reg: RegulatorResult, f_in: float, Z: float) -> _Loop:
-    s = reg.suspension
-    D = float(s.omega * reg.zeta_R2)
-    wq2 = float(reg.omega_q) ** 2
+def _pulse(s: Suspension, f_in: float, Z: float) -> _Pulse:
     Om = 2.0 * math.pi * f_in
-    tau = 0.5 / f_in
-    return _Loop(D, wq2, Om, tau, Z * Om / s.m, float(reg.k1), float(reg.k2))
+    return _Pulse(Om, 0.5 / f_in, Z * Om / s.m)
 
 
 @dataclass(frozen=True)
@@ -72,8 +61,14 @@ class HalfSineResponse:
     displacement: np.ndarray  #: x₁ [m]
     velocity: np.ndarray      #: x₂ [m/s]
     acceleration: np.ndarray  #: true sprung-mass acceleration ẋ₂ = (f + u)/m − ω²x₁ − 2ζωx₂ [m/s²]
+    loop: ClosedLoop          #: the closed loop ẍ + 2Dẋ + ω_q²x = f/m the response ran through
     regulator: RegulatorResult = field(repr=False, compare=False, default=None)  #: the loop used
-    _loop: _Loop = field(repr=False, compare=False, default=None)
+    _pulse: _Pulse = field(repr=False, compare=False, default=None)
+
+    @property
+    def _loop(self) -> ClosedLoop:
+        """:attr:`loop` under its former private name, until suspdash.ui.design reads .loop."""
+        return self.loop
 
 
 def half_sine_force(t, f_in: float, Z: float = 29.42) -> np.ndarray:
@@ -274,10 +269,11 @@ def _sine_onset(t, D: float, wq2: float, Om: float, scale: float = 1.0):
     return np.array(C) @ buf[:11]
 
 
-def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, tuple[float, float], object]:
+def _states(loop: ClosedLoop, pulse: _Pulse,
+            t: np.ndarray) -> tuple[np.ndarray, tuple[float, float], object]:
     """Rows x₁, x₂, ẋ₂ at times t (any order, any sign), the state x(τ), and where the
     pulse's samples are (a slice when t is sorted, else a mask)."""
-    n, tau = t.size, loop.tau
+    n, tau = t.size, pulse.tau
     uniform = n > _BLOCK and _is_uniform(t)
     if uniform or (n > 1 and not (t[1:] < t[:-1]).any()):      # sorted: contiguous pieces
         i0 = 0 if t[0] >= 0 else int(np.searchsorted(t, 0.0, side="left"))
@@ -291,8 +287,8 @@ def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, tuple[float, float]
         out = np.zeros((3, n))
     t_after = t[after]
     # the pulse's samples and τ itself in one evaluation of the closed form
-    onset = _sine_onset(np.concatenate((t[during], (tau,))), loop.D, loop.wq2, loop.Om,
-                        loop.pref)
+    onset = _sine_onset(np.concatenate((t[during], (tau,))), loop.D, loop.wq2, pulse.Om,
+                        pulse.pref)
     out[:, during] = onset[:, :-1]
     y1, y2 = float(onset[0, -1]), float(onset[1, -1])
     if t_after.size:
@@ -343,21 +339,26 @@ def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
     reg = _regulate_one(s, ba)
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
     Z = check_scalar(Z, "Z", "N")
+    return _respond(s, reg.loop, f_in, Z, t, float(reg.k1), float(reg.k2), float(reg.ba), reg)
+
+
+def _respond(s: Suspension, loop: ClosedLoop, f_in: float, Z: float, t, k1: float, k2: float,
+             ba: float, reg: RegulatorResult | None) -> HalfSineResponse:
+    """The response through ``loop`` on ``t`` (None: the default grid), validated input."""
+    pulse = _pulse(s, f_in, Z)
     if t is None:
-        t = np.linspace(0.0, 0.5 / f_in + _tail(reg), DEFAULT_SAMPLES)
+        t = _default_grid(loop, pulse.tau)
     else:
         t = check_array(t, "t", "s")
         if t.ndim == 0:
             t = t.reshape(1)
-    loop = _make_loop(reg, f_in, Z)
-    (x1, x2, acc), _, pulse = _states(loop, t)
-    k1, k2 = loop.k1, loop.k2
+    (x1, x2, acc), _, during = _states(loop, pulse, t)
     control = x1 * -k1          # −(k₁x₁ + k₂x₂), the same rounding
     control -= k2 * x2
     return HalfSineResponse(
-        suspension=s, ba=float(reg.ba), f_in=f_in, Z=Z, tau=loop.tau, k1=k1, k2=k2,
-        t=t, force=_force(t, loop.Om, loop.tau, Z, pulse), control=control,
-        displacement=x1, velocity=x2, acceleration=acc, regulator=reg, _loop=loop,
+        suspension=s, ba=ba, f_in=f_in, Z=Z, tau=pulse.tau, k1=k1, k2=k2, t=t,
+        force=_force(t, pulse.Om, pulse.tau, Z, during), control=control, displacement=x1,
+        velocity=x2, acceleration=acc, loop=loop, regulator=reg, _pulse=pulse,
     )
 
 
@@ -395,29 +396,4 @@ def gain_response(s: Suspension, k1: float, k2: float, f_in: float, Z: float = 2
     k2 = check_scalar(k2, "k2", "N·s/m")
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
     Z = check_scalar(Z, "Z", "N")
-    om = s.omega
-    wq2 = om * om + k1 / s.m
-    D = s.zeta * om + 0.5 * k2 / s.m
-    if not wq2 > 0:
-        raise ParameterError("k1", "N/m", f"> −mω² = {-s.m * om * om:.6g} (a stable loop)", k1)
-    if not D > 0:
-        raise ParameterError("k2", "N·s/m", f"> −2ζmω = {-2 * s.zeta * s.m * om:.6g} "
-                             "(a stable loop)", k2)
-    Om, tau = 2.0 * math.pi * f_in, 0.5 / f_in
-    if t is None:
-        j2 = wq2 - D * D
-        slowest = D if j2 >= 0 else wq2 / (D + math.sqrt(-j2))
-        tail = min(MAX_PERIODS * 2.0 * math.pi / math.sqrt(wq2), DECAY_E_FOLDS / slowest)
-        t = np.linspace(0.0, tau + tail, DEFAULT_SAMPLES)
-    else:
-        t = check_array(t, "t", "s")
-        if t.ndim == 0:
-            t = t.reshape(1)
-    loop = _Loop(D, wq2, Om, tau, Z * Om / s.m, k1, k2)
-    (x1, x2, acc), _, pulse = _states(loop, t)
-    control = x1 * -k1
-    control -= k2 * x2
-    return HalfSineResponse(
-        suspension=s, ba=math.nan, f_in=f_in, Z=Z, tau=tau, k1=k1, k2=k2, t=t,
-        force=_force(t, Om, tau, Z, pulse), control=control, displacement=x1, velocity=x2,
-        acceleration=acc, regulator=None, _loop=loop)
+    return _respond(s, closed_loop(s, k1, k2), f_in, Z, t, k1, k2, math.nan, None)

@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from .errors import ParameterError, check_instance, check_scalar
+from .loop import ClosedLoop, _decay_window
 from .model import Suspension
 from .regulator import RegulatorResult, _regulate_one
 
@@ -20,10 +21,6 @@ __all__ = ["default_duration", "response_grid"]
 
 #: Default number of samples when ``t`` is None.
 DEFAULT_SAMPLES = 2001
-#: The window ends when the slowest mode has decayed by e^{−6} (≈ 0.25 %) ...
-DECAY_E_FOLDS = 6.0
-#: ... but after at most this many periods of f_q (an undamped system never decays).
-MAX_PERIODS = 10.0
 #: Growth of the step in the grid clusters after the force's kinks.
 GRID_GROWTH = 1.08
 _GROWTH_POWERS = GRID_GROWTH ** np.arange(1000)   # step k / first step
@@ -38,15 +35,12 @@ def default_duration(s: Suspension, ba: float, f_in: float) -> float:
     periods of f_q (an undamped system never decays).
     """
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
-    return 0.5 / f_in + _tail(_regulate_one(s, ba))
+    return 0.5 / f_in + _regulate_one(s, ba).loop.decay_window
 
 
-def _tail(reg: RegulatorResult) -> float:
-    """min(6/σ, 10/f_q) of one regulator (the window after the pulse). [s]"""
-    p1, p2 = reg.poles.tolist()
-    slowest = -max(p1.real, p2.real)
-    tail = MAX_PERIODS / float(reg.f_q)
-    return min(tail, DECAY_E_FOLDS / slowest) if slowest > 0 else tail
+def _default_grid(loop: ClosedLoop, tau: float) -> np.ndarray:
+    """The default samples of a response: [0, τ + the loop's decay window]."""
+    return np.linspace(0.0, tau + loop.decay_window, DEFAULT_SAMPLES)
 
 
 def response_grid(sweep: RegulatorResult, f_in: float, n: int = DEFAULT_SAMPLES) -> np.ndarray:
@@ -79,10 +73,8 @@ def response_grid(sweep: RegulatorResult, f_in: float, n: int = DEFAULT_SAMPLES)
     if isinstance(n, bool) or not isinstance(n, int) or n < 101:
         raise ParameterError("n", "samples", "an integer >= 101", n)
     tau = 0.5 / f_in
-    slowest = np.atleast_1d(-np.max(sweep.poles.real, axis=-1))
-    tails = MAX_PERIODS / np.atleast_1d(sweep.f_q)
-    decaying = slowest > 0
-    tails[decaying] = np.minimum(tails[decaying], DECAY_E_FOLDS / slowest[decaying])
+    # each b/a's ClosedLoop.decay_window, as arrays: D = ζωR₂ (4·2), ω_q² (3·4)
+    tails = _decay_window(sweep.suspension.omega * sweep.zeta_R2, sweep.omega_q ** 2)
     T = tau + float(np.max(tails))
     rate = max(float(np.max(np.abs(sweep.poles))), 2.0 * math.pi * f_in)
     if rate * T / (n - 1) <= 0.25:
