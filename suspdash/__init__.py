@@ -1,5 +1,15 @@
 """suspdash: the LQ optimal regulator of a 1-DOF vehicle suspension, in closed form.
 
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
+
+Examples
+--------
 >>> import suspdash as sd
 >>> s = sd.Suspension(m=300.0, f_n=1.0, zeta=0.3)
 >>> r = sd.regulate(s, ba=1e5)

@@ -13,6 +13,16 @@ product of four continuous-time sections in p = j2πf, ω_i = 2πf_i:
 and W_k = K·H_h·H_l·H_t·H_s with K = 1 (the gain ISO 8041 tabulates per weighting: 1 for
 Wk). |W_k| agrees with the standard's Table 3 to ±0.001. The comfort reaction
 bands are those of ISO 2631-1 Annex C.
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
+.. [2] ISO 2631-1:1997, Mechanical vibration and shock — Evaluation of human exposure to
+   whole-body vibration — Part 1: General requirements.
 """
 
 from __future__ import annotations
@@ -221,18 +231,18 @@ class ComfortMetrics:
 
     @property
     def mtvv_ratio(self) -> float:
-        """MTVV/a_w; ISO 2631-1 6.3.3 suggests the additional methods above 1.5. [-]"""
+        """MTVV/a_w; ISO 2631-1 6.3.3 suggests the additional methods above 1.5 [-]."""
         return self.mtvv / self.a_w if self.a_w > 0 else 0.0
 
     @property
     def vdv_ratio(self) -> float:
-        """VDV/(a_w·T^¼); ISO 2631-1 6.3.3 suggests the additional methods above 1.75. [-]"""
+        """VDV/(a_w·T^¼); ISO 2631-1 6.3.3 suggests the additional methods above 1.75 [-]."""
         den = self.a_w * self.duration**0.25
         return self.vdv / den if den > 0 else 0.0
 
 
 def comfort_bands(a_w: float) -> tuple[tuple[str, str], ...]:
-    """The ISO 2631-1 Annex C comfort reactions for a weighted RMS ``a_w`` [m/s²].
+    """Return the ISO 2631-1 Annex C comfort reactions for a weighted RMS ``a_w`` [m/s²].
 
     The bands overlap; every one that contains ``a_w`` is returned, mildest first, as
     (English, 日本語) pairs. Bounds: a_w < 0.315 is "not uncomfortable", a_w > 2 "extremely

@@ -1,23 +1,31 @@
-"""Frequency response of the sprung mass's true acceleration, and the half-sine's spectrum.
+r"""Frequency response of the sprung mass's true acceleration, and the half-sine's spectrum.
 
 With the axle force f and the control force u = −k₁x₁ − k₂x₂ the body moves as
 m ẋ₂ = f + u − kx₁ − cx₂ (2·1), k = mω², c = 2ζmω. The acceleration the passenger feels is
 
-.. math:: \\dot x_2 = C_{acc}x + f/m, \\quad
-          C_{acc} = \\left(-\\frac{k+k_1}{m}, -\\frac{c+k_2}{m}\\right), \\quad
-          \\dot x = A_{cl}x + Bf,
+.. math:: \dot x_2 = C_{acc}x + f/m, \quad
+          C_{acc} = \left(-\frac{k+k_1}{m}, -\frac{c+k_2}{m}\right), \quad
+          \dot x = A_{cl}x + Bf,
 
 A_cl = A − BK (3·5), B = (0, 1/m)ᵀ: a state space with feedthrough 1/m, the force acting
 on the mass directly. Its transfer function is
 
-.. math:: H(s) = \\frac{\\dot X_2(s)}{F(s)} = C_{acc}(sI - A_{cl})^{-1}B + \\frac1m
-               = \\frac{1}{m}\\,\\frac{s^2}{s^2 + Vs + W},
-          \\qquad W = \\frac{k+k_1}{m} = ω_q^2,\\ V = \\frac{c+k_2}{m} = 2ζ_qω_q,
+.. math:: H(s) = \frac{\dot X_2(s)}{F(s)} = C_{acc}(sI - A_{cl})^{-1}B + \frac1m
+               = \frac{1}{m}\,\frac{s^2}{s^2 + Vs + W},
+          \qquad W = \frac{k+k_1}{m} = ω_q^2,\ V = \frac{c+k_2}{m} = 2ζ_qω_q,
 
 since ẋ₂ = ẍ₁ and X₁ = F/(m(s² + Vs + W)). |H| [1/kg = (m/s²)/N] rises as ω²/(mW) below
 f_q and tends to 1/m above it: no suspension stops the force's own share f/m.
 
 Fourier transforms are F(jω) = ∫ f(t) e^{−jωt} dt (a spectral density, N·s = N/Hz).
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
 """
 
 from __future__ import annotations
@@ -124,7 +132,7 @@ def acceleration_response(s: Suspension, f_hz, k1: float = 0.0, k2: float = 0.0)
 
 
 def half_sine_spectrum(f_hz, f_in: float, Z: float = 29.42):
-    """Fourier transform F(j2πf) of the half-sine pulse f(t) = Z sin(πt/τ), 0 <= t <= τ (4·1).
+    r"""Fourier transform F(j2πf) of the half-sine pulse f(t) = Z sin(πt/τ), 0 <= t <= τ (4·1).
 
     Parameters
     ----------
@@ -147,8 +155,8 @@ def half_sine_spectrum(f_hz, f_in: float, Z: float = 29.42):
     2e^{−jωτ/2}cos(ωτ/2) and cos(ωτ/2) = sin((Ω − ω)τ/2) gives the form with no 0/0 at
     ω = Ω that is evaluated:
 
-    .. math:: F(jω) = e^{-jωτ/2}\\,\\frac{Z\\,\\mathrm{sinc}((f_{in} - f)τ)}{2(f_{in} + f)},
-              \\qquad \\mathrm{sinc}\\,x = \\frac{\\sin πx}{πx},
+    .. math:: F(jω) = e^{-jωτ/2}\,\frac{Z\,\mathrm{sinc}((f_{in} - f)τ)}{2(f_{in} + f)},
+              \qquad \mathrm{sinc}\,x = \frac{\sin πx}{πx},
 
     so F(0) = 2Zτ/π (the pulse's area) and |F(jΩ)| = Zτ/2. Zeros at f = (2j + 1)f_in,
     j = 1, 2, …; |F| falls as 1/f² above f_in.

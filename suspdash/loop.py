@@ -5,6 +5,14 @@ With u = −k₁x₁ − k₂x₂ the suspension (2·1) moves as ẍ₁ + 2Dẋ�
 D = ζωR₂ (4·2). Two numbers say everything the response needs: the regime is the sign of
 J² = ω_q² − D² (J of (4·2)), and the window after the pulse, min(6/σ, 10 periods of f_q),
 is :attr:`ClosedLoop.decay_window`.
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
 """
 
 from __future__ import annotations
@@ -85,13 +93,14 @@ class ClosedLoop:
     wq2: float   #: ω_q² = ω²R₁ (3·4), or ω² + k₁/m [1/s²]
 
     def __post_init__(self):
+        """Validate ``D`` and ``wq2`` and store them as floats."""
         object.__setattr__(self, "D", check_scalar(self.D, "D", "1/s", lower=0))
         object.__setattr__(self, "wq2", check_scalar(self.wq2, "wq2", "1/s²", lower=0,
                                                      strict=True))
 
     @property
     def j2(self) -> float:
-        """J² = ω_q² − D² of (4·2), the discriminant: its sign says the regime. [1/s²]"""
+        """J² = ω_q² − D² of (4·2), the discriminant: its sign says the regime [1/s²]."""
         return self.wq2 - self.D * self.D
 
     @property
@@ -105,7 +114,7 @@ class ClosedLoop:
 
     @property
     def decay_window(self) -> float:
-        """The window after the pulse: min(6/σ, 10 periods of f_q). [s]
+        """The window after the pulse: min(6/σ, 10 periods of f_q) [s].
 
         σ is the decay rate of the slowest mode (D, or ω_q²/(D + √(D² − ω_q²)) when
         overdamped): the window ends when it has fallen by e^{−6} ≈ 0.25 %, but after ten
@@ -116,7 +125,7 @@ class ClosedLoop:
 
 
 def closed_loop(s: Suspension, k1: float, k2: float) -> ClosedLoop:
-    """The closed loop of the suspension under u = −k₁x₁ − k₂x₂, if asymptotically stable.
+    """Return the closed loop under u = −k₁x₁ − k₂x₂, if it is asymptotically stable.
 
     Parameters
     ----------

@@ -18,6 +18,14 @@ With a cross term the CARE is AᵀP + PA − (PB + N)R⁻¹(BᵀP + Nᵀ) + Q = 
 K = R⁻¹(BᵀP + Nᵀ). The substitution Ā = A − BR⁻¹Nᵀ, Q̄ = Q − NR⁻¹Nᵀ turns it into the
 plain CARE ĀᵀP + PĀ + Q̄ − PBR⁻¹BᵀP = 0, again a 2-state single-input problem with Ā in
 companion form, which is solved like (2·7)–(2·10).
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
 """
 
 from __future__ import annotations
@@ -67,13 +75,13 @@ class LQResult:
 
     @property
     def b(self) -> np.ndarray:
-        """Output weight b = (b/a)·a. [s³/m²]"""
+        """Output weight b = (b/a)·a [s³/m²]."""
         return self.ba * self.a
 
 
 def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: float = 1.0,
                 *, feedthrough: bool = True) -> LQResult:
-    """Optimal regulator of the cost ``form`` for weight ratio ``ba`` = b/a (closed form).
+    r"""Optimal regulator of the cost ``form`` for weight ratio ``ba`` = b/a (closed form).
 
     Parameters
     ----------
@@ -108,8 +116,8 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
     Write β = b/(am²), a₀ = ω², a₁ = 2ζω and C₂ = (−a₀, −a₁), the second row of A.
     With the feedthrough, R = a(1 + β), N = (b/m)C₂ᵀ and
 
-    .. math:: \\bar Q = Q - NR^{-1}N^T = \\frac{b}{1 + b/(am^2)}\\,C^TC + q_s e_1e_1^T,
-              \\qquad \\bar A = \\begin{pmatrix}0 & 1\\\\ -a_0/(1+β) & -a_1/(1+β)\\end{pmatrix}
+    .. math:: \bar Q = Q - NR^{-1}N^T = \frac{b}{1 + b/(am^2)}\,C^TC + q_s e_1e_1^T,
+              \qquad \bar A = \begin{pmatrix}0 & 1\\ -a_0/(1+β) & -a_1/(1+β)\end{pmatrix}
 
     (completing the square: b(C₂x + u/m)² + au² = b_eff(C₂x)² + R(u + (b/(mR))C₂x)²).
     This is the issue's "effective weight": b_eff = b/(1 + b/(am²)), i.e.
@@ -121,9 +129,9 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
     ρQ̄ = [[ā₀²(β + ε), βā₀ā₁], [βā₀ā₁, βā₁²]] (the form all three costs share), the (1,1),
     (2,2), (1,2) entries of the CARE give, as (2·7)–(2·10) do,
 
-    .. math:: W = ω_q^2 = ā_0R_1', \\quad V = 2ζ_qω_q = \\sqrt{(1+β)ā_1^2 + 2ā_0κ'},
+    .. math:: W = ω_q^2 = ā_0R_1', \quad V = 2ζ_qω_q = \sqrt{(1+β)ā_1^2 + 2ā_0κ'},
 
-    .. math:: ρp_{12} = ā_0κ', \\quad ρp_{22} = V - ā_1, \\quad
+    .. math:: ρp_{12} = ā_0κ', \quad ρp_{22} = V - ā_1, \quad
               ρp_{11} = WV - (1+β)ā_0ā_1,
 
     R₁' = √(1 + β + ε), κ' = R₁' − 1; the closed loop is s² + Vs + W, so k₁ = m(W − a₀),
@@ -133,8 +141,8 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
 
     **What the true-acceleration optimum does** (σ = 0): ω_q² = ω²/√(1+β) and
 
-    .. math:: k_1 = -k\\left(1 - \\frac{1}{\\sqrt{1+β}}\\right) \\in (-k, 0), \\quad
-              ζ_q^2 = \\frac12 - \\frac{1/2 - ζ^2}{\\sqrt{1+β}},
+    .. math:: k_1 = -k\left(1 - \frac{1}{\sqrt{1+β}}\right) \in (-k, 0), \quad
+              ζ_q^2 = \frac12 - \frac{1/2 - ζ^2}{\sqrt{1+β}},
 
     k = mω². It softens the suspension, where the paper's cost stiffens it (k₁ = kκ₁ > 0):
     every newton the spring passes to the body is body acceleration, so the actuator
@@ -203,7 +211,7 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
 
 def _closed_form(m: float, om: float, f_n: float, z: float, ba: np.ndarray, sigma: float,
                  a: float, ft: bool) -> dict:
-    """The fields of :class:`LQResult` from ``P`` on, for a 1-D ``ba``.
+    """Return the fields of :class:`LQResult` from ``P`` on, for a 1-D ``ba``.
 
     The formulas of :func:`lq_regulate`'s Notes in units of ω, with sf = 1 + β (feedthrough)
     or 1: W = ω²R₁'/sf, V = 2ωR₃ with R₃ = hypot(ζR₁/sf, √(κ'/(2sf))). The closed loop is

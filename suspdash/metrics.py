@@ -3,6 +3,14 @@
 Peaks are refined between the samples with the closed form of :mod:`suspdash.response`;
 the cost is a Gauss–Legendre quadrature over the pulse plus, after it, x(τ)ᵀX x(τ) from the
 closed-loop Lyapunov equation, so it holds over [0, ∞) whatever the sampled window.
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
 """
 
 from __future__ import annotations
@@ -37,8 +45,11 @@ class ResponseMetrics:
 
 def _lyapunov_companion(wq2: float, D: float, q00: float, q01: float,
                         q11: float) -> tuple[float, float, float]:
-    """(x, y, z) of X = [[x, y], [y, z]] with A_qᵀX + XA_q + Q = 0 for
-    A_q = [[0, 1], [−ω_q², −2D]], Q = [[q00, q01], [q01, q11]], D > 0."""
+    """Solve the closed-loop Lyapunov equation A_qᵀX + XA_q + Q = 0 for X.
+
+    A_q = [[0, 1], [−ω_q², −2D]], Q = [[q00, q01], [q01, q11]], D > 0; returns (x, y, z)
+    of X = [[x, y], [y, z]].
+    """
     y = q00 / (2.0 * wq2)
     z = (2.0 * y + q11) / (4.0 * D)
     return wq2 * z + 2.0 * D * y - q01, y, z
@@ -131,8 +142,10 @@ def _vertex(t0, t1, t2, y0, y1, y2):
 
 
 def _maxima(w: np.ndarray, lobes: int) -> list[int]:
-    """Indices of up to ``lobes`` largest local maxima of ``w`` within 2 % of its largest
-    value; the largest sample if there is none or ``lobes`` is 1."""
+    """Find up to ``lobes`` largest local maxima of ``w`` within 2 % of its largest value.
+
+    Returns their indices; the largest sample's if there is none or ``lobes`` is 1.
+    """
     i = int(w.argmax())
     n = w.size
     if lobes == 1 or n < 3:
@@ -183,8 +196,10 @@ def _peak_probes(t: np.ndarray, w: np.ndarray, tau: float, lobes: int = 3) -> li
 
 
 def _peak(top: float, probes: list[float], at_probes: list[float], at_tau: float) -> float:
-    """max of the samples' largest |v| (``top``), |v(τ)| and the parabolas through each
-    probe triple."""
+    """Refine a peak: the largest of ``top``, |v(τ)| and the parabolas through the probes.
+
+    ``top`` is the samples' largest |v|; the probes come in triples (:func:`_peak_probes`).
+    """
     y = [abs(v) for v in at_probes]
     best = max(top, abs(at_tau), *y)
     for k in range(0, len(probes), 3):

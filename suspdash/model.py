@@ -1,4 +1,13 @@
-"""The passive suspension: a 1-DOF sprung mass on a spring and damper (2·1)–(2·3)."""
+"""The passive suspension: a 1-DOF sprung mass on a spring and damper (2·1)–(2·3).
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
+"""
 
 from __future__ import annotations
 
@@ -42,34 +51,35 @@ class Suspension:
     zeta: float
 
     def __post_init__(self):
+        """Validate the parameters and store them as floats."""
         object.__setattr__(self, "m", check_scalar(self.m, "m", "kg", lower=0, strict=True))
         object.__setattr__(self, "f_n", check_scalar(self.f_n, "f_n", "Hz", lower=0, strict=True))
         object.__setattr__(self, "zeta", check_scalar(self.zeta, "zeta", "-", lower=0))
 
     @property
     def omega(self) -> float:
-        """Natural circular frequency ω = 2π f_n. [rad/s]"""
+        """Natural circular frequency ω = 2π f_n [rad/s]."""
         return 2.0 * math.pi * self.f_n
 
     @property
     def k(self) -> float:
-        """Passive spring rate k = mω². [N/m]"""
+        """Passive spring rate k = mω² [N/m]."""
         return self.m * self.omega**2
 
     @property
     def c(self) -> float:
-        """Passive damping coefficient c = 2ζmω. [N·s/m]"""
+        """Passive damping coefficient c = 2ζmω [N·s/m]."""
         return 2.0 * self.zeta * self.m * self.omega
 
     @property
     def A(self) -> np.ndarray:
-        """System matrix of (2·3). [1/s², 1/s]"""
+        """System matrix of (2·3) [1/s², 1/s]."""
         w = self.omega
         return np.array([[0.0, 1.0], [-w * w, -2.0 * self.zeta * w]])
 
     @property
     def B(self) -> np.ndarray:
-        """Control (and disturbance) input matrix of (2·3), shape (2, 1). [1/kg]"""
+        """Control (and disturbance) input matrix of (2·3), shape (2, 1) [1/kg]."""
         return np.array([[0.0], [1.0 / self.m]])
 
     @property

@@ -4,6 +4,14 @@ Every function is vectorised over b/a: pass a 1-D array and each field comes
 back as an array of the same length (a sweep is one call). :func:`regulate_zeta`
 is the same closed form vectorised over the passive damping ratio ζ at one b/a
 (the sweep of Fig. 3-7).
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
 """
 
 from __future__ import annotations
@@ -59,12 +67,12 @@ class RegulatorResult:
 
     @property
     def decay(self) -> np.ndarray:
-        """D = ζωR₂ of (4·2): the real part of −λ for an underdamped pair. [1/s]"""
+        """D = ζωR₂ of (4·2): the real part of −λ for an underdamped pair [1/s]."""
         return -0.5 * (self.poles[..., 0] + self.poles[..., 1]).real
 
     @property
     def discriminant(self) -> np.ndarray:
-        """R₁ − (ζR₂)² = J²/ω² (3·6), (3·10), exactly as the poles were formed. [unitless]
+        """R₁ − (ζR₂)² = J²/ω² (3·6), (3·10), exactly as the poles were formed [unitless].
 
         Evaluated as ½(R₁ + 1) − ζ²R₁² (no cancellation in ζR₂); the shape of ``ba``.
         Its sign is :attr:`regime`: > 0 complex poles, 0 a double pole, < 0 a real pair.
@@ -139,7 +147,7 @@ class ZetaSweep:
 
     @property
     def omega(self) -> float:
-        """Natural circular frequency of the passive system ω = 2π f_n. [rad/s]"""
+        """Natural circular frequency of the passive system ω = 2π f_n [rad/s]."""
         return 2.0 * math.pi * self.f_n
 
 
@@ -251,7 +259,7 @@ class _Companion(NamedTuple):
 
 def _companion_loop(ops: _Ops, m: float, om: float, f_n: float, z, R1, R1p, kap, dW,
                     zz_beta, zz_R1, sf) -> _Companion:
-    """The closed loop of the CARE for Ā = [[0, 1], [−ω²/sf, −2ζω/sf]], B = (0, 1/m)ᵀ.
+    """Solve the closed loop of the CARE for Ā = [[0, 1], [−ω²/sf, −2ζω/sf]], B = (0, 1/m)ᵀ.
 
     The kernel that :func:`regulate` (sf = 1, R₁' = R₁, κ' = ΔW = κ₁: the paper's cost,
     (3·2)–(3·10)) and :func:`suspdash.lq_regulate` (its Notes) share. Inputs, all
@@ -293,7 +301,7 @@ def _F(ops: _Ops, kappa1, R1, R3, z):
 
 
 def _paper(ops: _Ops, m: float, om: float, f_n: float, z, beta, a: float) -> dict:
-    """The fields of :class:`RegulatorResult` but ``suspension``, ``ba`` and ``a``.
+    """Return the fields of :class:`RegulatorResult` but ``suspension``, ``ba`` and ``a``.
 
     The paper's closed form (2·7)–(3·10) in the arithmetic ``ops``; ``z`` (ζ) and ``beta``
     (β = b/(am²)) are floats, or arrays of one shape.
@@ -319,7 +327,7 @@ def _paper(ops: _Ops, m: float, om: float, f_n: float, z, beta, a: float) -> dic
 
 
 def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
-    """Optimal regulator for weight ratio ``ba`` = b/a (closed form, 2·7–3·10).
+    r"""Optimal regulator for weight ratio ``ba`` = b/a (closed form, 2·7–3·10).
 
     Parameters
     ----------
@@ -343,8 +351,8 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
     -----
     With β = b/(am²) the paper's constants are
 
-    .. math:: R_1 = \\sqrt{1+\\beta}, \\quad
-              R_2 = \\sqrt{R_1^2 + \\frac{R_1-1}{2\\zeta^2}}
+    .. math:: R_1 = \sqrt{1+\beta}, \quad
+              R_2 = \sqrt{R_1^2 + \frac{R_1-1}{2\zeta^2}}
 
     (2·10 as derived; the print misplaces the radical, see docs/errata.md).
     Differences that cancel are evaluated in rationalised form, e.g.
@@ -365,7 +373,7 @@ def regulate(s: Suspension, ba, a: float = 1.0) -> RegulatorResult:
 
 
 def _closed_form(m: float, om: float, f_n: float, z, beta, a: float) -> dict:
-    """The vectorised body of :func:`regulate` and :func:`regulate_zeta`.
+    """Evaluate the vectorised body of :func:`regulate` and :func:`regulate_zeta`.
 
     ``z`` (ζ) and ``beta`` (β = b/(am²)) broadcast against each other (one of
     them a scalar, the other a 1-D array): the fields of
@@ -440,7 +448,7 @@ def _regulate_one(s: Suspension, ba) -> RegulatorResult:
 
 
 def riccati_F(s: Suspension, ba) -> np.ndarray:
-    """F(ζ) = |P|/(am²ω²)² of (2·13); positive for b/a > 0 (2·23). [unitless]
+    """F(ζ) = |P|/(am²ω²)² of (2·13); positive for b/a > 0 (2·23) [unitless].
 
     The print's ``qω − v²`` is ``qw − v²`` (docs/errata.md).
     """
@@ -448,7 +456,7 @@ def riccati_F(s: Suspension, ba) -> np.ndarray:
 
 
 def critical_ba(s: Suspension) -> float:
-    """The b/a beyond which the closed-loop poles are real (3·7). [kg²]
+    """Return the b/a beyond which the closed-loop poles are real (3·7) [kg²].
 
     Returns ``inf`` for ζ = 0 (the poles never turn real: ζ_q < 1/√2 (3·12))
     and ``0.0`` for ζ >= 1 (the passive poles are already real).

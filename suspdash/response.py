@@ -9,6 +9,14 @@ expm1). For t > τ the force is zero (S = 1 in (4·4)) and the state is the
 free closed-loop motion from x(τ): x(t) = Φ(t − τ)·x(τ), with
 Φ(t) = c(t)·I + s(t)·(A_q + D·I), c = e^{−Dt}cos Jt, s = e^{−Dt}sin(Jt)/J
 (cosh/sinh when overdamped, t·e^{−Dt} when critically damped).
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
 """
 
 from __future__ import annotations
@@ -72,7 +80,7 @@ class HalfSineResponse:
 
 
 def half_sine_force(t, f_in: float, Z: float = 29.42) -> np.ndarray:
-    """Half-sine axle force f(t) = Z sin(πt/τ) for 0 <= t <= τ, else 0 (4·1, 4·4). [N]
+    """Half-sine axle force f(t) = Z sin(πt/τ) for 0 <= t <= τ, else 0 (4·1, 4·4) [N].
 
     Parameters
     ----------
@@ -130,8 +138,10 @@ def _is_uniform(t: np.ndarray) -> bool:
 
 
 def _uniform_from(t: np.ndarray) -> int:
-    """Where the uniformly spaced tail of the sorted t starts; t.size if it has <= _BLOCK
-    points."""
+    """Find where the uniformly spaced tail of the sorted t starts.
+
+    t.size if that tail has <= _BLOCK points.
+    """
     n = t.size
     if n <= _BLOCK:
         return n
@@ -187,9 +197,9 @@ def _free_basis(t, D: float, j2: float):
 
 def _free_rows(M: list, t: np.ndarray, t0: float, D: float, j2: float, out: np.ndarray,
                start: int | None = None) -> None:
-    """out = M @ (c, s) at the times t − t0 >= 0 (sorted for the uniform-tail shortcut): the
-    free motion (module docstring).
+    """Evaluate the free motion out = M @ (c, s) at the times t − t0 >= 0.
 
+    c, s as in the module docstring; t sorted for the uniform-tail shortcut.
     For an underdamped loop c + iJs = e^{λ(t−t0)}, λ = −D + iJ, so row k is
     Re((M[k][0] − iM[k][1]/J)·e^{λ(t−t0)}).
     """
@@ -203,11 +213,11 @@ def _free_rows(M: list, t: np.ndarray, t0: float, D: float, j2: float, out: np.n
 
 
 def _sine_onset(t, D: float, wq2: float, Om: float, scale: float = 1.0):
-    """(x₁, x₂, ẋ₂)·m/(ZΩ)·``scale`` for the force Z·sin(Ωt) applied at t = 0 to
-    ẍ + 2Dẋ + ω_q²x = f/m (``scale`` = ZΩ/m gives the state itself).
+    """Return (x₁, x₂, ẋ₂)·m/(ZΩ)·``scale`` for Z·sin(Ωt) applied at t = 0.
 
-    Inverse Laplace transform of (4·1) without the delayed term; the
-    acceleration is the corrected (4·3). Valid for t >= 0.
+    The loop is ẍ + 2Dẋ + ω_q²x = f/m; ``scale`` = ZΩ/m gives the state itself. Inverse
+    Laplace transform of (4·1) without the delayed term; the acceleration is the corrected
+    (4·3). Valid for t >= 0.
     """
     j2 = wq2 - D * D
     Delta = wq2 - Om * Om
@@ -271,8 +281,10 @@ def _sine_onset(t, D: float, wq2: float, Om: float, scale: float = 1.0):
 
 def _states(loop: ClosedLoop, pulse: _Pulse,
             t: np.ndarray) -> tuple[np.ndarray, tuple[float, float], object]:
-    """Rows x₁, x₂, ẋ₂ at times t (any order, any sign), the state x(τ), and where the
-    pulse's samples are (a slice when t is sorted, else a mask)."""
+    """Return the rows x₁, x₂, ẋ₂ at times t (any order, any sign), x(τ), and the pulse's.
+
+    The last is where the samples on [0, τ] are: a slice when t is sorted, else a mask.
+    """
     n, tau = t.size, pulse.tau
     uniform = n > _BLOCK and _is_uniform(t)
     if uniform or (n > 1 and not (t[1:] < t[:-1]).any()):      # sorted: contiguous pieces
@@ -344,7 +356,7 @@ def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
 
 def _respond(s: Suspension, loop: ClosedLoop, f_in: float, Z: float, t, k1: float, k2: float,
              ba: float, reg: RegulatorResult | None) -> HalfSineResponse:
-    """The response through ``loop`` on ``t`` (None: the default grid), validated input."""
+    """Respond through ``loop`` on ``t`` (None: the default grid); the input is validated."""
     pulse = _pulse(s, f_in, Z)
     if t is None:
         t = _default_grid(loop, pulse.tau)
@@ -378,13 +390,14 @@ def gain_response(s: Suspension, k1: float, k2: float, f_in: float, Z: float = 2
     k2 : float
         Velocity gain [N·s/m]; 2ζω + k₂/m must be > 0.
     f_in, Z, t
-        As for :func:`half_sine_response`; the default window is τ + min(6/σ, 10/f_q).
+        As for :func:`half_sine_response`; the default window is
+        τ + ``closed_loop(s, k1, k2).decay_window`` (:class:`suspdash.ClosedLoop`).
 
     Returns
     -------
     HalfSineResponse
         ``ba`` is NaN and ``regulator`` None: no b/a made these gains. Price it with
-        ``response_metrics(resp, ba=...)``.
+        ``response_metrics(resp, ba=...)``. ``loop`` is ``closed_loop(s, k1, k2)``.
 
     Raises
     ------

@@ -4,6 +4,14 @@ The window after the pulse is min(6/σ, 10 periods of f_q): until the slowest cl
 mode (decay rate σ) has fallen by e^{−6} ≈ 0.25 %, but no longer than ten periods (an
 undamped system never decays). :func:`response_grid` places the samples of several
 responses (controlled and passive) on one grid that resolves the fastest of them.
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
 """
 
 from __future__ import annotations
@@ -28,23 +36,24 @@ _GROWTH_SUMS = np.cumsum(_GROWTH_POWERS)          # offset of point k / first st
 
 
 def default_duration(s: Suspension, ba: float, f_in: float) -> float:
-    """End of the default time window for :func:`half_sine_response`. [s]
+    """End of the default time window for :func:`half_sine_response` [s].
 
     τ + min(6/σ, 10/f_q): the pulse, then until the slowest closed-loop mode
     (decay rate σ) has fallen by e^{−6} ≈ 0.25 %, but no longer than ten
-    periods of f_q (an undamped system never decays).
+    periods of f_q (an undamped system never decays). That is
+    τ + ``regulate(s, ba).loop.decay_window`` (:attr:`suspdash.ClosedLoop.decay_window`).
     """
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
     return 0.5 / f_in + _regulate_one(s, ba).loop.decay_window
 
 
 def _default_grid(loop: ClosedLoop, tau: float) -> np.ndarray:
-    """The default samples of a response: [0, τ + the loop's decay window]."""
+    """Return the default samples of a response: [0, τ + the loop's decay window]."""
     return np.linspace(0.0, tau + loop.decay_window, DEFAULT_SAMPLES)
 
 
 def response_grid(sweep: RegulatorResult, f_in: float, n: int = DEFAULT_SAMPLES) -> np.ndarray:
-    """A time grid [s] that resolves the response for every b/a of ``sweep``.
+    """Return a time grid [s] that resolves the response for every b/a of ``sweep``.
 
     Used to draw several responses (controlled and passive) on one grid that
     does not change while b/a moves within the sweep's range.
@@ -61,7 +70,8 @@ def response_grid(sweep: RegulatorResult, f_in: float, n: int = DEFAULT_SAMPLES)
     Notes
     -----
     The window is [0, τ + max tail], the tail of each b/a as in
-    :func:`default_duration`. Where the fastest closed-loop rate r = max|λ|
+    :func:`default_duration` (the rule of :attr:`suspdash.ClosedLoop.decay_window`,
+    evaluated over the sweep). Where the fastest closed-loop rate r = max|λ|
     (or Ω) is too fast for a uniform grid (r·h > 0.25), n/8 points go
     uniformly over [0, 2τ] and geometric clusters start at the two kinks of
     the force, t = 0 and t = τ, with a first step 0.05/r growing by 8 % per
