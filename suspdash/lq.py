@@ -18,6 +18,14 @@ With a cross term the CARE is AᵀP + PA − (PB + N)R⁻¹(BᵀP + Nᵀ) + Q = 
 K = R⁻¹(BᵀP + Nᵀ). The substitution Ā = A − BR⁻¹Nᵀ, Q̄ = Q − NR⁻¹Nᵀ turns it into the
 plain CARE ĀᵀP + PĀ + Q̄ − PBR⁻¹BᵀP = 0, again a 2-state single-input problem with Ā in
 companion form, which is solved like (2·7)–(2·10).
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
 """
 
 from __future__ import annotations
@@ -27,8 +35,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import ParameterError, check_array, check_scalar
-from .model import Suspension
-from .regulator import regulate
+from .model import Suspension, check_suspension
+from .regulator import _ARRAYS, _companion_loop, _safe_div, regulate
 
 __all__ = ["LQ_FORMS", "LQResult", "lq_regulate"]
 
@@ -67,20 +75,13 @@ class LQResult:
 
     @property
     def b(self) -> np.ndarray:
-        """Output weight b = (b/a)·a. [s³/m²]"""
+        """Output weight b = (b/a)·a [s³/m²]."""
         return self.ba * self.a
-
-
-def _safe_div(num, den):
-    """num/den where den > 0, and 0 where num = den = 0 (b/a = 0 with ζ = 0: P = 0)."""
-    out = np.zeros(np.broadcast(num, den).shape)
-    np.divide(num, den, out=out, where=den > 0)
-    return out
 
 
 def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: float = 1.0,
                 *, feedthrough: bool = True) -> LQResult:
-    """Optimal regulator of the cost ``form`` for weight ratio ``ba`` = b/a (closed form).
+    r"""Optimal regulator of the cost ``form`` for weight ratio ``ba`` = b/a (closed form).
 
     Parameters
     ----------
@@ -115,8 +116,8 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
     Write β = b/(am²), a₀ = ω², a₁ = 2ζω and C₂ = (−a₀, −a₁), the second row of A.
     With the feedthrough, R = a(1 + β), N = (b/m)C₂ᵀ and
 
-    .. math:: \\bar Q = Q - NR^{-1}N^T = \\frac{b}{1 + b/(am^2)}\\,C^TC + q_s e_1e_1^T,
-              \\qquad \\bar A = \\begin{pmatrix}0 & 1\\\\ -a_0/(1+β) & -a_1/(1+β)\\end{pmatrix}
+    .. math:: \bar Q = Q - NR^{-1}N^T = \frac{b}{1 + b/(am^2)}\,C^TC + q_s e_1e_1^T,
+              \qquad \bar A = \begin{pmatrix}0 & 1\\ -a_0/(1+β) & -a_1/(1+β)\end{pmatrix}
 
     (completing the square: b(C₂x + u/m)² + au² = b_eff(C₂x)² + R(u + (b/(mR))C₂x)²).
     This is the issue's "effective weight": b_eff = b/(1 + b/(am²)), i.e.
@@ -128,9 +129,9 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
     ρQ̄ = [[ā₀²(β + ε), βā₀ā₁], [βā₀ā₁, βā₁²]] (the form all three costs share), the (1,1),
     (2,2), (1,2) entries of the CARE give, as (2·7)–(2·10) do,
 
-    .. math:: W = ω_q^2 = ā_0R_1', \\quad V = 2ζ_qω_q = \\sqrt{(1+β)ā_1^2 + 2ā_0κ'},
+    .. math:: W = ω_q^2 = ā_0R_1', \quad V = 2ζ_qω_q = \sqrt{(1+β)ā_1^2 + 2ā_0κ'},
 
-    .. math:: ρp_{12} = ā_0κ', \\quad ρp_{22} = V - ā_1, \\quad
+    .. math:: ρp_{12} = ā_0κ', \quad ρp_{22} = V - ā_1, \quad
               ρp_{11} = WV - (1+β)ā_0ā_1,
 
     R₁' = √(1 + β + ε), κ' = R₁' − 1; the closed loop is s² + Vs + W, so k₁ = m(W − a₀),
@@ -140,8 +141,8 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
 
     **What the true-acceleration optimum does** (σ = 0): ω_q² = ω²/√(1+β) and
 
-    .. math:: k_1 = -k\\left(1 - \\frac{1}{\\sqrt{1+β}}\\right) \\in (-k, 0), \\quad
-              ζ_q^2 = \\frac12 - \\frac{1/2 - ζ^2}{\\sqrt{1+β}},
+    .. math:: k_1 = -k\left(1 - \frac{1}{\sqrt{1+β}}\right) \in (-k, 0), \quad
+              ζ_q^2 = \frac12 - \frac{1/2 - ζ^2}{\sqrt{1+β}},
 
     k = mω². It softens the suspension, where the paper's cost stiffens it (k₁ = kκ₁ > 0):
     every newton the spring passes to the body is body acceleration, so the actuator
@@ -177,8 +178,7 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
     >>> float(lq_regulate(s, 1e5, "stroke", stroke=1.0).k1)   # σ = 1 keeps the spring
     0.0
     """
-    if not isinstance(s, Suspension):
-        raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
+    check_suspension(s)
     if not isinstance(form, str) or form not in LQ_FORMS:
         raise ParameterError("form", "-", "one of 'paper', 'true', 'stroke'", form)
     if not isinstance(feedthrough, (bool, np.bool_)):
@@ -211,12 +211,13 @@ def lq_regulate(s: Suspension, ba, form: str = "true", stroke: float = 0.0, a: f
 
 def _closed_form(m: float, om: float, f_n: float, z: float, ba: np.ndarray, sigma: float,
                  a: float, ft: bool) -> dict:
-    """The fields of :class:`LQResult` from ``P`` on, for a 1-D ``ba``.
+    """Return the fields of :class:`LQResult` from ``P`` on, for a 1-D ``ba``.
 
     The formulas of :func:`lq_regulate`'s Notes in units of ω, with sf = 1 + β (feedthrough)
-    or 1: W = ω²R₁'/sf, V = 2ωR₃ with R₃ = hypot(ζR₁/sf, √(κ'/(2sf))). Without feedthrough
-    and stroke every step is the one of :func:`suspdash.regulator._closed_form` (R₃ = ζR₂),
-    so (b) with D = 0 reproduces (a) bit for bit in all fields but P.
+    or 1: W = ω²R₁'/sf, V = 2ωR₃ with R₃ = hypot(ζR₁/sf, √(κ'/(2sf))). The closed loop is
+    :func:`suspdash.regulator._companion_loop`, the kernel of :func:`regulate` itself, so
+    without feedthrough and stroke (b) with D = 0 reproduces (a) bit for bit in all fields
+    but P (whose entries are rationalised here as for every form).
     """
     beta = ba / (m * m)                                          # b/(am²)
     one_b = 1.0 + beta
@@ -237,8 +238,8 @@ def _closed_form(m: float, om: float, f_n: float, z: float, ba: np.ndarray, sigm
         dW = kap
         zz_beta = z * z * beta
         zz_R1 = z * z * R1 * R1
-    R3 = np.hypot(z * R1 / sf, np.sqrt(0.5 * kap / sf))         # V/(2ω), no ζ² underflow
-    R3_minus_z = _safe_div((zz_beta + 0.5 * kap) / sf, R3 + z)  # (V − a₁)/(2ω)
+    cl = _companion_loop(_ARRAYS, m, om, f_n, z, R1, R1p, kap, dW, zz_beta, zz_R1, sf)
+    R3 = cl.R3
     # ρP in units of ω (ρ = 1/(m²R) = 1/(am²·sf)), then P = am²sf·ρP
     rp12 = om * om * kap / sf                                    # ā₀κ'
     rp22 = 2.0 * om * _safe_div((z * z * beta / sf + 0.5 * kap) / sf, R3 + z / sf)  # V − ā₁
@@ -249,31 +250,11 @@ def _closed_form(m: float, om: float, f_n: float, z: float, ba: np.ndarray, sigm
     P[..., 0, 0] = scale * rp11
     P[..., 0, 1] = P[..., 1, 0] = scale * rp12
     P[..., 1, 1] = scale * rp22
-    k1 = m * om * om * dW                                        # m(W − a₀)
-    k2 = 2.0 * m * om * R3_minus_z                               # m(V − a₁)
-    K = np.stack([k1, k2], axis=-1)
-
-    # poles of s² + Vs + W: 4W − V² = (4ω²/sf)·disc (cf. (3·10))
-    disc = 0.5 * (R1p + 1.0) - zz_R1
-    Wn = R1p / sf                                                # W/ω²
-    root = om * np.sqrt(np.abs(disc) / sf)
-    D = om * R3
-    under = disc > 0
-    poles = np.empty((*beta.shape, 2), dtype=complex)
-    poles[..., 0] = poles[..., 1] = -D
-    poles.imag[..., 0] = np.where(under, root, 0.0)
-    poles.imag[..., 1] = -poles.imag[..., 0]
-    if not np.all(under):                     # real pair: fast = −(D + root), slow = W/fast
-        over = ~under
-        fast = -(D + root)[over]
-        poles.real[..., 1][over] = fast
-        poles.real[..., 0][over] = om * om * R1p[over] / sf[over] / fast
-    sqrtW = np.sqrt(Wn)
     b = ba * a
     return dict(
-        P=P, K=K, k1=k1, k2=k2, k_total=m * om * om * Wn, c_total=2.0 * m * om * R3,
-        poles=poles, omega_q=om * sqrtW, f_q=f_n * sqrtW, zeta_q=R3 / sqrtW,
-        f_dq=f_n * np.sqrt(np.maximum(disc, 0.0) / sf),
+        P=P, K=np.stack([cl.k1, cl.k2], axis=-1), k1=cl.k1, k2=cl.k2,
+        k_total=m * om * om * cl.Wn, c_total=2.0 * m * om * R3, poles=cl.poles,
+        omega_q=cl.omega_q, f_q=cl.f_q, zeta_q=cl.zeta_q, f_dq=cl.f_dq,
         b_eff=b / sf,                                            # b/(1 + b/(am²)) with D
         R_eff=a * sf, q_s=sigma * b * om**4,
     )

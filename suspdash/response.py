@@ -9,6 +9,14 @@ expm1). For t > τ the force is zero (S = 1 in (4·4)) and the state is the
 free closed-loop motion from x(τ): x(t) = Φ(t − τ)·x(τ), with
 Φ(t) = c(t)·I + s(t)·(A_q + D·I), c = e^{−Dt}cos Jt, s = e^{−Dt}sin(Jt)/J
 (cosh/sinh when overdamped, t·e^{−Dt} when critically damped).
+
+References
+----------
+.. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
+   [A study of suspension optimisation]. The equation, figure and table numbers in
+   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
+   misprints and the corrections implemented here. The journal, volume, year and pages
+   are not in the text of the paper the project works from (an OCR).
 """
 
 from __future__ import annotations
@@ -19,60 +27,29 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import ParameterError, check_array, check_scalar
-from .model import Suspension
-from .regulator import RegulatorResult, regulate
+from .errors import check_array, check_scalar
+from .loop import ClosedLoop, closed_loop
+from .model import Suspension, check_suspension
+from .regulator import RegulatorResult, _regulate_one
+from .timegrid import _default_grid
 
-__all__ = [
-    "HalfSineResponse",
-    "ResponseMetrics",
-    "default_duration",
-    "gain_response",
-    "half_sine_force",
-    "half_sine_response",
-    "response_grid",
-    "response_metrics",
-]
+__all__ = ["HalfSineResponse", "gain_response", "half_sine_force", "half_sine_response"]
 
-#: Default number of samples when ``t`` is None.
-DEFAULT_SAMPLES = 2001
-#: The window ends when the slowest mode has decayed by e^{−6} (≈ 0.25 %) ...
-DECAY_E_FOLDS = 6.0
-#: ... but after at most this many periods of f_q (an undamped system never decays).
-MAX_PERIODS = 10.0
-#: Settling band: |acceleration| stays within this fraction of its peak.
-SETTLING_FRACTION = 0.02
-#: Growth of the step in the grid clusters after the force's kinks.
-GRID_GROWTH = 1.08
-_GROWTH_POWERS = GRID_GROWTH ** np.arange(1000)   # step k / first step
-_GROWTH_SUMS = np.cumsum(_GROWTH_POWERS)          # offset of point k / first step
 _EPS = float(np.finfo(float).eps)
 
 
 @dataclass(frozen=True)
-class _Loop:
-    """Scalars of one closed loop and one pulse, and the state at τ (computed once)."""
+class _Pulse:
+    """Scalars of one half-sine pulse Z·sin(Ωt) on [0, τ] for a mass m."""
 
-    D: float       # ζωR₂ (4·2) [1/s]
-    wq2: float     # ω_q² = ω²R₁ (3·4) [1/s²]
     Om: float      # Ω = π/τ [rad/s]
     tau: float     # [s]
     pref: float    # ZΩ/m [N/(kg·s)]
-    k1: float
-    k2: float
-
-    @property
-    def j2(self) -> float:
-        return self.wq2 - self.D * self.D
 
 
-def _make_loop(reg: RegulatorResult, f_in: float, Z: float) -> _Loop:
-    s = reg.suspension
-    D = float(s.omega * reg.zeta_R2)
-    wq2 = float(reg.omega_q) ** 2
+def _pulse(s: Suspension, f_in: float, Z: float) -> _Pulse:
     Om = 2.0 * math.pi * f_in
-    tau = 0.5 / f_in
-    return _Loop(D, wq2, Om, tau, Z * Om / s.m, float(reg.k1), float(reg.k2))
+    return _Pulse(Om, 0.5 / f_in, Z * Om / s.m)
 
 
 @dataclass(frozen=True)
@@ -92,24 +69,12 @@ class HalfSineResponse:
     displacement: np.ndarray  #: x₁ [m]
     velocity: np.ndarray      #: x₂ [m/s]
     acceleration: np.ndarray  #: true sprung-mass acceleration ẋ₂ = (f + u)/m − ω²x₁ − 2ζωx₂ [m/s²]
+    loop: ClosedLoop          #: the closed loop ẍ + 2Dẋ + ω_q²x = f/m the response ran through
     regulator: RegulatorResult = field(repr=False, compare=False, default=None)  #: the loop used
-    _loop: _Loop = field(repr=False, compare=False, default=None)
-
-
-@dataclass(frozen=True)
-class ResponseMetrics:
-    """Scalar measures of one response (see :func:`response_metrics`)."""
-
-    peak_acceleration: float  #: max |ẋ₂| in the window, located on the samples and refined [m/s²]
-    rms_acceleration: float   #: RMS of ẋ₂ over the sampled window [m/s²]
-    peak_stroke: float        #: max |x₁| in the window, as above [m]
-    peak_control: float       #: max |u| in the window, as above [N]
-    settling_time: float      #: 2 % settling time of ẋ₂ [s]; inf if not settled in the window
-    cost: float               #: J of (2·4) over [0, ∞) for the given a, b [unitless]
-
+    _pulse: _Pulse = field(repr=False, compare=False, default=None)
 
 def half_sine_force(t, f_in: float, Z: float = 29.42) -> np.ndarray:
-    """Half-sine axle force f(t) = Z sin(πt/τ) for 0 <= t <= τ, else 0 (4·1, 4·4). [N]
+    """Half-sine axle force f(t) = Z sin(πt/τ) for 0 <= t <= τ, else 0 (4·1, 4·4) [N].
 
     Parameters
     ----------
@@ -167,8 +132,10 @@ def _is_uniform(t: np.ndarray) -> bool:
 
 
 def _uniform_from(t: np.ndarray) -> int:
-    """Where the uniformly spaced tail of the sorted t starts; t.size if it has <= _BLOCK
-    points."""
+    """Find where the uniformly spaced tail of the sorted t starts.
+
+    t.size if that tail has <= _BLOCK points.
+    """
     n = t.size
     if n <= _BLOCK:
         return n
@@ -224,9 +191,9 @@ def _free_basis(t, D: float, j2: float):
 
 def _free_rows(M: list, t: np.ndarray, t0: float, D: float, j2: float, out: np.ndarray,
                start: int | None = None) -> None:
-    """out = M @ (c, s) at the times t − t0 >= 0 (sorted for the uniform-tail shortcut): the
-    free motion (module docstring).
+    """Evaluate the free motion out = M @ (c, s) at the times t − t0 >= 0.
 
+    c, s as in the module docstring; t sorted for the uniform-tail shortcut.
     For an underdamped loop c + iJs = e^{λ(t−t0)}, λ = −D + iJ, so row k is
     Re((M[k][0] − iM[k][1]/J)·e^{λ(t−t0)}).
     """
@@ -240,11 +207,11 @@ def _free_rows(M: list, t: np.ndarray, t0: float, D: float, j2: float, out: np.n
 
 
 def _sine_onset(t, D: float, wq2: float, Om: float, scale: float = 1.0):
-    """(x₁, x₂, ẋ₂)·m/(ZΩ)·``scale`` for the force Z·sin(Ωt) applied at t = 0 to
-    ẍ + 2Dẋ + ω_q²x = f/m (``scale`` = ZΩ/m gives the state itself).
+    """Return (x₁, x₂, ẋ₂)·m/(ZΩ)·``scale`` for Z·sin(Ωt) applied at t = 0.
 
-    Inverse Laplace transform of (4·1) without the delayed term; the
-    acceleration is the corrected (4·3). Valid for t >= 0.
+    The loop is ẍ + 2Dẋ + ω_q²x = f/m; ``scale`` = ZΩ/m gives the state itself. Inverse
+    Laplace transform of (4·1) without the delayed term; the acceleration is the corrected
+    (4·3). Valid for t >= 0.
     """
     j2 = wq2 - D * D
     Delta = wq2 - Om * Om
@@ -306,10 +273,13 @@ def _sine_onset(t, D: float, wq2: float, Om: float, scale: float = 1.0):
     return np.array(C) @ buf[:11]
 
 
-def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, tuple[float, float], object]:
-    """Rows x₁, x₂, ẋ₂ at times t (any order, any sign), the state x(τ), and where the
-    pulse's samples are (a slice when t is sorted, else a mask)."""
-    n, tau = t.size, loop.tau
+def _states(loop: ClosedLoop, pulse: _Pulse,
+            t: np.ndarray) -> tuple[np.ndarray, tuple[float, float], object]:
+    """Return the rows x₁, x₂, ẋ₂ at times t (any order, any sign), x(τ), and the pulse's.
+
+    The last is where the samples on [0, τ] are: a slice when t is sorted, else a mask.
+    """
+    n, tau = t.size, pulse.tau
     uniform = n > _BLOCK and _is_uniform(t)
     if uniform or (n > 1 and not (t[1:] < t[:-1]).any()):      # sorted: contiguous pieces
         i0 = 0 if t[0] >= 0 else int(np.searchsorted(t, 0.0, side="left"))
@@ -323,8 +293,8 @@ def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, tuple[float, float]
         out = np.zeros((3, n))
     t_after = t[after]
     # the pulse's samples and τ itself in one evaluation of the closed form
-    onset = _sine_onset(np.concatenate((t[during], (tau,))), loop.D, loop.wq2, loop.Om,
-                        loop.pref)
+    onset = _sine_onset(np.concatenate((t[during], (tau,))), loop.D, loop.wq2, pulse.Om,
+                        pulse.pref)
     out[:, during] = onset[:, :-1]
     y1, y2 = float(onset[0, -1]), float(onset[1, -1])
     if t_after.size:
@@ -341,89 +311,6 @@ def _states(loop: _Loop, t: np.ndarray) -> tuple[np.ndarray, tuple[float, float]
             _free_rows(M, t_after, tau, D, loop.j2, rows, t_after.size)   # unsorted
             out[:, after] = rows
     return out, (y1, y2), during
-
-
-def default_duration(s: Suspension, ba: float, f_in: float) -> float:
-    """End of the default time window for :func:`half_sine_response`. [s]
-
-    τ + min(6/σ, 10/f_q): the pulse, then until the slowest closed-loop mode
-    (decay rate σ) has fallen by e^{−6} ≈ 0.25 %, but no longer than ten
-    periods of f_q (an undamped system never decays).
-    """
-    f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
-    return 0.5 / f_in + _tail(_regulate_one(s, ba))
-
-
-def _regulate_one(s: Suspension, ba) -> RegulatorResult:
-    """:func:`regulate` for a single b/a; ParameterError for an array."""
-    reg = regulate(s, ba)
-    if reg.poles.ndim != 1:
-        raise ParameterError("ba", "kg²", "a single finite number >= 0", ba)
-    return reg
-
-
-def _tail(reg: RegulatorResult) -> float:
-    """min(6/σ, 10/f_q) of one regulator (the window after the pulse). [s]"""
-    p1, p2 = reg.poles.tolist()
-    slowest = -max(p1.real, p2.real)
-    tail = MAX_PERIODS / float(reg.f_q)
-    return min(tail, DECAY_E_FOLDS / slowest) if slowest > 0 else tail
-
-
-def response_grid(sweep: RegulatorResult, f_in: float, n: int = DEFAULT_SAMPLES) -> np.ndarray:
-    """A time grid [s] that resolves the response for every b/a of ``sweep``.
-
-    Used to draw several responses (controlled and passive) on one grid that
-    does not change while b/a moves within the sweep's range.
-
-    Parameters
-    ----------
-    sweep : RegulatorResult
-        A regulator over the b/a values to cover (scalar or 1-D).
-    f_in : float
-        Input frequency. [Hz], > 0
-    n : int
-        Number of samples, >= 101.
-
-    Notes
-    -----
-    The window is [0, τ + max tail], the tail of each b/a as in
-    :func:`default_duration`. Where the fastest closed-loop rate r = max|λ|
-    (or Ω) is too fast for a uniform grid (r·h > 0.25), n/8 points go
-    uniformly over [0, 2τ] and geometric clusters start at the two kinks of
-    the force, t = 0 and t = τ, with a first step 0.05/r growing by 8 % per
-    step up to that spacing, so fast transients (and their peaks) are
-    sampled; the rest of the window is uniform.
-    """
-    if not isinstance(sweep, RegulatorResult):
-        raise TypeError(f"sweep must be a RegulatorResult, got {type(sweep).__name__}")
-    f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
-    if isinstance(n, bool) or not isinstance(n, int) or n < 101:
-        raise ParameterError("n", "samples", "an integer >= 101", n)
-    tau = 0.5 / f_in
-    slowest = np.atleast_1d(-np.max(sweep.poles.real, axis=-1))
-    tails = MAX_PERIODS / np.atleast_1d(sweep.f_q)
-    decaying = slowest > 0
-    tails[decaying] = np.minimum(tails[decaying], DECAY_E_FOLDS / slowest[decaying])
-    T = tau + float(np.max(tails))
-    rate = max(float(np.max(np.abs(sweep.poles))), 2.0 * math.pi * f_in)
-    if rate * T / (n - 1) <= 0.25:
-        return np.linspace(0.0, T, n)
-    # a fine uniform grid over the pulse and as long again after it, geometric clusters
-    # after the kinks for transients faster than that, then a uniform tail
-    t_pulse = min(2.0 * tau, T)
-    # at least 40 points per period of the fastest oscillation over the pulse, within n/8..n/3
-    n_pulse = int(min(max(n // 8, 40 * t_pulse * float(np.max(np.abs(sweep.poles.imag)))
-                          / (2.0 * math.pi)), n // 3))
-    h_p = t_pulse / (n_pulse - 1)
-    first = 0.05 / rate
-    cluster = first * _GROWTH_SUMS[: int(np.searchsorted(_GROWTH_POWERS, h_p / first))]
-    head = np.concatenate([np.linspace(0.0, t_pulse, n_pulse), cluster, tau + cluster])
-    head = np.unique(head[head <= t_pulse])
-    n_tail = n - head.size + 1
-    if n_tail < n // 4:
-        raise ParameterError("n", "samples", f"an integer >= {head.size + n // 4}", n)
-    return np.concatenate([head, np.linspace(t_pulse, T, n_tail)[1:]])
 
 
 def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
@@ -458,21 +345,26 @@ def half_sine_response(s: Suspension, ba: float, f_in: float, Z: float = 29.42,
     reg = _regulate_one(s, ba)
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
     Z = check_scalar(Z, "Z", "N")
+    return _respond(s, reg.loop, f_in, Z, t, float(reg.k1), float(reg.k2), float(reg.ba), reg)
+
+
+def _respond(s: Suspension, loop: ClosedLoop, f_in: float, Z: float, t, k1: float, k2: float,
+             ba: float, reg: RegulatorResult | None) -> HalfSineResponse:
+    """Respond through ``loop`` on ``t`` (None: the default grid); the input is validated."""
+    pulse = _pulse(s, f_in, Z)
     if t is None:
-        t = np.linspace(0.0, 0.5 / f_in + _tail(reg), DEFAULT_SAMPLES)
+        t = _default_grid(loop, pulse.tau)
     else:
         t = check_array(t, "t", "s")
         if t.ndim == 0:
             t = t.reshape(1)
-    loop = _make_loop(reg, f_in, Z)
-    (x1, x2, acc), _, pulse = _states(loop, t)
-    k1, k2 = loop.k1, loop.k2
+    (x1, x2, acc), _, during = _states(loop, pulse, t)
     control = x1 * -k1          # −(k₁x₁ + k₂x₂), the same rounding
     control -= k2 * x2
     return HalfSineResponse(
-        suspension=s, ba=float(reg.ba), f_in=f_in, Z=Z, tau=loop.tau, k1=k1, k2=k2,
-        t=t, force=_force(t, loop.Om, loop.tau, Z, pulse), control=control,
-        displacement=x1, velocity=x2, acceleration=acc, regulator=reg, _loop=loop,
+        suspension=s, ba=ba, f_in=f_in, Z=Z, tau=pulse.tau, k1=k1, k2=k2, t=t,
+        force=_force(t, pulse.Om, pulse.tau, Z, during), control=control, displacement=x1,
+        velocity=x2, acceleration=acc, loop=loop, regulator=reg, _pulse=pulse,
     )
 
 
@@ -492,340 +384,23 @@ def gain_response(s: Suspension, k1: float, k2: float, f_in: float, Z: float = 2
     k2 : float
         Velocity gain [N·s/m]; 2ζω + k₂/m must be > 0.
     f_in, Z, t
-        As for :func:`half_sine_response`; the default window is τ + min(6/σ, 10/f_q).
+        As for :func:`half_sine_response`; the default window is
+        τ + ``closed_loop(s, k1, k2).decay_window`` (:class:`suspdash.ClosedLoop`).
 
     Returns
     -------
     HalfSineResponse
         ``ba`` is NaN and ``regulator`` None: no b/a made these gains. Price it with
-        ``response_metrics(resp, ba=...)``.
+        ``response_metrics(resp, ba=...)``. ``loop`` is ``closed_loop(s, k1, k2)``.
 
     Raises
     ------
     ParameterError
         If a gain is not finite or the closed loop is not asymptotically stable.
     """
-    if not isinstance(s, Suspension):
-        raise TypeError(f"s must be a Suspension, got {type(s).__name__}")
+    check_suspension(s)
     k1 = check_scalar(k1, "k1", "N/m")
     k2 = check_scalar(k2, "k2", "N·s/m")
     f_in = check_scalar(f_in, "f_in", "Hz", lower=0, strict=True)
     Z = check_scalar(Z, "Z", "N")
-    om = s.omega
-    wq2 = om * om + k1 / s.m
-    D = s.zeta * om + 0.5 * k2 / s.m
-    if not wq2 > 0:
-        raise ParameterError("k1", "N/m", f"> −mω² = {-s.m * om * om:.6g} (a stable loop)", k1)
-    if not D > 0:
-        raise ParameterError("k2", "N·s/m", f"> −2ζmω = {-2 * s.zeta * s.m * om:.6g} "
-                             "(a stable loop)", k2)
-    Om, tau = 2.0 * math.pi * f_in, 0.5 / f_in
-    if t is None:
-        j2 = wq2 - D * D
-        slowest = D if j2 >= 0 else wq2 / (D + math.sqrt(-j2))
-        tail = min(MAX_PERIODS * 2.0 * math.pi / math.sqrt(wq2), DECAY_E_FOLDS / slowest)
-        t = np.linspace(0.0, tau + tail, DEFAULT_SAMPLES)
-    else:
-        t = check_array(t, "t", "s")
-        if t.ndim == 0:
-            t = t.reshape(1)
-    loop = _Loop(D, wq2, Om, tau, Z * Om / s.m, k1, k2)
-    (x1, x2, acc), _, pulse = _states(loop, t)
-    control = x1 * -k1
-    control -= k2 * x2
-    return HalfSineResponse(
-        suspension=s, ba=math.nan, f_in=f_in, Z=Z, tau=tau, k1=k1, k2=k2, t=t,
-        force=_force(t, Om, tau, Z, pulse), control=control, displacement=x1, velocity=x2,
-        acceleration=acc, regulator=None, _loop=loop)
-
-
-def _lyapunov_companion(wq2: float, D: float, q00: float, q01: float,
-                        q11: float) -> tuple[float, float, float]:
-    """(x, y, z) of X = [[x, y], [y, z]] with A_qᵀX + XA_q + Q = 0 for
-    A_q = [[0, 1], [−ω_q², −2D]], Q = [[q00, q01], [q01, q11]], D > 0."""
-    y = q00 / (2.0 * wq2)
-    z = (2.0 * y + q11) / (4.0 * D)
-    return wq2 * z + 2.0 * D * y - q01, y, z
-
-
-#: 8-point Gauss–Legendre nodes and weights on [−1, 1].
-_GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(8)
-#: Nodes (over the half width of a panel) and weights of the first 256 panels.
-_UNIT_NODES = np.add.outer(2.0 * np.arange(256) + 1.0, _GL_NODES)
-_UNIT_WEIGHTS = np.tile(_GL_WEIGHTS, 256)
-#: A mode is negligible after this many of its decay times: e^−40 ≈ 4e-18.
-_DECAY_TIMES = 40.0
-
-
-def _panels(t0: float, t1: float, rate: float) -> tuple[np.ndarray, np.ndarray]:
-    """Gauss–Legendre nodes and weights of panels no wider than 2/rate on [t0, t1]."""
-    panels = max(1, math.ceil((t1 - t0) * rate / 2.0))
-    half = 0.5 * (t1 - t0) / panels
-    if panels <= _UNIT_NODES.shape[0]:
-        nodes = _UNIT_NODES[:panels].ravel() * half
-        weights = _UNIT_WEIGHTS[:panels * _GL_WEIGHTS.size] * half
-    else:
-        nodes = np.add.outer(2.0 * np.arange(panels) + 1.0, _GL_NODES).ravel() * half
-        weights = np.tile(_GL_WEIGHTS, panels) * half
-    return (nodes + t0 if t0 else nodes), weights
-
-
-def _cost_nodes(loop: _Loop) -> tuple[np.ndarray, np.ndarray]:
-    """Composite 8-point Gauss–Legendre nodes and weights on [0, τ].
-
-    The integrand is a quadratic form of x(t): products of the closed-loop modes and the
-    forced sinusoid. Panels are no wider than 2 over the fastest rate while the fastest
-    mode lives (40 of its decay times), then no wider than 2 over the rates that remain,
-    so the quadrature is exact to rounding without 10⁶ panels for a fast, strongly damped
-    loop under a long pulse.
-    """
-    D, wq2, Om, tau = loop.D, loop.wq2, loop.Om, loop.tau
-    fastest = max(math.sqrt(wq2) + D, Om)
-    if D <= 0:                                     # undamped: nothing ever decays
-        return _panels(0.0, tau, fastest)
-    j2 = wq2 - D * D
-    if j2 > 0:            # a damped pair: both modes decay at D; the forced part remains
-        t_fast, slow = _DECAY_TIMES / D, Om
-    else:                 # a real pair: the fast mode decays at D + μ, the slow one stays
-        mu = math.sqrt(-j2)
-        t_fast, slow = _DECAY_TIMES / (D + mu), max(Om, wq2 / (D + mu))
-    if t_fast >= tau or slow >= fastest:
-        return _panels(0.0, tau, fastest)
-    n1, w1 = _panels(0.0, t_fast, fastest)
-    n2, w2 = _panels(t_fast, tau, slow)
-    return np.concatenate([n1, n2]), np.concatenate([w1, w2])
-
-
-def _cost(resp: HalfSineResponse, ba: float, a: float, x_nodes: np.ndarray,
-          weights: np.ndarray, x_tau: tuple[float, float]) -> float:
-    """J = ∫₀^∞ (b·y₂² + a·u²) dt of (2·4) along the response, b = (b/a)·a.
-
-    [0, τ]: the quadrature of :func:`_cost_nodes` over the states ``x_nodes``;
-    (τ, ∞): x(τ)ᵀ X x(τ) with X from the closed-loop Lyapunov equation
-    (X = P for the optimal loop).
-    """
-    loop = resp._loop
-    om, z = resp.suspension.omega, resp.suspension.zeta
-    b = ba * a
-    c0, c1 = -om * om, -2.0 * z * om               # C's second row (2·2)
-    k1, k2 = loop.k1, loop.k2
-    rb, ra = math.sqrt(b), math.sqrt(a)
-    r = np.array([[rb * c0, rb * c1], [ra * k1, ra * k2]]) @ x_nodes   # √b·y₂, −√a·u
-    r *= r
-    during = float((r[0] + r[1]) @ weights)
-    x1, x2 = x_tau
-    if (x1 == 0 and x2 == 0) or (b == 0 and k1 == 0 and k2 == 0):  # nothing left or priced
-        return during
-    if loop.D <= 0:              # undamped: the motion after the pulse never decays
-        return math.inf
-    X = _lyapunov_companion(loop.wq2, loop.D, b * c0 * c0 + a * k1 * k1,
-                            b * c0 * c1 + a * k1 * k2, b * c1 * c1 + a * k2 * k2)
-    return during + (X[0] * x1 * x1 + 2.0 * X[1] * x1 * x2 + X[2] * x2 * x2)
-
-
-def _vertex(t0, t1, t2, y0, y1, y2):
-    """(t*, y*) of the parabola through three points if it has a maximum in [t0, t2]."""
-    f01, f12 = (y1 - y0) / (t1 - t0), (y2 - y1) / (t2 - t1)
-    a2 = (f12 - f01) / (t2 - t0)
-    if a2 < 0:
-        ts = 0.5 * (t0 + t1) - 0.5 * f01 / a2
-        if t0 <= ts <= t2:
-            return ts, y0 + f01 * (ts - t0) + a2 * (ts - t0) * (ts - t1)
-    return None
-
-
-def _maxima(w: np.ndarray, lobes: int) -> list[int]:
-    """Indices of up to ``lobes`` largest local maxima of ``w`` within 2 % of its largest
-    value; the largest sample if there is none or ``lobes`` is 1."""
-    i = int(w.argmax())
-    n = w.size
-    if lobes == 1 or n < 3:
-        return [i]
-    top = float(w[i])
-    near = (w >= 0.98 * top).nonzero()[0]          # usually a few samples around each lobe
-    if near.size <= 8:
-        cand = []
-        for j in near.tolist():
-            if 0 < j < n - 1:
-                left, mid, right = w[j - 1:j + 2].tolist()
-                if mid >= left and mid >= right:
-                    cand.append((mid, j))
-        cand.sort(reverse=True)
-        return [j for _, j in cand[:lobes]] or [i]
-    bound = np.maximum(w[:-2], w[2:])
-    np.maximum(bound, 0.98 * top, out=bound)
-    cand = (w[1:-1] >= bound).nonzero()[0]
-    if cand.size == 0:
-        return [i]
-    if cand.size > lobes:
-        cand = cand[np.argsort(w[cand + 1])[::-1][:lobes]]
-    return (cand + 1).tolist()
-
-
-def _peak_probes(t: np.ndarray, w: np.ndarray, tau: float, lobes: int = 3) -> list[float]:
-    """Three times closely bracketing each local maximum of |v| within 2 % of the largest.
-
-    The first guess of each is the parabola through the sample and its neighbours; near
-    the kink τ the bracket stays on one side of it. Up to ``lobes`` maxima, 3·lobes times.
-    ``w`` is |v| on the samples.
-    """
-    out = []
-    last = t.size - 1
-    for i in _maxima(w, lobes):
-        if not 0 < i < last:
-            ti = float(t[i])
-            out += (ti, ti, ti)
-            continue
-        lo, ti, hi = t[i - 1:i + 2].tolist()
-        guess = _vertex(lo, ti, hi, *w[i - 1:i + 2].tolist())
-        ts = guess[0] if guess else ti
-        if lo < tau < hi:
-            lo, hi = (lo, tau) if ts <= tau else (tau, hi)
-        delta = 0.05 * min(ts - lo, hi - ts) if lo < ts < hi else 0.0
-        out += (ts - delta, ts, ts + delta)
-    return out
-
-
-def _peak(top: float, probes: list[float], at_probes: list[float], at_tau: float) -> float:
-    """max of the samples' largest |v| (``top``), |v(τ)| and the parabolas through each
-    probe triple."""
-    y = [abs(v) for v in at_probes]
-    best = max(top, abs(at_tau), *y)
-    for k in range(0, len(probes), 3):
-        if probes[k + 2] - probes[k] > 1e-12 * abs(probes[k + 1]):
-            vert = _vertex(*probes[k:k + 3], *y[k:k + 3])
-            if vert:
-                best = max(best, vert[1])
-    return best
-
-
-def _at(loop: _Loop, nodes: np.ndarray, probes: list[float]):
-    """States at the cost nodes (in [0, τ]) and at the probes, and x(τ).
-
-    One evaluation of the pulse's closed form takes the nodes, every probe (clipped to
-    [0, τ]; the values of those after τ are discarded) and τ; the free motion from x(τ)
-    then gives the probes after τ. Returns the rows x₁, x₂ at the nodes, the lists x₁, x₂,
-    ẋ₂ at the probes (zero before the pulse) and x(τ).
-    """
-    tau = loop.tau
-    nc = nodes.size
-    clipped = [min(max(p, 0.0), tau) for p in probes]
-    onset = _sine_onset(np.concatenate([nodes, clipped, (tau,)]), loop.D, loop.wq2, loop.Om,
-                        loop.pref)
-    y1, y2 = float(onset[0, -1]), float(onset[1, -1])
-    cols = list(zip(*onset[:, nc:-1].tolist(), strict=True))
-    late = [k for k, p in enumerate(probes) if p > tau]
-    if late:
-        D, wq2, j2 = loop.D, loop.wq2, loop.j2
-        a_tau = -wq2 * y1 - 2.0 * D * y2             # f(τ) = 0
-        M = [[y1, D * y1 + y2], [y2, -(wq2 * y1 + D * y2)], [a_tau, -D * a_tau - wq2 * y2]]
-        if j2 > 0:      # as in _free_rows: Re((M[k][0] − iM[k][1]/J)·e^{λ(t−τ)})
-            J = math.sqrt(j2)
-            lam = complex(-D, J)
-            alpha = [complex(m0, -m1 / J) for m0, m1 in M]
-            for k in late:
-                z = cmath.exp(lam * (probes[k] - tau))
-                cols[k] = tuple((al * z).real for al in alpha)
-        else:
-            rows = np.empty((3, len(late)))
-            _free_rows(M, np.array([probes[k] for k in late]), tau, D, j2, rows, len(late))
-            for k, col in zip(late, zip(*rows.tolist(), strict=True), strict=True):
-                cols[k] = col
-    zero = (0.0, 0.0, 0.0)
-    x1p, x2p, accp = zip(*(zero if p < 0 else c for p, c in zip(probes, cols, strict=True)),
-                         strict=True) if probes else ((), (), ())
-    return onset[:2, :nc], (x1p, x2p, accp), (y1, y2)
-
-
-def response_metrics(resp: HalfSineResponse, ba: float | None = None,
-                     a: float = 1.0) -> ResponseMetrics:
-    """Peak, RMS, stroke, control force, settling time and cost of a response.
-
-    Parameters
-    ----------
-    resp : HalfSineResponse
-        The response (its own sampling defines RMS and settling).
-    ba : float, optional
-        Weight ratio b/a used for the cost J (2·4) [kg²]; defaults to the
-        response's own. Pass the controlled b/a to price the passive response
-        with the same weights.
-    a : float
-        Energy weight R = a of (2·4). [1/(N²·s)], > 0
-
-    Returns
-    -------
-    ResponseMetrics
-
-    Notes
-    -----
-    Peaks are max |·| over the samples and the value at the force's kink τ
-    (where a peak may sit on a corner), refined by a parabola: for ẋ₂ through
-    three closed-form values tightly around each sampled maximum (within 2 %
-    of the largest for ẋ₂, the largest for x₁ and u). RMS is
-    √(∫ẋ₂²dt / (t_end − t₀)) by the
-    trapezoidal rule over the sampled window. Settling time is the first
-    time after which |ẋ₂| stays within 2 % of its peak for the rest of the
-    window (linear interpolation at the crossing); inf if the last sample is
-    still outside the band. The cost is over [0, ∞), independent of the window.
-    """
-    if not isinstance(resp, HalfSineResponse):
-        raise TypeError(f"resp must be a HalfSineResponse, got {type(resp).__name__}")
-    ba = resp.ba if ba is None else check_scalar(ba, "ba", "kg²", lower=0)
-    a = check_scalar(a, "a", "1/(N²·s)", lower=0, strict=True)
-    t, acc = resp.t, resp.acceleration
-    loop = resp._loop
-    n, tau = t.size, loop.tau
-    controlled = bool(resp.k1 or resp.k2)
-    # one evaluation of the closed form: the cost quadrature's nodes and three probes
-    # around each sampled maximum (the true peak lies between samples)
-    t_cost, w_cost = _cost_nodes(loop)
-    w_acc, w_x1 = np.abs(acc), np.abs(resp.displacement)
-    p_acc = _peak_probes(t, w_acc, tau)
-    p_x1 = _peak_probes(t, w_x1, tau, 1)
-    if controlled:
-        w_u = np.abs(resp.control)
-        p_u = _peak_probes(t, w_u, tau, 1)
-    else:
-        p_u = []
-    na, ns = len(p_acc), len(p_x1)
-    x_nodes, (x1p, x2p, accp), (x1_tau, x2_tau) = _at(loop, t_cost, p_acc + p_x1 + p_u)
-    seen = 1.0 if n and t[0] <= tau <= t[-1] else 0.0     # the kink counts only in the window
-    peak = _peak(float(w_acc[w_acc.argmax()]), p_acc, accp[:na],
-                 seen * (-loop.wq2 * x1_tau - 2.0 * loop.D * x2_tau))
-    stroke = _peak(float(w_x1[w_x1.argmax()]), p_x1, x1p[na:na + ns], seen * x1_tau)
-    control = 0.0
-    if controlled:
-        k1, k2 = loop.k1, loop.k2
-        control = _peak(float(w_u[w_u.argmax()]), p_u,
-                        [-(k1 * u1 + k2 * u2) for u1, u2 in
-                         zip(x1p[na + ns:], x2p[na + ns:], strict=True)],
-                        -seen * (k1 * x1_tau + k2 * x2_tau))
-    span = float(t[-1] - t[0]) if n > 1 else 0.0
-    if span > 0:
-        # trapezoidal rule: Σ ẋ₂ᵢ²·(t_{i+1} − t_{i−1})/2, one-sided at the ends
-        sq = acc * acc
-        inner = float(np.dot(sq[1:-1], t[2:] - t[:-2]))
-        ends = float(sq[0]) * float(t[1] - t[0]) + float(sq[-1]) * float(t[-1] - t[-2])
-        rms = math.sqrt(0.5 * (inner + ends) / span)
-    else:
-        rms = float(abs(acc[0]))
-    thr = SETTLING_FRACTION * peak
-    outside = w_acc > thr
-    back = int(outside[::-1].argmax())          # from the end: the last sample outside
-    if peak == 0 or not outside[n - 1 - back]:
-        settling = float(t[0])
-    elif back == 0:
-        settling = math.inf
-    else:
-        last = n - 1 - back
-        a0, a1 = float(w_acc[last]), float(w_acc[last + 1])
-        frac = (a0 - thr) / (a0 - a1) if a0 != a1 else 0.0
-        settling = float(t[last] + frac * (t[last + 1] - t[last]))
-    return ResponseMetrics(
-        peak_acceleration=peak,
-        rms_acceleration=rms,
-        peak_stroke=stroke,
-        peak_control=control,
-        settling_time=settling,
-        cost=_cost(resp, ba, a, x_nodes, w_cost, (x1_tau, x2_tau)),
-    )
+    return _respond(s, closed_loop(s, k1, k2), f_in, Z, t, k1, k2, math.nan, None)

@@ -194,12 +194,9 @@ def _numbers(e: EquationResults) -> _Numbers:
     r, r0, crit = e.reg, e.undamped, e.crit                        # r0: (3·12)–(3·13)
     m, om, z = s.m, s.omega, s.zeta
     R1, zR2, kappa1 = float(r.R1), float(r.zeta_R2), float(r.kappa1)
-    # R₁ − (ζR₂)² exactly as regulate forms it, so the regime here is regulate's (3·6), (3·10)
-    disc = 0.5 * (R1 + 1.0) - z * z * R1 * R1
-    regime = "under" if disc > 0 else "critical" if disc == 0 else "over"
+    disc, regime = float(r.discriminant), r.regime                  # (3·6), (3·10)
     lam1, lam2 = complex(r.poles[0]), complex(r.poles[1])
-    D = om * zR2                                                    # ζωR₂ (4·2), as response.py
-    wq2 = float(r.omega_q) ** 2                                     # ω²R₁ (3·4)
+    D, wq2 = r.loop.D, r.loop.wq2                                   # ζωR₂ (4·2), ω²R₁ (3·4)
     Om = 2.0 * math.pi * f_in                                       # Ω = π/τ
     v = {
         "zeta": z, "m": m, "f_n": s.f_n, "ba": ba, "f_in": f_in, "Z": Z,

@@ -10,6 +10,9 @@ from .format import fmt, fmt_pole
 from .i18n import tr
 from .results import LiveResults
 
+#: The readout's word for each damping regime of the closed loop (RegulatorResult.regime).
+READOUT_REGIME = {"under": "ro_under", "critical": "ro_critdamped", "over": "ro_over"}
+
 
 def _row(label, unit, *cells):
     return html.Tr([html.Th(label, scope="row"), *[html.Td(c) for c in cells],
@@ -33,8 +36,7 @@ def _rows(res: LiveResults, lang: str) -> tuple[list, list]:
         crit_text = tr(lang, "ro_crit_zero")
     else:
         crit_text = fmt(crit)
-    regime = tr(lang, "ro_under" if float(r.f_dq) > 0 else
-                "ro_critdamped" if float(r.zeta_q) == 1 else "ro_over")
+    regime = tr(lang, READOUT_REGIME[r.regime])         # the sign of (3·6)'s discriminant
     lam1, lam2 = complex(r.poles[0]), complex(r.poles[1])
     reg_rows = [
         ("b/a", "kg²", [tr(lang, "ro_off") if ba == 0 else fmt(ba)]),

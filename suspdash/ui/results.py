@@ -27,6 +27,7 @@ from .. import (
     ResponseMetrics,
     Suspension,
     acceleration_response,
+    closed_loop,
     comfort_metrics,
     critical_ba,
     default_duration,
@@ -287,7 +288,7 @@ def _design(p: Params, d: DesignSettings) -> DesignResults:
     paper = regulate(s, ba)
     k1, k2 = float(now.k1), float(now.k2)
     # one uniform grid long enough for the slowest of the three loops
-    tail = _TEMP_window(gain_response(s, k1, k2, f_in, Z, t=np.zeros(1))._loop) if ba > 0 else 0.0
+    tail = closed_loop(s, k1, k2).decay_window if ba > 0 else 0.0
     T = max(default_duration(s, 0.0, f_in), default_duration(s, ba, f_in), 0.5 / f_in + tail)
     t = np.linspace(0.0, T, DESIGN_SAMPLES)
     responses = (gain_response(s, k1, k2, f_in, Z, t), half_sine_response(s, ba, f_in, Z, t),
@@ -302,12 +303,6 @@ def _design(p: Params, d: DesignSettings) -> DesignResults:
         h_chosen=np.abs(acceleration_response(s, FREQS, k1, k2)),
         spectrum=np.abs(half_sine_spectrum(FREQS, f_in, Z)),
         wk=np.abs(wk_response(FREQS)))
-
-
-def _TEMP_window(loop) -> float:
-    j2 = loop.wq2 - loop.D * loop.D
-    slowest = loop.D if j2 >= 0 else loop.wq2 / (loop.D + math.sqrt(-j2))
-    return min(10.0 * 2.0 * math.pi / math.sqrt(loop.wq2), 6.0 / slowest)
 
 
 # -- the Equations tab ----------------------------------------------------------------------
