@@ -12,6 +12,7 @@ import base64
 import math
 
 import numpy as np
+from dash import Patch
 
 __all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "ORANGE", "PURPLE", "SKY", "VERMILLION",
            "apply_updates", "axis", "finite", "hline", "hover", "layout", "line", "locus_view",
@@ -41,6 +42,12 @@ def pack2(values) -> dict:
 
 def apply_updates(fig, updates):
     """Apply (path, value) updates to a plain-dict figure or a dash.Patch; return it."""
+    if isinstance(fig, Patch):
+        # one proxy per update at its parent's location (indexing a Patch key by key
+        # makes one per level: a third of a slider step's server time)
+        for path, value in updates:
+            Patch(location=[*fig._location, *path[:-1]], parent=fig)[path[-1]] = value
+        return fig
     for path, value in updates:
         node = fig
         for key in path[:-1]:
