@@ -1,0 +1,22 @@
+"""What the tests, the benchmarks and the container check share: one harness.
+
+Like ``numpy.testing``, it ships with the package and nothing imports it but its users:
+neither ``import suspdash`` nor the app. Importing it needs the standard library only;
+werkzeug and Playwright are imported inside the functions that use them.
+
+- :mod:`suspdash.testing.server`: gunicorn exactly as the image runs it (the Dockerfile's
+  CMD with gunicorn.conf.py) on a free 127.0.0.1 port, stopped also on errors and
+  SIGTERM; the app served in-process by werkzeug for the browser tests.
+- :mod:`suspdash.testing.chromium`: Debian's Chromium, its flags, a Playwright launch,
+  what a page logs, the wait for the first render.
+- :mod:`suspdash.testing.dash_client`: Dash's protocol as the browser speaks it: callback
+  bodies built from ``/_dash-dependencies`` and ``/_dash-layout``, keep-alive requests,
+  compressed answers, Patch replies.
+- :mod:`suspdash.testing.report`: the environment and PASS/MISS lines of the benchmarks.
+- ``python -m suspdash.testing.container_probe``: the HTTP checks of a running container
+  (scripts/container_check.sh).
+"""
+
+
+class HarnessError(RuntimeError):
+    """The harness cannot do what it was asked: no server, an unusable page, no browser."""

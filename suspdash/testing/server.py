@@ -1,0 +1,245 @@
+"""The servers the tests, benchmarks and checks talk to.
+
+:class:`Gunicorn` runs the production server exactly as the image does: the Dockerfile's
+CMD (``gunicorn --config /app/gunicorn.conf.py --no-control-socket app:server``) from the
+repository root (the image's WORKDIR /app), with the ENV lines of the Dockerfile that
+matter outside the image, on a free 127.0.0.1 port instead of 0.0.0.0:8050.
+tests/test_harness.py checks the command against the Dockerfile.
+
+:func:`serve_in_thread` serves a WSGI app (``app.server``) with werkzeug in a thread of
+this process: what the browser tests and the screenshot use.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import http.client
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+from . import HarnessError
+
+#: The repository: app.py, gunicorn.conf.py and the Dockerfile are here (the image's /app).
+ROOT = Path(__file__).resolve().parents[2]
+#: The Dockerfile's CMD, word for word (its WORKDIR is /app).
+DOCKER_CMD = ("gunicorn", "--config", "/app/gunicorn.conf.py", "--no-control-socket",
+              "app:server")
+#: The Dockerfile's ENV that still matters here (PATH and PIP_* are the image's own; the
+#: address and port are set per server).
+DOCKER_ENV = {"PYTHONDONTWRITEBYTECODE": "1", "PYTHONUNBUFFERED": "1"}
+#: Inherited variables that would change the app or gunicorn: never passed on (a caller
+#: sets what it wants through ``env``).
+UNINHERITED_PREFIX = "SUSPDASH_"
+UNINHERITED = ("DASH_DEBUG", "GUNICORN_CMD_ARGS")
+
+
+class ServerError(HarnessError):
+    """The server did not start, or exited when it should not have."""
+
+
+def command() -> list[str]:
+    """DOCKER_CMD for this checkout: this Python's gunicorn, /app → the repository."""
+    cmd = [sys.executable, "-m", "gunicorn"]
+    for word in DOCKER_CMD[1:]:
+        cmd.append(str(ROOT / word[len("/app/"):]) if word.startswith("/app/") else word)
+    return cmd
+
+
+def free_port() -> int:
+    """A TCP port free on 127.0.0.1 right now."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def url_prefix(env: dict) -> str:
+    """The path the app is served under, as the image's HEALTHCHECK reads it: '/' or '/x/'."""
+    return (env.get("SUSPDASH_URL_PREFIX", "/").strip() or "/").rstrip("/") + "/"
+
+
+def _die_with_parent() -> None:
+    """In the child before exec (Linux): SIGTERM when the parent dies, even by SIGKILL."""
+    try:
+        import ctypes
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)   # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
+def _raise_exit(signum, frame):
+    raise SystemExit(128 + signum)   # runs every `finally`: the servers are stopped
+
+
+def exit_on_signals(signals=(signal.SIGTERM, signal.SIGHUP)) -> None:
+    """Turn SIGTERM and SIGHUP into SystemExit, so every ``finally`` (server.stop()) runs.
+
+    For scripts; pytest handles its own signals."""
+    for sig in signals:
+        signal.signal(sig, _raise_exit)
+
+
+def read_file(path: str) -> str:
+    """The text of a file; "" when it is unreadable (a /proc entry of a process now gone)."""
+    try:
+        with open(path) as f:
+            return f.read()
+    except OSError:
+        return ""
+
+
+def children(pid: int) -> list[int]:
+    """Processes whose parent is ``pid`` (gunicorn's workers), from /proc."""
+    out = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            stat = read_file(f"/proc/{entry}/stat")
+            # the command may hold spaces and parentheses: fields follow the last ')'
+            fields = stat.rpartition(")")[2].split()
+            if len(fields) > 1 and fields[1] == str(pid):
+                out.append(int(entry))
+    return sorted(out)
+
+
+class Gunicorn:
+    """The production server, in its own process group, its output in a temporary file.
+
+    ``env`` is added to the inherited environment, from which SUSPDASH_*, DASH_DEBUG
+    and GUNICORN_CMD_ARGS are removed first; ``workers``/``threads`` set
+    SUSPDASH_WORKERS/SUSPDASH_THREADS (else gunicorn.conf.py's defaults, 2 × 4).
+    :meth:`start` returns once ``GET <prefix>health`` answers 200 and every worker is up;
+    :meth:`stop` stops it (SIGTERM, then SIGKILL), also a master that died, and keeps the
+    whole log in :attr:`final_log` and the exit status in :attr:`returncode`. As a context
+    manager it starts and stops.
+    """
+
+    def __init__(self, env: dict | None = None, *, workers: int | None = None,
+                 threads: int | None = None, log_prefix: str = "gunicorn-") -> None:
+        self.port = free_port()
+        self.cmd = command()
+        self.env = {k: v for k, v in os.environ.items()
+                    if not k.startswith(UNINHERITED_PREFIX) and k not in UNINHERITED}
+        self.env.update(DOCKER_ENV, SUSPDASH_BIND_HOST="127.0.0.1",
+                        SUSPDASH_PORT=str(self.port))
+        if workers is not None:
+            self.env["SUSPDASH_WORKERS"] = str(workers)
+        if threads is not None:
+            self.env["SUSPDASH_THREADS"] = str(threads)
+        self.env.update(env or {})
+        self.log = tempfile.NamedTemporaryFile(prefix=log_prefix, suffix=".log")
+        self.final_log = ""
+        self.proc: subprocess.Popen | None = None
+        self.returncode: int | None = None
+
+    @property
+    def base(self) -> str:
+        """http://127.0.0.1:PORT (without the URL prefix)."""
+        return f"http://127.0.0.1:{self.port}"
+
+    @property
+    def prefix(self) -> str:
+        return url_prefix(self.env)
+
+    def __enter__(self) -> Gunicorn:
+        try:
+            self.start()
+        except BaseException:
+            self.stop()
+            raise
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+    def start(self, timeout: float = 60.0) -> None:
+        self.proc = subprocess.Popen(self.cmd, cwd=ROOT, env=self.env, stdout=self.log,
+                                     stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                     start_new_session=True, preexec_fn=_die_with_parent)
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise ServerError(f"gunicorn exited with status {self.proc.returncode} at "
+                                  "start-up:\n" + self.tail())
+            try:
+                conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=2)
+                conn.request("GET", self.prefix + "health")
+                status = conn.getresponse().status
+                conn.close()
+                if status == 200 and len(self.workers()) >= self.expected_workers():
+                    return
+            except OSError:
+                pass
+            time.sleep(0.1)
+        raise ServerError(f"GET {self.prefix}health did not answer 200 within {timeout:.0f} s:"
+                          "\n" + self.tail())
+
+    def expected_workers(self) -> int:
+        return int(self.env.get("SUSPDASH_WORKERS", "2"))
+
+    def workers(self) -> list[int]:
+        """The worker processes' ids (the master's children)."""
+        return children(self.proc.pid) if self.proc else []
+
+    def log_text(self) -> str:
+        if self.log.closed:
+            return self.final_log
+        self.log.flush()
+        return Path(self.log.name).read_text(errors="replace")
+
+    def tail(self, n: int = 30) -> str:
+        return "\n".join(self.log_text().splitlines()[-n:])
+
+    def stop(self, timeout: float = 15.0) -> int | None:
+        """SIGTERM to the process group (master and workers), SIGKILL if it lingers.
+
+        The group is the one :meth:`start` created (start_new_session): its id is the
+        master's pid, and a group id is not reused while any of its members lives.
+        Returns the master's exit status (None if it never ran); a second call does
+        nothing more.
+        """
+        proc = self.proc
+        if proc is not None and self.returncode is None:
+            try:
+                if proc.poll() is not None:
+                    os.killpg(proc.pid, signal.SIGKILL)   # workers of a master that died
+                else:
+                    os.killpg(proc.pid, signal.SIGTERM)
+                    try:
+                        proc.wait(timeout=timeout)
+                    except subprocess.TimeoutExpired:
+                        os.killpg(proc.pid, signal.SIGKILL)
+                        proc.wait(timeout=5)
+            except (ProcessLookupError, PermissionError):
+                pass
+            self.returncode = proc.poll()
+        if not self.log.closed:
+            self.final_log = self.log_text()   # the whole log, shutdown included
+            self.log.close()
+        return self.returncode
+
+
+@contextlib.contextmanager
+def serve_in_thread(wsgi_app, name: str = "dash-test-server"):
+    """``http://127.0.0.1:PORT`` of ``wsgi_app`` served by werkzeug in a thread (threaded,
+    no access log: errors are still logged) for as long as the ``with`` block lasts."""
+    from werkzeug.serving import WSGIRequestHandler, make_server
+
+    class QuietHandler(WSGIRequestHandler):
+        def log_request(self, code="-", size="-"):
+            pass
+
+    server = make_server("127.0.0.1", 0, wsgi_app, threaded=True, request_handler=QuietHandler)
+    thread = threading.Thread(target=server.serve_forever, name=name, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_port}"
+    finally:
+        server.shutdown()
+        thread.join(timeout=10)
+        server.server_close()
