@@ -11,93 +11,39 @@ function string, or Playwright's ``expect``), never a fixed sleep.
 
 from __future__ import annotations
 
-import os
-import threading
-from dataclasses import dataclass, field
+import contextlib
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
-from werkzeug.serving import WSGIRequestHandler, make_server
 
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
-                 "--disable-background-networking", "--disable-component-update",
-                 "--disable-sync", "--no-first-run", "--disable-quic"]
-VIEWPORT = {"width": 1280, "height": 720}
+from suspdash.testing import chromium
+from suspdash.testing.chromium import GRAPHS, VIEWPORT, ConsoleLog, record
+from suspdash.testing.server import serve_in_thread
+
 TIMEOUT_MS = 15_000       # any single wait
 RENDER_TIMEOUT_MS = 10_000  # the first render of a page (~2 s here)
-GRAPHS = ("graph-locus", "graph-kappa", "graph-accel")
 
 
 # ------------------------------------------------------------------------------- fixtures
-
-class _QuietHandler(WSGIRequestHandler):
-    """No access log (errors are still logged, and the page records HTTP errors)."""
-
-    def log_request(self, code="-", size="-"):
-        pass
-
 
 @pytest.fixture(scope="session")
 def live_server():
     """Base URL of ``app.server`` served by werkzeug in a thread, for the whole session."""
     from app import app  # the repo root is on sys.path (rootdir, tests/ is a package)
 
-    server = make_server("127.0.0.1", 0, app.server, threaded=True,
-                         request_handler=_QuietHandler)
-    thread = threading.Thread(target=server.serve_forever, name="dash-test-server",
-                              daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{server.server_port}"
-    finally:
-        server.shutdown()
-        thread.join(timeout=10)
-        server.server_close()
+    with serve_in_thread(app.server) as base:
+        yield base
 
 
 @pytest.fixture(scope="session")
 def browser():
     """Headless Debian Chromium, shared by the session. Fails (never skips) without it."""
-    if not os.access(CHROMIUM, os.X_OK):
-        pytest.fail(f"browser tests need Debian's Chromium at {CHROMIUM} (apt-get install "
-                    "chromium); it is missing. Never `playwright install` here.",
-                    pytrace=False)
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as pw:
-        chromium = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS,
-                                      headless=True)
-        try:
-            yield chromium
-        finally:
-            chromium.close()
-
-
-@dataclass
-class ConsoleLog:
-    """Console errors/warnings, uncaught page errors and HTTP errors seen by one page."""
-
-    problems: list[str] = field(default_factory=list)
-    callbacks: list[int] = field(default_factory=list)   # HTTP status of each callback
-
-    def on_console(self, msg) -> None:
-        if msg.type in ("error", "warning"):
-            self.problems.append(f"console.{msg.type}: {msg.text} ({msg.location})")
-
-    def on_page_error(self, err) -> None:
-        self.problems.append(f"page error: {err}")
-
-    def on_response(self, response) -> None:
-        if "/_dash-update-component" in response.url:
-            self.callbacks.append(response.status)
-        if response.status >= 400:
-            self.problems.append(f"HTTP {response.status}: {response.request.method} "
-                                 f"{response.url}")
-
-    def on_request_failed(self, request) -> None:
-        self.problems.append(f"request failed: {request.method} {request.url} "
-                             f"({request.failure})")
+    why = chromium.missing()
+    if why:
+        pytest.fail(f"browser tests need Debian's Chromium: {why}", pytrace=False)
+    with chromium.launch() as b:
+        yield b
 
 
 _LOGS: dict[int, ConsoleLog] = {}
@@ -132,21 +78,24 @@ def browser_context(browser):
         context.close()
 
 
-@pytest.fixture
-def page(browser_context):
-    """A new 1280×720 page whose console is recorded (see :func:`assert_console_clean`)."""
-    pg = browser_context.new_page()
-    log = ConsoleLog()
-    pg.on("console", log.on_console)
-    pg.on("pageerror", log.on_page_error)
-    pg.on("response", log.on_response)
-    pg.on("requestfailed", log.on_request_failed)
-    _LOGS[id(pg)] = log
+@contextlib.contextmanager
+def recorded_page(context):
+    """A new page of ``context`` whose console is recorded (:func:`assert_console_clean`),
+    closed with the ``with`` block."""
+    pg = context.new_page()
+    _LOGS[id(pg)] = record(pg)
     try:
         yield pg
     finally:
         _LOGS.pop(id(pg), None)
         pg.close()
+
+
+@pytest.fixture
+def page(browser_context):
+    """A new 1280×720 page whose console is recorded (see :func:`assert_console_clean`)."""
+    with recorded_page(browser_context) as pg:
+        yield pg
 
 
 def console_log(pg) -> ConsoleLog:
@@ -210,6 +159,23 @@ class Trace:
     name: str
     x: np.ndarray
     y: np.ndarray
+
+
+# Every graph has more than one trace, one of them (with min_x) longer than min_x points.
+_DRAWN_JS = """
+([ids, minX]) => ids.every((id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  return gd && gd._fullData && gd._fullData.length > 1
+    && (!minX || gd._fullData.some((t) => t.x && t.x.length > minX));
+})
+"""
+
+
+def wait_for_drawn(pg, graphs, min_x: int = 0) -> None:
+    """Until every one of ``graphs`` draws several traces (one with more than ``min_x``
+    x values), then until no callback is in flight."""
+    pg.wait_for_function(_DRAWN_JS, arg=[list(graphs), min_x])
+    wait_for_idle(pg)
 
 
 def open_app(pg, base: str, query: str = "") -> None:

@@ -17,6 +17,7 @@ from tests.browser import (
     assert_console_clean,
     fingerprint,
     traces,
+    wait_for_drawn,
     wait_for_idle,
     wait_for_plots_change,
 )
@@ -30,17 +31,8 @@ GRAPHS = ("graph-design-locus", "graph-design-accel", "graph-design-weighted",
           "graph-design-frequency")
 RTOL = 2e-6
 
-_DRAWN_JS = """
-(ids) => ids.every((id) => {
-  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
-  return gd && gd._fullData && gd._fullData.length > 1;
-})
-"""
-
-
 def drawn(pg):
-    pg.wait_for_function(_DRAWN_JS, arg=list(GRAPHS))
-    wait_for_idle(pg)
+    wait_for_drawn(pg, GRAPHS)
 
 
 def blue(pg, graph):

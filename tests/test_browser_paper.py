@@ -14,14 +14,13 @@ from suspdash.ui import ids
 from suspdash.ui.paper import ZETA_SWEEP, paper_figures
 from suspdash.ui.urlstate import PRESETS, parse_query
 from tests.browser import (
-    _LOGS,
-    ConsoleLog,
     assert_close,
     assert_close_at_x,
     assert_console_clean,
+    recorded_page,
     text,
     traces,
-    wait_for_idle,
+    wait_for_drawn,
 )
 
 pytestmark = [pytest.mark.browser]
@@ -31,30 +30,13 @@ PARAMS = parse_query(LINK)[0]
 S = sd.Suspension(PARAMS["m"], PARAMS["f_n"], PARAMS["zeta"])
 RTOL = 2e-6   # float32 on the wire
 
-_DRAWN_JS = """
-(gids) => gids.every((id) => {
-  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
-  return gd && gd._fullData && gd._fullData.length > 1
-    && gd._fullData.some((t) => t.x && t.x.length > 10);
-})
-"""
-
-
 @pytest.fixture(scope="module")
 def drawn(browser_context, live_server):
     """One page on the paper tab for every check here (the 14 figures take a while)."""
-    pg = browser_context.new_page()
-    log = ConsoleLog()
-    pg.on("console", log.on_console)
-    pg.on("pageerror", log.on_page_error)
-    pg.on("response", log.on_response)
-    _LOGS[id(pg)] = log
-    pg.goto(live_server + "/" + LINK)
-    pg.wait_for_function(_DRAWN_JS, arg=[ids.paper_graph(k) for k in ids.PAPER_KEYS])
-    wait_for_idle(pg)
-    yield pg
-    _LOGS.pop(id(pg), None)
-    pg.close()
+    with recorded_page(browser_context) as pg:
+        pg.goto(live_server + "/" + LINK)
+        wait_for_drawn(pg, [ids.paper_graph(k) for k in ids.PAPER_KEYS], min_x=10)
+        yield pg
 
 
 def plotted(pg, key: str):

@@ -1,10 +1,11 @@
 """Hostile input: mangled links, garbage callback bodies, oversized bodies, extreme sliders.
 
-The production server (``python -m gunicorn -c gunicorn.conf.py app:server``, as the
-Dockerfile runs it) serves this module on a free 127.0.0.1 port; it must stop with
-status 0 on SIGTERM and its log must hold no traceback, so no request here may have
-crashed it. Callback bodies are built as the browser builds them (bench/load.py's
-``Page``, from /_dash-dependencies and /_dash-layout).
+The production server (gunicorn as the Dockerfile runs it: ``suspdash.testing.server``)
+serves this module on a free 127.0.0.1 port; it must stop with status 0 on SIGTERM and
+its log must hold no traceback, so no request here may have crashed it. Callback bodies
+are built as the browser builds them (``suspdash.testing.dash_client.Page``, from
+/_dash-dependencies and /_dash-layout). The tests that need the server are marked
+``server``; the slider extremes (4) call the core and the callback directly.
 
 - links (Hypothesis): every page load answers 200; the first-render callback names
   each rejected parameter, agrees with ``parse_query``/``update`` called directly,
@@ -25,7 +26,6 @@ from __future__ import annotations
 
 import base64
 import gzip
-import http.client
 import itertools
 import json
 import math
@@ -39,7 +39,8 @@ from hypothesis import strategies as st
 from plotly.io.json import to_json_plotly
 
 import suspdash as sd
-from bench.load import Page, Server
+from suspdash.testing.dash_client import Page, fetch, outputs, post_oversized
+from suspdash.testing.server import Gunicorn
 from suspdash.ui import ids
 from suspdash.ui.callbacks import update
 from suspdash.ui.serving import MAX_BODY_BYTES, MAX_BODY_DEPTH
@@ -58,9 +59,9 @@ JSON = {"Content-Type": "application/json"}
 class Live:
     """The running server, the browser's view of its page, and a request helper."""
 
-    def __init__(self, server: Server) -> None:
+    def __init__(self, server: Gunicorn) -> None:
         self.server = server
-        self.port = server.port
+        self.base = server.base
         _, _, html = self.send("GET", "/")
         _, _, layout = self.send("GET", "/_dash-layout")
         _, _, deps = self.send("GET", "/_dash-dependencies")
@@ -73,13 +74,7 @@ class Live:
     def send(self, method: str, path: str, body: bytes | None = None,
              headers: dict | None = None) -> tuple[int, dict, bytes]:
         """(status, headers, body) of one request on a new connection."""
-        conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=20)
-        try:
-            conn.request(method, path, body=body, headers=headers or {})
-            resp = conn.getresponse()
-            return resp.status, dict(resp.getheaders()), resp.read()
-        finally:
-            conn.close()
+        return fetch(self.base + path, method, body, headers)
 
     def post(self, body, headers: dict | None = None, path: str | None = None):
         data = body if isinstance(body, bytes) else json.dumps(body).encode()
@@ -100,21 +95,11 @@ class Live:
 
 @pytest.fixture(scope="module")
 def live():
-    server = Server(workers=2, threads=4)
-    server.start()
-    try:
+    with Gunicorn(workers=2, threads=4) as server:
         yield Live(server)
-    finally:
-        server.stop()   # SIGTERM: the graceful stop
-        code, log = server.proc.returncode, server.final_log
+    code, log = server.returncode, server.final_log   # stopped by SIGTERM: graceful
     assert code == 0, f"gunicorn exited with {code} on SIGTERM:\n{log[-3000:]}"
     assert "Traceback" not in log, "a request crashed the server:\n" + log[-5000:]
-
-
-def outputs(raw: bytes) -> dict:
-    """'id.prop' → value of a Dash callback answer."""
-    reply = json.loads(raw)["response"]
-    return {f"{cid}.{prop}": v for cid, props in reply.items() for prop, v in props.items()}
 
 
 def strings(node) -> list[str]:
@@ -196,6 +181,7 @@ def clearly_bad(p, text: str) -> bool:
 PLAIN = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
 
 
+@pytest.mark.server
 @settings(FUZZ, max_examples=80)
 @given(search=links)
 @example(search="?zeta=nan&m=inf&fn=1e999&ba=-1&fin=&Z=1e7")
@@ -245,6 +231,7 @@ def test_a_mangled_link_opens_and_names_every_rejected_parameter(live, search):
     assert not re.search(r"\b(nan|inf|infinity)\b", text, re.I), text
 
 
+@pytest.mark.server
 def test_a_link_longer_than_the_request_line_limit_is_refused_cleanly(live):
     """gunicorn's limit_request_line (8190) answers 4xx; the server then goes on."""
     status, _, body = live.send("GET", "/?m=" + "9" * 9000)
@@ -350,6 +337,7 @@ def malformed(draw, valid: dict, page: Page):
     return json.dumps(body).encode(), headers, path
 
 
+@pytest.mark.server
 @settings(FUZZ, max_examples=150)
 @given(data=st.data())
 def test_a_malformed_callback_request_gets_4xx_and_the_server_goes_on(live, data):
@@ -362,6 +350,7 @@ def test_a_malformed_callback_request_gets_4xx_and_the_server_goes_on(live, data
     live.assert_serves()
 
 
+@pytest.mark.server
 @pytest.mark.parametrize(("what", "mutate", "status", "reason"), [
     ("not JSON", lambda b: b"{output:", 400, "not JSON"),
     ("an array", lambda b: b"[]", 400, "must be a JSON object, got an array"),
@@ -385,6 +374,7 @@ def test_each_refusal_names_its_reason(live, what, mutate, status, reason):
     assert reason is None or reason.encode() in raw, raw[:300]
 
 
+@pytest.mark.server
 @pytest.mark.parametrize(("headers", "status"), [
     ({"Content-Type": "text/plain"}, 415),
     ({}, 415),
@@ -397,12 +387,14 @@ def test_content_type_and_encoding(live, headers, status):
     assert_clean_refusal(got, raw, str(headers))
 
 
+@pytest.mark.server
 def test_a_gzip_body_is_accepted_as_dash_sends_it(live):
     body = gzip.compress(json.dumps(live.slider_body()).encode())
     status, _, raw = live.post(body, dict(JSON, **{"Content-Encoding": "gzip"}))
     assert status == 200, raw[:300]
 
 
+@pytest.mark.server
 @pytest.mark.parametrize("method", ["PUT", "DELETE", "PATCH"])   # GET: Dash's page, 200
 def test_other_methods_are_not_allowed(live, method):
     status, _, raw = live.send(method, live.page.path)
@@ -415,6 +407,7 @@ LABELS = {**{ids.SLIDERS[p.name]: p.label for p in PARAMS if p.name in ids.SLIDE
           ids.INPUT_Z: "Z"}
 
 
+@pytest.mark.server
 @pytest.mark.parametrize(("prop", "value", "trigger"), [
     ("slider-m.value", "abc", "slider-m.value"),
     ("slider-m.value", None, "slider-m.value"),
@@ -460,6 +453,7 @@ def test_a_wrong_value_gets_a_message_not_a_500(live, prop, value, trigger):
         assert LABELS[cid] + " = " in text, text
 
 
+@pytest.mark.server
 @settings(FUZZ, max_examples=200)
 @given(data=st.data())
 def test_any_value_in_a_well_formed_body_gets_200_or_204(live, data):
@@ -475,44 +469,16 @@ def test_any_value_in_a_well_formed_body_gets_200_or_204(live, data):
 
 # ---------------------------------------------------------------------------- (3) body size
 
-def post_raw(port: int, path: str, size: int, chunked: bool = False):
-    """A POST of ``size`` bytes of JSON whitespace; the status, or what went wrong.
-
-    The server may answer 413 from the Content-Length alone and close before the body
-    is read: the send may fail, the answer still comes."""
-    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=20)
-    try:
-        conn.putrequest("POST", path)
-        conn.putheader("Content-Type", "application/json")
-        if chunked:
-            conn.putheader("Transfer-Encoding", "chunked")
-        else:
-            conn.putheader("Content-Length", str(size))
-        conn.endheaders()
-        try:
-            if chunked:
-                for i in range(0, size, 65536):
-                    n = min(65536, size - i)
-                    conn.send(f"{n:x}\r\n".encode() + b" " * n + b"\r\n")
-                conn.send(b"0\r\n\r\n")
-            else:
-                conn.send(b" " * size)
-        except OSError:
-            pass
-        resp = conn.getresponse()
-        return resp.status, resp.read()
-    finally:
-        conn.close()
-
-
+@pytest.mark.server
 @pytest.mark.parametrize("chunked", [False, True], ids=["content-length", "chunked"])
 def test_a_body_over_the_limit_gets_413(live, chunked):
-    status, raw = post_raw(live.port, live.page.path, MAX_BODY_BYTES + 1, chunked)
+    status, raw = post_oversized(live.base + live.page.path, MAX_BODY_BYTES + 1, chunked)
     assert status == 413, raw[:300]
     assert not any(mark in raw for mark in TRACE_MARKS)
     live.assert_serves()
 
 
+@pytest.mark.server
 def test_a_body_of_exactly_the_limit_is_served(live):
     body = json.dumps(dict(live.slider_body(), padding="")).encode()
     body = body.replace(b'"padding": ""', b'"padding": "' + b"x" * (MAX_BODY_BYTES - len(body))
@@ -522,6 +488,7 @@ def test_a_body_of_exactly_the_limit_is_served(live):
     assert status == 200, raw[:300]
 
 
+@pytest.mark.server
 def test_a_gzip_body_inflating_over_the_limit_gets_413(live):
     bomb = gzip.compress(json.dumps(dict(live.slider_body(), padding=" " * MAX_BODY_BYTES))
                          .encode())

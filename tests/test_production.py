@@ -1,35 +1,29 @@
 """The production server in a real browser: gunicorn with gunicorn.conf.py, Basic auth on.
 
 gunicorn runs as a subprocess on a free 127.0.0.1 port with SUSPDASH_AUTH_USERS set,
-as a team would run it (the Docker image runs the same command). Plain HTTP checks the
-authentication; then Chromium, logged in through ``http_credentials``, uses every
-control (each slider by keyboard, the Z input, the regulator checkbox, each preset
-button) under the app's Content-Security-Policy, and no CSP violation, console error
-or failed request may happen.
+as a team would run it, with the Docker image's command (``suspdash.testing.server``).
+Plain HTTP checks the authentication; then Chromium, logged in through
+``http_credentials``, uses every control (each slider by keyboard, the Z input, the
+regulator checkbox, each preset button) under the app's Content-Security-Policy, and no
+CSP violation, console error or failed request may happen.
 """
 
 from __future__ import annotations
 
 import json
-import os
 import re
 import secrets
-import socket
-import subprocess
-import sys
 import time
-import urllib.error
-import urllib.request
-from base64 import b64encode
-from pathlib import Path
 
 import pytest
 
+from suspdash.testing.chromium import record
+from suspdash.testing.dash_client import fetch
+from suspdash.testing.server import Gunicorn
 from suspdash.ui.urlstate import PRESETS, defaults, encode_query
 
-pytestmark = pytest.mark.browser
+pytestmark = pytest.mark.server   # the two Chromium tests are also marked browser
 
-ROOT = Path(__file__).resolve().parents[1]
 USER = "team"
 PASSWORD = secrets.token_urlsafe(16)
 SLIDERS = ("slider-zeta", "slider-m", "slider-fn", "slider-ba", "slider-fin")
@@ -45,69 +39,21 @@ document.addEventListener('securitypolicyviolation', (e) => {
 """
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 def _get(url: str, auth: tuple[str, str] | None = None):
     """(status, headers) of a GET, no proxy, optional Basic auth."""
-    req = urllib.request.Request(url)
-    if auth:
-        req.add_header("Authorization",
-                       "Basic " + b64encode(f"{auth[0]}:{auth[1]}".encode()).decode())
-    opener = urllib.request.build_opener(urllib.request.ProxyHandler({}))
-    try:
-        with opener.open(req, timeout=10) as r:
-            r.read()
-            return r.status, r.headers
-    except urllib.error.HTTPError as e:
-        e.read()
-        e.close()
-        return e.code, e.headers
+    status, headers, _ = fetch(url, auth=auth, timeout=10)
+    return status, headers
 
 
 @pytest.fixture(scope="module")
-def prod_server(tmp_path_factory):
-    """Base URL of `gunicorn -c gunicorn.conf.py app:server` with Basic auth on."""
-    port = _free_port()
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith("SUSPDASH_") and k not in ("DASH_DEBUG", "GUNICORN_CMD_ARGS")}
-    env.update(SUSPDASH_BIND_HOST="127.0.0.1", SUSPDASH_PORT=str(port),
-               SUSPDASH_WORKERS="2", SUSPDASH_THREADS="4", SUSPDASH_LOG_LEVEL="warning",
-               SUSPDASH_AUTH_USERS=f"{USER}:{PASSWORD},other:{secrets.token_urlsafe(16)}",
-               SUSPDASH_SECRET_KEY=secrets.token_hex(32))
-    log = tmp_path_factory.mktemp("gunicorn") / "gunicorn.log"
-    base = f"http://127.0.0.1:{port}"
-    with open(log, "wb") as out:
-        proc = subprocess.Popen(
-            [sys.executable, "-m", "gunicorn", "-c", "gunicorn.conf.py", "app:server"],
-            cwd=ROOT, env=env, stdout=out, stderr=subprocess.STDOUT)
-    try:
-        deadline = time.monotonic() + 60
-        while True:
-            if proc.poll() is not None:
-                pytest.fail(f"gunicorn exited with {proc.returncode} at start-up:\n"
-                            + log.read_text(errors="replace"), pytrace=False)
-            try:
-                if _get(base + "/health")[0] == 200:
-                    break
-            except OSError:
-                pass
-            if time.monotonic() > deadline:
-                pytest.fail("gunicorn did not answer /health within 60 s:\n"
-                            + log.read_text(errors="replace"), pytrace=False)
-            time.sleep(0.2)
-        yield base
-    finally:
-        proc.terminate()   # SIGTERM: gunicorn's graceful stop
-        try:
-            code = proc.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            code = proc.wait()
-    text = log.read_text(errors="replace")
+def prod_server():
+    """Base URL of the image's gunicorn command with Basic auth on."""
+    env = {"SUSPDASH_LOG_LEVEL": "warning",
+           "SUSPDASH_AUTH_USERS": f"{USER}:{PASSWORD},other:{secrets.token_urlsafe(16)}",
+           "SUSPDASH_SECRET_KEY": secrets.token_hex(32)}
+    with Gunicorn(env, workers=2, threads=4) as server:
+        yield server.base
+    code, text = server.returncode, server.final_log   # stopped by SIGTERM: graceful
     assert code == 0, f"gunicorn exited with {code} on SIGTERM:\n{text}"
     assert "Traceback" not in text, text
 
@@ -125,17 +71,8 @@ def test_basic_auth_over_plain_http(prod_server):
 
 
 def _post(url: str, body: dict) -> int:
-    req = urllib.request.Request(url, data=json.dumps(body).encode(),
-                                 headers={"Content-Type": "application/json"})
-    opener = urllib.request.build_opener(urllib.request.ProxyHandler({}))
-    try:
-        with opener.open(req, timeout=10) as r:
-            r.read()
-            return r.status
-    except urllib.error.HTTPError as e:
-        e.read()
-        e.close()
-        return e.code
+    return fetch(url, body=json.dumps(body).encode(), timeout=10,
+                 headers={"Content-Type": "application/json"})[0]
 
 
 def test_only_health_is_public(prod_server):
@@ -153,6 +90,7 @@ def test_only_health_is_public(prod_server):
         "a callback forged with pathname=/health ran without credentials"
 
 
+@pytest.mark.browser
 def test_browser_without_credentials_is_refused(browser, prod_server):
     """Headless Chromium cannot ask for a password: the page does not open."""
     from playwright.sync_api import Error
@@ -171,19 +109,14 @@ def test_browser_without_credentials_is_refused(browser, prod_server):
         context.close()
 
 
+@pytest.mark.browser
 def test_every_control_under_csp_and_auth(browser, prod_server):
     context = browser.new_context(viewport={"width": 1280, "height": 720},
                                   http_credentials={"username": USER, "password": PASSWORD})
     context.set_default_timeout(TIMEOUT_MS)
     context.add_init_script(_CSP_LISTENER)
-    problems: list[str] = []
     page = context.new_page()
-    page.on("console", lambda m: m.type in ("error", "warning")
-            and problems.append(f"console.{m.type}: {m.text} {m.location}"))
-    page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
-    page.on("requestfailed", lambda r: problems.append(f"request failed: {r.url} {r.failure}"))
-    page.on("response", lambda r: r.status >= 400
-            and problems.append(f"HTTP {r.status}: {r.request.method} {r.url}"))
+    problems = record(page).problems
     from playwright.sync_api import expect
 
     readouts = page.locator("#readouts")
