@@ -1,11 +1,11 @@
 """Benchmark: the latency of one slider step, on the server and in a real browser.
 
-It starts the production server exactly as deployed (``gunicorn --workers 2 --threads 4
---no-control-socket -b 127.0.0.1:PORT app:server`` from the repository root, on a free port;
-gunicorn also reads ./gunicorn.conf.py when present; SUSPDASH_URL_PREFIX and the
-SUSPDASH_AUTH_* variables are left out of its environment) and waits for ``GET /health``
-== 200. The environment is printed first: CPUs, load average, the versions of dash, plotly
-(and plotly.js), gunicorn, orjson, flask-compress, playwright and Chromium.
+It starts the production server exactly as the image runs it (the Dockerfile's CMD,
+``gunicorn --config gunicorn.conf.py --no-control-socket app:server``, from the repository
+root, through ``suspdash.testing.server.Gunicorn``; SUSPDASH_WORKERS=2, SUSPDASH_THREADS=4,
+no other SUSPDASH_* variable) on a free 127.0.0.1 port and waits for ``GET /health`` ==
+200. The environment is printed first: CPUs, load average, the versions of dash, plotly (and
+plotly.js), gunicorn, orjson, flask-compress, playwright and Chromium.
 
 (a) Server round trip. Headless Chromium (Debian's /usr/bin/chromium through Playwright)
     opens the page; the POST body of ``/_dash-update-component`` that the browser sends
@@ -51,33 +51,27 @@ from __future__ import annotations
 
 import argparse
 import copy
-import gzip
-import http.client
 import json
-import os
-import platform
-import signal
-import socket
 import statistics
-import subprocess
 import sys
-import tempfile
-import time
-import urllib.request
 from dataclasses import dataclass, field
-from importlib import metadata
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-GUNICORN = ROOT / ".venv" / "bin" / "gunicorn"
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
-                 "--disable-background-networking", "--disable-component-update",
-                 "--disable-sync", "--no-first-run", "--disable-quic"]
-VIEWPORT = {"width": 1280, "height": 720}
-UPDATE_PATH = "/_dash-update-component"
-GRAPHS = ("graph-locus", "graph-kappa", "graph-accel")
-CHROMIUM_ENCODING = "gzip, deflate, br, zstd"
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from suspdash.testing import HarnessError, chromium  # noqa: E402  (the checkout's harness)
+from suspdash.testing.chromium import GRAPHS, VIEWPORT, record, wait_for_graphs  # noqa: E402
+from suspdash.testing.dash_client import (  # noqa: E402
+    CHROMIUM_ENCODING,
+    UPDATE_PATH,
+    KeepAlive,
+    is_patch,
+)
+from suspdash.testing.report import machine, verdict, version  # noqa: E402
+from suspdash.testing.server import Gunicorn, exit_on_signals  # noqa: E402
+
 ENCODINGS = ("identity", "gzip", CHROMIUM_ENCODING)
 
 # (label, slider id, the range the replayed values are drawn from)
@@ -165,28 +159,6 @@ SETTLE_JS = """
   () => requestAnimationFrame(() => setTimeout(r, 20))))
 """
 
-# The first render is complete: all three graphs have data and the readouts are filled.
-READY_JS = """
-(graphs) => {
-  const ok = graphs.every((id) => {
-    const gd = document.querySelector('#' + id + ' .js-plotly-plot');
-    return gd && gd._fullData && gd._fullData.some((t) => (t._length || 0) > 0);
-  });
-  const ro = document.getElementById('readouts');
-  return ok && !!ro && ro.textContent.trim().length > 0;
-}
-"""
-
-# What is there (for the message when the page never gets ready).
-STATE_JS = """
-(graphs) => graphs.map((id) => {
-  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
-  if (!gd) return id + ': no plot';
-  return id + ': ' + (gd._fullData ? gd._fullData.map((t) => t._length || 0).join('/') : '-');
-}).concat(['readouts: ' + ((document.getElementById('readouts') || {}).textContent || '')
-           .trim().length + ' characters', 'Plotly: ' + typeof window.Plotly])
-"""
-
 # Points of every trace and SVG elements of every graph, as drawn.
 POINTS_JS = """
 (graphs) => graphs.map((id) => {
@@ -200,27 +172,8 @@ POINTS_JS = """
 
 # -------------------------------------------------------------------------------- helpers
 
-class Failure(RuntimeError):
-    """The benchmark cannot measure what it claims (no server, a bad reply, ...)."""
-
-
-def _terminate(signum, frame):
-    raise SystemExit(128 + signum)   # runs every `finally`: gunicorn and Chromium are stopped
-
-
-def _die_with_parent() -> None:
-    """In the child before exec (Linux): SIGTERM when this script dies, even by SIGKILL."""
-    try:
-        import ctypes
-        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)   # PR_SET_PDEATHSIG
-    except (OSError, AttributeError):
-        pass
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+class Failure(HarnessError):
+    """The benchmark cannot measure what it claims (a bad reply, a request not sent, ...)."""
 
 
 def median(xs) -> float:
@@ -234,94 +187,8 @@ def p95(xs) -> float:
     return statistics.quantiles(xs, n=20, method="inclusive")[18]
 
 
-def verdict(ok: bool) -> str:
-    return "PASS" if ok else "MISS"
-
-
-def version(dist: str) -> str:
-    try:
-        return metadata.version(dist)
-    except metadata.PackageNotFoundError:
-        return "not installed"
-
-
-def chromium_version() -> str:
-    try:
-        out = subprocess.run([CHROMIUM, "--version"], capture_output=True, text=True,
-                             timeout=30, check=False).stdout
-    except (OSError, subprocess.TimeoutExpired):
-        return "unknown"
-    return out.strip() or "unknown"
-
-
 def kb(n: float) -> str:
     return f"{n / 1000:.1f} kB"   # kB = 1000 B
-
-
-# -------------------------------------------------------------------------------- the server
-
-class Server:
-    """gunicorn as deployed, in its own process group, with its log in a temporary file."""
-
-    def __init__(self) -> None:
-        self.port = free_port()
-        self.cmd = [str(GUNICORN), "--workers", "2", "--threads", "4", "--no-control-socket",
-                    "-b", f"127.0.0.1:{self.port}", "app:server"]
-        self.log = tempfile.NamedTemporaryFile(prefix="latency-gunicorn-", suffix=".log")
-        self.proc: subprocess.Popen | None = None
-
-    @property
-    def base(self) -> str:
-        return f"http://127.0.0.1:{self.port}"
-
-    def start(self, timeout: float = 60.0) -> None:
-        env = {k: v for k, v in os.environ.items()
-               if k not in ("SUSPDASH_URL_PREFIX", "SUSPDASH_AUTH_USERS", "SUSPDASH_AUTH_FILE",
-                            "SUSPDASH_PORT", "SUSPDASH_BIND_HOST")}
-        self.proc = subprocess.Popen(self.cmd, cwd=ROOT, env=env, stdout=self.log,
-                                     stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                     start_new_session=True, preexec_fn=_die_with_parent)
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self.proc.poll() is not None:
-                raise Failure(f"gunicorn exited with status {self.proc.returncode}:\n"
-                              + self.tail())
-            try:
-                with urllib.request.urlopen(self.base + "/health", timeout=2) as r:
-                    if r.status == 200:
-                        return
-            except OSError:
-                pass
-            time.sleep(0.1)
-        raise Failure(f"GET /health did not answer 200 within {timeout:.0f} s:\n" + self.tail())
-
-    def tail(self, n: int = 30) -> str:
-        self.log.flush()
-        text = Path(self.log.name).read_text(errors="replace").splitlines()
-        return "\n".join(text[-n:])
-
-    def stop(self) -> None:
-        """SIGTERM to gunicorn's process group (master and workers), SIGKILL if it lingers.
-
-        The group is the one this script created (start_new_session): its id is the
-        master's pid, and a group id is not reused while any of its members lives.
-        """
-        proc = self.proc
-        if proc is not None:
-            died_first = proc.poll() is not None
-            try:
-                if died_first:
-                    os.killpg(proc.pid, signal.SIGKILL)   # workers of a master that died
-                else:
-                    os.killpg(proc.pid, signal.SIGTERM)
-                    try:
-                        proc.wait(timeout=15)
-                    except subprocess.TimeoutExpired:
-                        os.killpg(proc.pid, signal.SIGKILL)
-                        proc.wait(timeout=5)
-            except (ProcessLookupError, PermissionError):
-                pass
-        self.log.close()
 
 
 # ------------------------------------------------------------------------ (a) capture, replay
@@ -351,26 +218,9 @@ class Replay:
 def open_page(browser, base: str):
     page = browser.new_page(viewport=VIEWPORT)
     page.set_default_timeout(30_000)
-    problems: list[str] = []
-    page.on("console", lambda m: problems.append(f"console.{m.type}: {m.text}")
-            if m.type == "error" else None)
-    page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
-    page.on("response", lambda r: problems.append(f"HTTP {r.status} {r.url}")
-            if r.status >= 400 else None)
+    log = record(page, levels=("error",))
     page.goto(base + "/")
-    wait_ready(page, problems)
-    return page
-
-
-def wait_ready(page, problems: list[str], timeout: float = 30.0) -> None:
-    deadline = time.monotonic() + timeout
-    while not page.evaluate(READY_JS, list(GRAPHS)):
-        if time.monotonic() > deadline:
-            state = page.evaluate(STATE_JS, list(GRAPHS))
-            raise Failure("the page never rendered its three graphs and readouts within "
-                          f"{timeout:.0f} s: {state}; " + ("; ".join(problems[:10])
-                                                           or "no console error"))
-        time.sleep(0.05)
+    wait_for_graphs(page, GRAPHS, timeout=30.0, problems=log.problems)
     page.wait_for_load_state("networkidle")
     page.evaluate(SETTLE_JS)
 
@@ -415,23 +265,6 @@ def with_value(cap: Captured, value: float) -> bytes:
     return json.dumps(body, separators=(",", ":")).encode()
 
 
-def decode(data: bytes, encoding: str | None) -> bytes:
-    if not encoding or encoding == "identity":
-        return data
-    if encoding == "gzip":
-        return gzip.decompress(data)
-    if encoding == "br":
-        import brotli
-        return brotli.decompress(data)
-    if encoding == "zstd":
-        try:
-            from compression import zstd
-        except ImportError:
-            from backports import zstd
-        return zstd.decompress(data)
-    raise Failure(f"unexpected Content-Encoding {encoding!r}")
-
-
 def check_reply(status: int, raw: bytes, rep: Replay, label: str) -> None:
     if status != 200:
         raise Failure(f"{label}: reply {status} (expected 200): {raw[:300]!r}")
@@ -443,51 +276,35 @@ def check_reply(status: int, raw: bytes, rep: Replay, label: str) -> None:
         fig = reply.get(g, {}).get("figure")
         if fig is None:
             rep.ops.setdefault(g, set()).add(0)
-        elif isinstance(fig, dict) and "__dash_patch_update" in fig:
+        elif is_patch(fig):
             rep.ops.setdefault(g, set()).add(len(fig.get("operations", [])))
         else:
             rep.full_figures += 1
             rep.ops.setdefault(g, set()).add(-1)
 
 
-def replay(server: Server, cap: Captured, encoding: str, n: int, warmup: int,
+def replay(server: Gunicorn, cap: Captured, encoding: str, n: int, warmup: int,
            counter: list) -> Replay:
     lo, hi = next(r for lab, _, r in SLIDERS if lab == cap.label)
     rep = Replay(encoding)
     headers = {k: v for k, v in cap.headers.items()
                if k.lower() not in ("accept-encoding", "content-type")}
     headers.update({"Accept-Encoding": encoding, "Content-Type": "application/json"})
-    conn = http.client.HTTPConnection("127.0.0.1", server.port, timeout=30)
-    try:
+    # one keep-alive connection; a request the server cut is sent once more on a new one
+    with KeepAlive(server.port, timeout=30) as conn:
         for i in range(warmup + n):
             counter[0] += 1
             value = round(lo + (hi - lo) * ((counter[0] * GOLDEN) % 1.0), 9)
-            body = with_value(cap, value)
-            for attempt in (1, 2):   # once more on a new connection if the server closed it
-                try:
-                    t0 = time.perf_counter()
-                    conn.request("POST", cap.path, body=body, headers=headers)
-                    resp = conn.getresponse()
-                    data = resp.read()
-                    t1 = time.perf_counter()
-                    break
-                except (ConnectionError, http.client.HTTPException):
-                    conn.close()
-                    if attempt == 2:
-                        raise
-                    conn = http.client.HTTPConnection("127.0.0.1", server.port, timeout=30)
-            enc = resp.getheader("Content-Encoding")
-            raw = decode(data, enc)
-            check_reply(resp.status, raw, rep, f"{cap.label} ({encoding})")
+            answer = conn.request("POST", cap.path, with_value(cap, value), headers)
+            raw = answer.body()
+            check_reply(answer.status, raw, rep, f"{cap.label} ({encoding})")
             if i >= warmup:
-                rep.rtt_ms.append((t1 - t0) * 1000)
-                rep.wire_bytes.append(len(data))
+                rep.rtt_ms.append(answer.seconds * 1000)
+                rep.wire_bytes.append(len(answer.data))
                 rep.raw_bytes.append(len(raw))
-                rep.content_encoding.add(enc or "identity")
+                rep.content_encoding.add(answer.encoding or "identity")
                 if len(raw) > len(rep.largest):
                     rep.largest = raw
-    finally:
-        conn.close()
     return rep
 
 
@@ -578,18 +395,12 @@ def browser_steps(page, label: str, slider: str, steps: int, warmup: int) -> Ste
 # -------------------------------------------------------------------------------- reporting
 
 def print_environment(browser_version: str, plotly_js: str) -> None:
-    try:
-        usable = len(os.sched_getaffinity(0))
-    except AttributeError:
-        usable = os.cpu_count()
-    load = " ".join(f"{x:.2f}" for x in os.getloadavg())
     print("environment")
-    print(f"  CPUs: {os.cpu_count()} ({usable} usable), load average {load}; "
-          f"{platform.platform()}; Python {platform.python_version()}")
+    print(f"  {machine()}")
     print(f"  dash {version('dash')}, plotly {version('plotly')} (plotly.js {plotly_js}), "
           f"gunicorn {version('gunicorn')}, orjson {version('orjson')}, "
           f"flask-compress {version('flask-compress')}, playwright {version('playwright')}")
-    print(f"  {chromium_version()} (Playwright reports {browser_version}), headless, "
+    print(f"  {chromium.version()} (Playwright reports {browser_version}), headless, "
           f"{VIEWPORT['width']}×{VIEWPORT['height']}")
 
 
@@ -623,27 +434,17 @@ def main(argv=None) -> int:
     warm_req = 10 if args.quick else 30
     warm_steps = 2 if args.quick else 5
 
-    if not os.access(CHROMIUM, os.X_OK):
-        print(f"Debian's Chromium is missing at {CHROMIUM} (apt-get install chromium); "
-              "never `playwright install` here", file=sys.stderr)
+    if chromium.missing():
+        print(chromium.missing(), file=sys.stderr)
         return 1
-    for sig in (signal.SIGTERM, signal.SIGHUP):
-        signal.signal(sig, _terminate)
+    exit_on_signals()
 
-    from playwright.sync_api import sync_playwright
-
-    server = Server()
-    browser = None
+    server = Gunicorn(workers=2, threads=4, log_prefix="latency-gunicorn-")
     try:
         server.start()
-        with sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS,
-                                         headless=True)
-            try:
-                return run(server, browser, n_req, warm_req, n_steps, warm_steps)
-            finally:
-                browser.close()
-    except Failure as err:
+        with chromium.launch() as browser:
+            return run(server, browser, n_req, warm_req, n_steps, warm_steps)
+    except HarnessError as err:
         print(f"\nFAILED: {err}\nlast lines of the gunicorn log:\n{server.tail(15)}",
               file=sys.stderr)
         return 1
@@ -651,14 +452,14 @@ def main(argv=None) -> int:
         server.stop()
 
 
-def run(server: Server, browser, n_req: int, warm_req: int, n_steps: int,
+def run(server: Gunicorn, browser, n_req: int, warm_req: int, n_steps: int,
         warm_steps: int) -> int:
     print("suspdash latency benchmark: one slider step (bench/latency.py)")
     page = open_page(browser, server.base)
     plotly_js = page.evaluate("() => window.Plotly ? window.Plotly.version : '?'")
     print_environment(browser.version, plotly_js)
-    conf = " (also reads ./gunicorn.conf.py)" if (ROOT / "gunicorn.conf.py").exists() else ""
-    print(f"  server: {' '.join(['gunicorn', *server.cmd[1:]])}{conf}")
+    print(f"  server: {' '.join(['python', *server.cmd[1:]])}, {server.env['SUSPDASH_WORKERS']} "
+          f"workers × {server.env['SUSPDASH_THREADS']} threads")
     print()
 
     # (a) capture the browser's bodies, then replay them

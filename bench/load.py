@@ -1,8 +1,9 @@
 """Benchmark: a classroom of simulated users against the production server, and two faults.
 
-The server is the production configuration, ``python -m gunicorn -c gunicorn.conf.py
-app:server`` from the repository root, on a free 127.0.0.1 port (as the Dockerfile and
-the README run it; its access log on, to a temporary file). Environment variables that
+The server is the production configuration as the image runs it (the Dockerfile's CMD,
+``gunicorn --config gunicorn.conf.py --no-control-socket app:server``, from the repository
+root: ``suspdash.testing.server.Gunicorn``), on a free 127.0.0.1 port (its access log on,
+to a temporary file). Environment variables that
 would change the app (URL prefix, authentication, GUNICORN_CMD_ARGS) are left out;
 ``--workers``/``--threads`` set SUSPDASH_WORKERS/SUSPDASH_THREADS (default: the
 configuration's own, 2 × 4).
@@ -72,65 +73,41 @@ Run::
 from __future__ import annotations
 
 import argparse
-import gzip
 import http.client
 import json
 import os
-import platform
 import random
 import re
 import signal
-import socket
 import subprocess
 import sys
-import tempfile
 import threading
 import time
-import zlib
 from dataclasses import dataclass, field
-from importlib import metadata
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from suspdash.testing import HarnessError  # noqa: E402  (the checkout, not an installed copy)
+from suspdash.testing.dash_client import (  # noqa: E402
+    CHROMIUM_UA,
+    UNSET,
+    KeepAlive,
+    Page,
+    accept_encoding,
+    apply_response,
+)
+from suspdash.testing.report import load_average, machine, verdict, version  # noqa: E402
+from suspdash.testing.server import Gunicorn, exit_on_signals, read_file  # noqa: E402
 from suspdash.ui import ids  # noqa: E402  (the component ids are a contract)
 
-UPDATE_PATH = "/_dash-update-component"
-CHROMIUM_ENCODING = "gzip, deflate, br, zstd"
-CHROMIUM_UA = ("Mozilla/5.0 (X11; Linux x86_64) AppleWebKit/537.36 (KHTML, like Gecko) "
-               "HeadlessChrome/156.0.0.0 Safari/537.36")
 REQUEST_TIMEOUT = 10.0      # [s] a request that takes longer is an error
 TARGET_USERS = 50
 TARGET_P95_MS = 50.0
 TARGET_REQUESTS = 20_000
 MEMORY_TOLERANCE = (3.0, 0.03)   # [MB], [fraction]: "flat" means within the larger
-RETRYABLE = (ConnectionError, http.client.RemoteDisconnected, http.client.BadStatusLine,
-             http.client.IncompleteRead, BrokenPipeError)
-
-
-class Failure(RuntimeError):
-    """The benchmark cannot measure what it claims (no server, an unusable page, ...)."""
-
-
-def _terminate(signum, frame):
-    raise SystemExit(128 + signum)   # runs every `finally`: gunicorn is stopped
-
-
-def _die_with_parent() -> None:
-    """In the child before exec (Linux): SIGTERM when this script dies, even by SIGKILL."""
-    try:
-        import ctypes
-        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)   # PR_SET_PDEATHSIG
-    except (OSError, AttributeError):
-        pass
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def percentile(xs: list[float], q: float) -> float:
@@ -144,55 +121,19 @@ def percentile(xs: list[float], q: float) -> float:
     return xs[lo] + (xs[hi] - xs[lo]) * (k - lo)
 
 
-def verdict(ok: bool) -> str:
-    return "PASS" if ok else "MISS"
-
-
-def version(dist: str) -> str:
-    try:
-        return metadata.version(dist)
-    except metadata.PackageNotFoundError:
-        return "not installed"
-
-
-def load_average() -> str:
-    return " ".join(f"{x:.2f}" for x in os.getloadavg())
-
-
-# -------------------------------------------------------------------------------- the server
-
-def _read(path: str) -> str:
-    try:
-        with open(path) as f:
-            return f.read()
-    except OSError:
-        return ""
-
-
-def _children(pid: int) -> list[int]:
-    """Processes whose parent is ``pid`` (gunicorn's workers), from /proc."""
-    out = []
-    for entry in os.listdir("/proc"):
-        if entry.isdigit():
-            stat = _read(f"/proc/{entry}/stat")
-            # the command may hold spaces and parentheses: fields follow the last ')'
-            fields = stat.rpartition(")")[2].split()
-            if len(fields) > 1 and fields[1] == str(pid):
-                out.append(int(entry))
-    return sorted(out)
-
+# ------------------------------------------------------------------------ the server's processes
 
 def _rss_pss_kb(pid: int) -> tuple[int, int]:
     """(RSS, PSS) of a process [kB]; 0 when it is gone or unreadable."""
-    rss = re.search(r"^VmRSS:\s+(\d+)", _read(f"/proc/{pid}/status"), re.M)
-    pss = re.search(r"^Pss:\s+(\d+)", _read(f"/proc/{pid}/smaps_rollup"), re.M)
+    rss = re.search(r"^VmRSS:\s+(\d+)", read_file(f"/proc/{pid}/status"), re.M)
+    pss = re.search(r"^Pss:\s+(\d+)", read_file(f"/proc/{pid}/smaps_rollup"), re.M)
     return (int(rss.group(1)) if rss else 0, int(pss.group(1)) if pss else 0)
 
 
 def _cpu_seconds(pid: int, reaped: bool = False) -> float:
     """User + system CPU time of a process [s] (with ``reaped``: and of its reaped
     children, e.g. a killed worker)."""
-    fields = _read(f"/proc/{pid}/stat").rpartition(")")[2].split()
+    fields = read_file(f"/proc/{pid}/stat").rpartition(")")[2].split()
     if len(fields) < 15:
         return 0.0
     ticks = int(fields[11]) + int(fields[12])
@@ -203,7 +144,7 @@ def _cpu_seconds(pid: int, reaped: bool = False) -> float:
 
 def machine_busy_seconds() -> float:
     """CPU time the whole machine has been busy since boot, all cores [s] (/proc/stat)."""
-    fields = [int(x) for x in _read("/proc/stat").split("\n", 1)[0].split()[1:]]
+    fields = [int(x) for x in read_file("/proc/stat").split("\n", 1)[0].split()[1:]]
     idle = fields[3] + (fields[4] if len(fields) > 4 else 0)   # idle + iowait
     guest = sum(fields[8:10])   # already counted in user and nice
     return (sum(fields) - idle - guest) / os.sysconf("SC_CLK_TCK")
@@ -231,250 +172,21 @@ class Memory:
                 f"{workers} workers")
 
 
-class Server:
-    """The production server, in its own process group, with its log in a temporary file."""
-
-    def __init__(self, workers: int | None, threads: int | None) -> None:
-        self.port = free_port()
-        self.cmd = [sys.executable, "-m", "gunicorn", "-c", "gunicorn.conf.py", "app:server"]
-        self.env = {k: v for k, v in os.environ.items()
-                    if not k.startswith("SUSPDASH_") and k not in ("DASH_DEBUG",
-                                                                   "GUNICORN_CMD_ARGS")}
-        self.env.update(SUSPDASH_BIND_HOST="127.0.0.1", SUSPDASH_PORT=str(self.port))
-        if workers is not None:
-            self.env["SUSPDASH_WORKERS"] = str(workers)
-        if threads is not None:
-            self.env["SUSPDASH_THREADS"] = str(threads)
-        self.log = tempfile.NamedTemporaryFile(prefix="load-gunicorn-", suffix=".log")
-        self.final_log = ""
-        self.proc: subprocess.Popen | None = None
-
-    def start(self, timeout: float = 60.0) -> None:
-        self.proc = subprocess.Popen(self.cmd, cwd=ROOT, env=self.env, stdout=self.log,
-                                     stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                     start_new_session=True, preexec_fn=_die_with_parent)
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self.proc.poll() is not None:
-                raise Failure(f"gunicorn exited with status {self.proc.returncode}:\n"
-                              + self.tail())
-            try:
-                conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=2)
-                conn.request("GET", "/health")
-                status = conn.getresponse().status
-                conn.close()
-                if status == 200 and len(self.workers()) >= self.expected_workers():
-                    return
-            except OSError:
-                pass
-            time.sleep(0.1)
-        raise Failure(f"GET /health did not answer 200 within {timeout:.0f} s:\n" + self.tail())
-
-    def expected_workers(self) -> int:
-        return int(self.env.get("SUSPDASH_WORKERS", "2"))
-
-    def workers(self) -> list[int]:
-        return _children(self.proc.pid) if self.proc else []
-
-    def memory(self, requests: int = 0) -> Memory:
-        pids = [self.proc.pid, *self.workers()]
-        return Memory(time.monotonic(), requests, {p: _rss_pss_kb(p) for p in pids})
-
-    def cpu_seconds(self) -> float:
-        return _cpu_seconds(self.proc.pid, reaped=True) + sum(
-            _cpu_seconds(p) for p in self.workers())
-
-    def settings(self) -> str:
-        w = self.env.get("SUSPDASH_WORKERS", "2 (gunicorn.conf.py default)")
-        t = self.env.get("SUSPDASH_THREADS", "4 (gunicorn.conf.py default)")
-        return f"workers {w}, threads {t}"
-
-    def tail(self, n: int = 30) -> str:
-        self.log.flush()
-        lines = Path(self.log.name).read_text(errors="replace").splitlines()
-        return "\n".join(lines[-n:])
-
-    def log_text(self) -> str:
-        self.log.flush()
-        return Path(self.log.name).read_text(errors="replace")
-
-    def stop(self) -> None:
-        """SIGTERM to the process group (master and workers), SIGKILL if it lingers.
-
-        The group is the one this script created (start_new_session): its id is the
-        master's pid, and a group id is not reused while any of its members lives.
-        """
-        proc = self.proc
-        if proc is not None:
-            try:
-                if proc.poll() is not None:
-                    os.killpg(proc.pid, signal.SIGKILL)   # workers of a master that died
-                else:
-                    os.killpg(proc.pid, signal.SIGTERM)
-                    try:
-                        proc.wait(timeout=15)
-                    except subprocess.TimeoutExpired:
-                        os.killpg(proc.pid, signal.SIGKILL)
-                        proc.wait(timeout=5)
-            except (ProcessLookupError, PermissionError):
-                pass
-        if not self.log.closed:
-            self.final_log = self.log_text()   # the whole log, shutdown included
-            self.log.close()
+def memory(server: Gunicorn, requests: int = 0) -> Memory:
+    pids = [server.proc.pid, *server.workers()]
+    return Memory(time.monotonic(), requests, {p: _rss_pss_kb(p) for p in pids})
 
 
-# ------------------------------------------------------------------ what the browser sends
-
-UNSET = object()   # a property the browser has no value for yet ("value" left out)
-
-
-def decode(data: bytes, encoding: str | None) -> bytes:
-    """A response body without its Content-Encoding."""
-    encoding = (encoding or "identity").strip().lower()
-    if encoding == "identity":
-        return data
-    if encoding == "gzip":
-        return gzip.decompress(data)
-    if encoding == "deflate":
-        return zlib.decompress(data)
-    if encoding == "br":
-        import brotli
-        return brotli.decompress(data)
-    if encoding == "zstd":
-        try:
-            from compression import zstd
-        except ImportError:
-            from backports import zstd
-        return zstd.decompress(data)
-    raise Failure(f"unexpected Content-Encoding {encoding!r}")
+def server_cpu_seconds(server: Gunicorn) -> float:
+    """CPU time of the master (and its reaped workers) and of the live workers [s]."""
+    return _cpu_seconds(server.proc.pid, reaped=True) + sum(
+        _cpu_seconds(p) for p in server.workers())
 
 
-def _accept_encoding() -> str:
-    """Chromium's Accept-Encoding, less what this Python cannot decode."""
-    names = ["gzip", "deflate"]
-    for name, modules in (("br", ("brotli",)), ("zstd", ("compression.zstd", "backports.zstd"))):
-        for module in modules:
-            try:
-                __import__(module)
-            except ImportError:
-                continue
-            names.append(name)
-            break
-    return ", ".join(names)
-
-
-def _components(node, out: dict) -> dict:
-    """id (a string; pattern ids as dict) → props, for every component of a layout."""
-    if isinstance(node, dict):
-        props = node.get("props")
-        if isinstance(props, dict) and "id" in props:
-            key = props["id"] if isinstance(props["id"], str) else json.dumps(
-                props["id"], sort_keys=True)
-            out[key] = props
-        for v in node.values():
-            _components(v, out)
-    elif isinstance(node, list):
-        for v in node:
-            _components(v, out)
-    return out
-
-
-def _matches(cid, pattern: dict) -> bool:
-    return isinstance(cid, dict) and cid.keys() == pattern.keys() and all(
-        v in (["ALL"], ["MATCH"], ["ALLSMALLER"]) or cid[k] == v for k, v in pattern.items())
-
-
-@dataclass(frozen=True)
-class Page:
-    """What a browser knows after opening the page: the slider callback and the components.
-
-    ``spec``: the callback's entry of /_dash-dependencies; ``props``: component id →
-    its props in /_dash-layout; ``end_id``: the signed page token of ``_dash-config``.
-    """
-
-    spec: dict
-    props: dict
-    end_id: str | None
-
-    @classmethod
-    def from_responses(cls, html: str, layout, deps) -> Page:
-        config = re.search(r'<script id="_dash-config" type="application/json">(.*?)</script>',
-                           html, re.S)
-        end_id = json.loads(config.group(1)).get("end_id") if config else None
-        wanted = {f"{sid}.drag_value" for sid in ids.SLIDERS.values()}
-        for spec in deps:
-            names = {f"{i['id']}.{i['property']}" for i in spec.get("inputs", [])}
-            if wanted <= names:
-                return cls(spec, _components(layout, {}), end_id)
-        raise Failure("no callback in /_dash-dependencies takes the sliders' drag_value")
-
-    @property
-    def path(self) -> str:
-        if not self.end_id:
-            return UPDATE_PATH
-        return f"{UPDATE_PATH}?endId={self.end_id}"   # urlsafe already (signed token)
-
-    def outputs(self) -> list[dict]:
-        out = self.spec["output"]
-        parts = out[2:-2].split("...") if out.startswith("..") else [out]
-        return [dict(zip(("id", "property"), p.rsplit(".", 1), strict=True)) for p in parts]
-
-    def initial(self, search: str) -> dict:
-        """'id.prop' → value the browser starts with (UNSET: none yet)."""
-        values = {}
-        for item in self.spec.get("inputs", []) + self.spec.get("state", []):
-            sid, prop = item["id"], item["property"]
-            if sid.startswith("{"):
-                continue
-            if (sid, prop) == (ids.URL, "search"):
-                values[f"{sid}.{prop}"] = search
-            else:
-                values[f"{sid}.{prop}"] = self.props.get(sid, {}).get(prop, UNSET)
-        return values
-
-    def _items(self, specs: list, values: dict) -> list:
-        items = []
-        for spec in specs:
-            sid, prop = spec["id"], spec["property"]
-            if sid.startswith("{"):    # pattern-matching: every matching component
-                pattern = json.loads(sid)
-                items.append([_item(p["id"], prop, p.get(prop, UNSET))
-                              for p in self.props.values() if _matches(p["id"], pattern)])
-            else:
-                items.append(_item(sid, prop, values.get(f"{sid}.{prop}", UNSET)))
-        return items
-
-    def body(self, values: dict, changed: list[str]) -> dict:
-        """The request body Dash's renderer sends, with the inputs holding ``values``."""
-        return {"output": self.spec["output"], "outputs": self.outputs(),
-                "inputs": self._items(self.spec["inputs"], values),
-                "changedPropIds": list(changed), "parsedChangedPropsIds": list(changed),
-                "state": self._items(self.spec.get("state", []), values)}
-
-    def slider_ranges(self) -> dict:
-        """slider id → (min, max, step) from the layout."""
-        out = {}
-        for sid in ids.SLIDERS.values():
-            p = self.props.get(sid, {})
-            out[sid] = (float(p.get("min", 0)), float(p.get("max", 1)),
-                        float(p.get("step") or 0.01))
-        return out
-
-
-def _item(cid, prop: str, value) -> dict:
-    item = {"id": cid, "property": prop}
-    if value is not UNSET:
-        item["value"] = value
-    return item
-
-
-def apply_response(values: dict, reply: dict) -> None:
-    """Copy what a callback answer set into the browser's input values."""
-    for cid, props in (reply.get("response") or {}).items():
-        for prop, value in props.items():
-            key = f"{cid}.{prop}"
-            if key in values:
-                values[key] = value
+def settings(server: Gunicorn) -> str:
+    w = server.env.get("SUSPDASH_WORKERS", "2 (gunicorn.conf.py default)")
+    t = server.env.get("SUSPDASH_THREADS", "4 (gunicorn.conf.py default)")
+    return f"workers {w}, threads {t}"
 
 
 # ---------------------------------------------------------------------------- the users
@@ -514,46 +226,34 @@ class User:
     ticks: int = 0
     late: int = 0
     failure: str | None = None
-    conn: http.client.HTTPConnection | None = None
+    client: KeepAlive | None = None
 
-    def _connect(self) -> None:
-        if self.conn is not None:
-            self.conn.close()
-        self.conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=REQUEST_TIMEOUT)
+    def __post_init__(self) -> None:
+        self.client = KeepAlive(self.port, timeout=REQUEST_TIMEOUT)
 
     def request(self, kind: str, method: str, path: str, body: bytes | None,
                 headers: dict, expect: tuple[int, ...]) -> tuple[Sample, bytes]:
-        """One request, retried once on a new connection if it got no HTTP answer."""
+        """One request (sent once more on a new connection if it got no HTTP answer)."""
         data = b""
-        retried = False
         t0 = time.monotonic()
-        for attempt in (1, 2):
-            try:
-                if self.conn is None:
-                    self._connect()
-                self.conn.request(method, path, body=body, headers=headers)
-                resp = self.conn.getresponse()
-                data = resp.read()
-                sample = Sample(kind, t0, time.monotonic(), resp.status, retried=retried)
-                if resp.status not in expect:
-                    sample.error = f"HTTP {resp.status}"
-                else:
-                    data = decode(data, resp.getheader("Content-Encoding"))
-                if resp.will_close:
-                    self.conn.close()
-                    self.conn = None
-                break
-            except TimeoutError:
-                sample = Sample(kind, t0, time.monotonic(), None, "timeout", retried)
-                self._connect()
-                break
-            except (OSError, http.client.HTTPException) as err:   # no (whole) answer
-                self.conn.close()
-                self.conn = None
-                if attempt == 1 and isinstance(err, RETRYABLE):
-                    retried = True
-                    continue
-                sample = Sample(kind, t0, time.monotonic(), None, type(err).__name__, retried)
+        try:
+            answer = self.client.request(method, path, body, headers)
+        except TimeoutError:
+            sample = Sample(kind, t0, time.monotonic(), None, "timeout", self.client.retried)
+        except (OSError, http.client.HTTPException) as err:   # no (whole) answer
+            sample = Sample(kind, t0, time.monotonic(), None, type(err).__name__,
+                            self.client.retried)
+        else:
+            sample = Sample(kind, t0, time.monotonic(), answer.status,
+                            retried=self.client.retried)
+            data = answer.data
+            if answer.status not in expect:
+                sample.error = f"HTTP {answer.status}"
+            else:
+                try:
+                    data = answer.body()
+                except OSError as err:   # a corrupt compressed body
+                    sample.error = type(err).__name__
         self.samples.append(sample)
         return sample, data
 
@@ -642,11 +342,10 @@ class User:
                 else:            # pointer released: the value commits
                     values[f"{sid}.value"] = values[f"{sid}.drag_value"]
                     self.post("callback", page, values, [f"{sid}.value"])
-        except (Failure, ValueError, KeyError) as err:   # an unusable page: say so
+        except (HarnessError, ValueError, KeyError) as err:   # an unusable page: say so
             self.failure = f"{type(err).__name__}: {err}"
         finally:
-            if self.conn is not None:
-                self.conn.close()
+            self.client.close()
 
 
 class Crowd:
@@ -657,7 +356,7 @@ class Crowd:
         self.stop = threading.Event()
         self.t_start = time.monotonic()
         self.ramp = ramp
-        encoding = _accept_encoding()
+        encoding = accept_encoding()
         self.users = [User(first_user + i, port, link, interval,
                            self.t_start + ramp * i / max(n, 1), self.stop, encoding)
                       for i in range(n)]
@@ -712,23 +411,24 @@ class Run:
                 if s.kind == "callback" and t_ramp <= s.t0 < self.t_end]
 
 
-def sample_memory(server: Server, crowd: Crowd, stop: threading.Event, out: list,
+def sample_memory(server: Gunicorn, crowd: Crowd, stop: threading.Event, out: list,
                   every: float) -> None:
     while not stop.wait(every):
-        out.append(server.memory(crowd.requests()))
+        out.append(memory(server, crowd.requests()))
 
 
-def run_load(server: Server, n: int, seconds: float, interval: float, ramp: float,
+def run_load(server: Gunicorn, n: int, seconds: float, interval: float, ramp: float,
              first_user: int) -> Run:
     load_before = load_average()
-    cpu0, client0, machine0 = server.cpu_seconds(), time.process_time(), machine_busy_seconds()
+    cpu0, client0 = server_cpu_seconds(server), time.process_time()
+    machine0 = machine_busy_seconds()
     crowd = Crowd(server.port, n, interval, ramp, first_user=first_user)
-    memory = [server.memory(0)]
+    samples = [memory(server, 0)]
     crowd.start()
     time.sleep(ramp + 1.0)   # every user has opened its page
-    memory.append(server.memory(crowd.requests()))
+    samples.append(memory(server, crowd.requests()))
     stop = threading.Event()
-    sampler = threading.Thread(target=sample_memory, args=(server, crowd, stop, memory, 5.0),
+    sampler = threading.Thread(target=sample_memory, args=(server, crowd, stop, samples, 5.0),
                                daemon=True)
     sampler.start()
     time.sleep(max(0.0, seconds - 1.0))
@@ -736,9 +436,10 @@ def run_load(server: Server, n: int, seconds: float, interval: float, ramp: floa
     sampler.join()
     t_end = time.monotonic()
     crowd.finish()
-    memory.append(server.memory(crowd.requests()))
+    samples.append(memory(server, crowd.requests()))
     return Run(n, seconds, crowd.samples(), sum(u.ticks for u in crowd.users),
-               sum(u.late for u in crowd.users), memory, t_end, server.cpu_seconds() - cpu0,
+               sum(u.late for u in crowd.users), samples, t_end,
+               server_cpu_seconds(server) - cpu0,
                time.process_time() - client0, machine_busy_seconds() - machine0, load_before,
                crowd.failures())
 
@@ -778,30 +479,22 @@ def print_run(run: Run) -> None:
         print(f"    user failure: {f}")
 
 
-def load_main(args) -> int:
-    server = Server(args.workers, args.threads)
+def load_main(args, server: Gunicorn) -> int:
     runs = []
-    try:
-        server.start()
-        print("suspdash load benchmark (bench/load.py)")
-        print_environment(server)
-        print(f"  each user: page open, then one slider request every "
-              f"{args.interval * 1000:g} ms; ramp {args.ramp:g} s; Accept-Encoding "
-              f"{_accept_encoding()}")
+    print("suspdash load benchmark (bench/load.py)")
+    print_environment(server)
+    print(f"  each user: page open, then one slider request every "
+          f"{args.interval * 1000:g} ms; ramp {args.ramp:g} s; Accept-Encoding "
+          f"{accept_encoding()}")
+    print()
+    first_user = 0
+    for n in args.users:
+        run = run_load(server, n, args.duration, args.interval, args.ramp, first_user)
+        first_user += n
+        runs.append(run)
+        print_run(run)
         print()
-        first_user = 0
-        for n in args.users:
-            run = run_load(server, n, args.duration, args.interval, args.ramp, first_user)
-            first_user += n
-            runs.append(run)
-            print_run(run)
-            print()
-    except Failure as err:
-        print(f"\nFAILED: {err}\nlast lines of the gunicorn log:\n{server.tail(15)}",
-              file=sys.stderr)
-        return 1
-    finally:
-        server.stop()
+    server.stop()
     print(f"  load average after: {load_average()}")
     for run in runs:
         if run.users == TARGET_USERS:
@@ -835,47 +528,39 @@ def _in_window(samples: list[Sample], t0: float, t1: float) -> list[Sample]:
     return [s for s in samples if t0 <= s.t0 < t1]
 
 
-def fault_main(args) -> int:
-    server = Server(args.workers, args.threads)
+def fault_main(args, server: Gunicorn) -> int:
+    print("suspdash fault test (bench/load.py --fault)")
+    print_environment(server)
+    n = args.users[0] if args.users else TARGET_USERS
+    crowd = Crowd(server.port, n, args.interval, args.ramp)
+    crowd.start()
+    time.sleep(args.ramp + 1.0 + args.kill_after)
+    # --- SIGKILL one worker
+    before = server.workers()
+    victim = before[0]
+    t_kill = time.monotonic()
+    os.kill(victim, signal.SIGKILL)
+    t_replaced = None
+    while time.monotonic() < t_kill + 30:
+        now = server.workers()
+        if victim not in now and len(now) >= len(before):
+            t_replaced = time.monotonic()
+            break
+        time.sleep(0.01)
+    replacement = sorted(set(server.workers()) - set(before))
+    time.sleep(args.term_after)
+    # --- SIGTERM the master
+    t_term = time.monotonic()
+    os.kill(server.proc.pid, signal.SIGTERM)
     try:
-        server.start()
-        print("suspdash fault test (bench/load.py --fault)")
-        print_environment(server)
-        n = args.users[0] if args.users else TARGET_USERS
-        crowd = Crowd(server.port, n, args.interval, args.ramp)
-        crowd.start()
-        time.sleep(args.ramp + 1.0 + args.kill_after)
-        # --- SIGKILL one worker
-        before = server.workers()
-        victim = before[0]
-        t_kill = time.monotonic()
-        os.kill(victim, signal.SIGKILL)
-        t_replaced = None
-        while time.monotonic() < t_kill + 30:
-            now = server.workers()
-            if victim not in now and len(now) >= len(before):
-                t_replaced = time.monotonic()
-                break
-            time.sleep(0.01)
-        replacement = sorted(set(server.workers()) - set(before))
-        time.sleep(args.term_after)
-        # --- SIGTERM the master
-        t_term = time.monotonic()
-        os.kill(server.proc.pid, signal.SIGTERM)
-        try:
-            code = server.proc.wait(timeout=60)
-        except subprocess.TimeoutExpired:
-            code = None
-        t_exit = time.monotonic()
-        time.sleep(0.5)   # the users see the stopped server too
-        crowd.finish()
-    except Failure as err:
-        print(f"\nFAILED: {err}\nlast lines of the gunicorn log:\n{server.tail(15)}",
-              file=sys.stderr)
-        return 1
-    finally:
-        server.stop()
-        log = server.final_log
+        code = server.proc.wait(timeout=60)
+    except subprocess.TimeoutExpired:
+        code = None
+    t_exit = time.monotonic()
+    time.sleep(0.5)   # the users see the stopped server too
+    crowd.finish()
+    server.stop()
+    log = server.final_log
 
     samples = crowd.samples()
     t_recovered = (t_replaced or t_term) + 1.0
@@ -916,17 +601,12 @@ def fault_main(args) -> int:
 
 # -------------------------------------------------------------------------------- reporting
 
-def print_environment(server: Server) -> None:
-    try:
-        usable = len(os.sched_getaffinity(0))
-    except AttributeError:
-        usable = os.cpu_count()
-    print(f"  CPUs: {os.cpu_count()} ({usable} usable), load average {load_average()}; "
-          f"{platform.platform()}; Python {platform.python_version()}")
+def print_environment(server: Gunicorn) -> None:
+    print(f"  {machine()}")
     print(f"  gunicorn {version('gunicorn')}, dash {version('dash')}, orjson "
           f"{version('orjson')}, flask-compress {version('flask-compress')}")
     print(f"  server: {' '.join(['python', *server.cmd[1:]])} on 127.0.0.1:{server.port}, "
-          f"{server.settings()}")
+          f"{settings(server)}")
 
 
 def main(argv=None) -> int:
@@ -952,9 +632,17 @@ def main(argv=None) -> int:
         args.users = [TARGET_USERS] if args.fault else [10, 50, 100]
     if min(args.users) < 1 or args.duration <= 1 or args.interval <= 0 or args.ramp < 0:
         ap.error("--users ≥ 1, --duration > 1, --interval > 0 and --ramp ≥ 0")
-    for sig in (signal.SIGTERM, signal.SIGHUP):
-        signal.signal(sig, _terminate)
-    return fault_main(args) if args.fault else load_main(args)
+    exit_on_signals()
+    server = Gunicorn(workers=args.workers, threads=args.threads, log_prefix="load-gunicorn-")
+    try:
+        server.start()
+        return fault_main(args, server) if args.fault else load_main(args, server)
+    except HarnessError as err:
+        print(f"\nFAILED: {err}\nlast lines of the gunicorn log:\n{server.tail(15)}",
+              file=sys.stderr)
+        return 1
+    finally:
+        server.stop()   # also on Ctrl-C, SIGTERM or an error
 
 
 if __name__ == "__main__":
