@@ -15,36 +15,17 @@ Run::
 from __future__ import annotations
 
 import sys
-import threading
-import time
 from pathlib import Path
-
-from werkzeug.serving import WSGIRequestHandler, make_server
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from suspdash.testing import chromium  # noqa: E402  (the checkout's harness)
+from suspdash.testing.server import serve_in_thread  # noqa: E402
+
 OUT = ROOT / "docs" / "screenshot.png"
 QUERY = "/?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42"
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
-                 "--disable-background-networking", "--disable-component-update",
-                 "--disable-sync", "--no-first-run", "--disable-quic"]
-VIEWPORT = {"width": 1280, "height": 720}
-GRAPHS = ("graph-locus", "graph-kappa", "graph-accel")
 RENDER_TIMEOUT_S = 30.0
-
-# All three graphs hold data (decoded, in _fullData) and the readouts have text.
-READY_JS = """
-(graphs) => {
-  const ok = graphs.every((id) => {
-    const gd = document.querySelector('#' + id + ' .js-plotly-plot');
-    return gd && gd._fullData && gd._fullData.some((t) => (t._length || 0) > 1);
-  });
-  const ro = document.getElementById('readouts');
-  return ok && !!ro && ro.textContent.trim().length > 0;
-}
-"""
 
 # Fonts loaded and two frames drawn after the last change.
 SETTLE_JS = """
@@ -52,80 +33,36 @@ SETTLE_JS = """
   requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 100)))))
 """
 
-STATE_JS = """
-(graphs) => graphs.map((id) => {
-  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
-  if (!gd) return id + ': no plot';
-  return id + ': ' + (gd._fullData ? gd._fullData.map((t) => t._length || 0).join('/') : '-');
-}).join(', ') + '; readouts: '
-  + ((document.getElementById('readouts') || {}).textContent || '').trim().length + ' characters'
-"""
-
-
-class _QuietHandler(WSGIRequestHandler):
-    def log_request(self, code="-", size="-"):
-        pass
-
 
 def main() -> int:
-    from playwright.sync_api import sync_playwright
-
     from app import app
 
-    if not Path(CHROMIUM).exists():
-        print(f"Debian's Chromium is missing at {CHROMIUM} (apt-get install chromium)",
-              file=sys.stderr)
+    if chromium.missing():
+        print(chromium.missing(), file=sys.stderr)
         return 1
-    server = make_server("127.0.0.1", 0, app.server, threaded=True,
-                         request_handler=_QuietHandler)
-    thread = threading.Thread(target=server.serve_forever, name="screenshot-server",
-                              daemon=True)
-    thread.start()
-    base = f"http://127.0.0.1:{server.server_port}"
-    errors: list[str] = []
-    try:
-        with sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS,
-                                         headless=True)
-            try:
-                page = browser.new_page(viewport=VIEWPORT)
-                page.on("console", lambda m: errors.append(f"console.error: {m.text}")
-                        if m.type == "error" else None)
-                page.on("pageerror", lambda e: errors.append(f"page error: {e}"))
-                page.on("requestfailed", lambda r: errors.append(
-                    f"request failed: {r.method} {r.url} ({r.failure})"))
-                page.on("response", lambda r: errors.append(
-                    f"HTTP {r.status}: {r.request.method} {r.url}") if r.status >= 400 else None)
-                page.goto(base + QUERY)
-                deadline = time.monotonic() + RENDER_TIMEOUT_S
-                while not page.evaluate(READY_JS, list(GRAPHS)):
-                    if time.monotonic() > deadline:
-                        state = page.evaluate(STATE_JS, list(GRAPHS))
-                        print(f"the page never rendered within {RENDER_TIMEOUT_S:g} s ({state})"
-                              "; no screenshot written", file=sys.stderr)
-                        for e in errors:
-                            print("  " + e, file=sys.stderr)
-                        return 1
-                    time.sleep(0.05)
-                page.wait_for_load_state("networkidle")
-                page.mouse.move(0, 0)
-                page.evaluate(SETTLE_JS)
-                if errors:
-                    print("the page logged errors; no screenshot written:", file=sys.stderr)
-                    for e in errors:
-                        print("  " + e, file=sys.stderr)
-                    return 1
-                OUT.parent.mkdir(parents=True, exist_ok=True)
-                page.screenshot(path=str(OUT), full_page=True, animations="disabled",
-                                caret="hide")
-                size = page.evaluate("() => [document.documentElement.scrollWidth, "
-                                     "document.documentElement.scrollHeight]")
-            finally:
-                browser.close()
-    finally:
-        server.shutdown()
-        thread.join(timeout=10)
-        server.server_close()
+    with serve_in_thread(app.server, name="screenshot-server") as base, \
+            chromium.launch() as browser:
+        page = browser.new_page(viewport=chromium.VIEWPORT)
+        errors = chromium.record(page, levels=("error",)).problems
+        page.goto(base + QUERY)
+        try:   # all three graphs hold data and the readouts have text
+            chromium.wait_for_graphs(page, timeout=RENDER_TIMEOUT_S, min_points=2,
+                                     problems=errors)
+        except chromium.RenderTimeout as err:
+            print(f"{err}; no screenshot written", file=sys.stderr)
+            return 1
+        page.wait_for_load_state("networkidle")
+        page.mouse.move(0, 0)
+        page.evaluate(SETTLE_JS)
+        if errors:
+            print("the page logged errors; no screenshot written:", file=sys.stderr)
+            for e in errors:
+                print("  " + e, file=sys.stderr)
+            return 1
+        OUT.parent.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(OUT), full_page=True, animations="disabled", caret="hide")
+        size = page.evaluate("() => [document.documentElement.scrollWidth, "
+                             "document.documentElement.scrollHeight]")
     print(f"wrote {OUT.relative_to(ROOT)}: {size[0]}×{size[1]} CSS px, "
           f"{OUT.stat().st_size} bytes")
     return 0
