@@ -17,12 +17,13 @@
 # the private directory (its blob-info cache, cgroups) is removed if it was not there.
 #
 # Checks: hadolint, the image (numeric non-root user, HEALTHCHECK kept, no tests,
-# compilers or caches inside), then the container on 127.0.0.1: page, security
-# headers, compression, no dev tools or tracebacks, a slider callback compared with
-# suspdash.regulate computed here, 413 on a large body, Basic auth (missing/wrong
-# password rejected, right one admitted, only the health endpoint public), the health
-# check, the processes' user, a clean `podman stop`; then a second container with a
-# URL prefix and users from SUSPDASH_AUTH_USERS. Exits non-zero on any failure.
+# compilers or caches inside), then the container on 127.0.0.1: the HTTP checks of
+# suspdash/testing/container_probe.py (page, security headers, compression, no dev tools
+# or tracebacks, a slider callback compared with suspdash.regulate computed here, 413 on
+# a large body, Basic auth: missing/wrong password rejected, right one admitted, only the
+# health endpoint public), then here the health check, the processes' user, a clean
+# `podman stop`; then a second container with a URL prefix and users from
+# SUSPDASH_AUTH_USERS. Exits non-zero on any failure.
 #
 # Needs root (apt-get, debootstrap, rootful podman). Settings (environment):
 #   SUSPDASH_BASE_CACHE        where the base tarball is kept   [/var/tmp/suspdash-base]
@@ -52,6 +53,25 @@ since() { python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1
 podman_q() { podman "$@" 2> >(grep -v 'unable to get systemd connection' >&2); }
 pass() { CHECKS=$((CHECKS + 1)); log "ok   - $*"; }
 fail() { CHECKS=$((CHECKS + 1)); FAILS=$((FAILS + 1)); log "FAIL - $*"; }
+# The HTTP checks of a running container (python -m suspdash.testing.container_probe, with
+# CHECK_USER/CHECK_PASSWORD), counted with this script's own; exit 2: they stopped short.
+probe() {
+  local counts=$WORK/probe_counts rc n_checks=0 n_fails=0
+  rm -f "$counts"
+  set +e
+  "$PY" -m suspdash.testing.container_probe --counts "$counts" "$@"
+  rc=$?
+  set -e
+  if [[ -s $counts ]]; then
+    read -r n_checks n_fails <"$counts"
+  fi
+  CHECKS=$((CHECKS + n_checks)); FAILS=$((FAILS + n_fails))
+  if ((rc == 2)); then
+    fail "the HTTP checks ($*) stopped with an error"
+  elif ((rc != 0 && n_fails == 0)); then
+    fail "the HTTP checks ($*) exited with status $rc"
+  fi
+}
 
 [[ $(id -u) == 0 ]] || die "needs root (apt-get, debootstrap and rootful podman)"
 
@@ -255,7 +275,7 @@ app = sorted(os.listdir("/app"))
 if app != ["app.py", "assets", "gunicorn.conf.py", "requirements.txt", "suspdash"]:
     bad.append(f"/app holds {app}")
 for d, dirs, files in os.walk("/app"):
-    bad += [os.path.join(d, x) for x in dirs if x in ("tests", ".git", ".venv", "__pycache__")]
+    bad += [os.path.join(d, x) for x in dirs if x in ("tests", "testing", ".git", ".venv", "__pycache__")]
 bad += [t for t in ("gcc", "cc", "g++", "make", "curl", "wget") if shutil.which(t)]
 bad += [p for p in ("/opt/venv/bin/pip", "/opt/venv/bin/pip3") if os.path.exists(p)]
 bad += [c for c in ("/root/.cache", "/home", "/nonexistent", "/tmp/pip") if os.path.exists(c) and os.listdir(c)]
@@ -275,7 +295,7 @@ else
 fi
 
 # --------------------------------------------------------------- run + checks
-PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+PORT=$("$PY" -m suspdash.testing.server --free-port)
 PASSWORD=$(python3 -c 'import secrets; print(secrets.token_urlsafe(18))')
 USERS_FILE=$WORK/users
 printf '# user:password, one a line (werkzeug hashes accepted)\nci:%s\nreader:%s\n' \
@@ -304,223 +324,9 @@ if [[ $(podman inspect --format '{{.State.Running}}' "$CTR") != true ]]; then
 fi
 log "answering after $(since "$t") s"
 
-log "== HTTP checks ($PY, numbers compared with suspdash.regulate)"
-export CHECK_URL="http://127.0.0.1:$PORT" CHECK_USER=ci CHECK_PASSWORD=$PASSWORD
-export CHECK_COUNTS=$WORK/http_counts
-set +e
-"$PY" - <<'PYEOF'
-import copy, http.client, json, math, os, re, sys
-
-sys.path.insert(0, os.getcwd())
-sys.path.insert(0, os.path.join(os.getcwd(), "scripts"))
-from checklib import PW, URL, USER, auth_header, fetch, ok, write_counts
-from suspdash import Suspension, regulate
-
-
-# --- auth and health
-s, h, _ = fetch("/health", auth=None)
-ok(s == 200, f"GET /health without credentials: {s} (public)")
-s, h, _ = fetch("/", auth=None)
-ok(s == 401 and "basic" in (h.get("WWW-Authenticate") or "").lower(),
-   f"GET / without credentials: {s}, WWW-Authenticate: {h.get('WWW-Authenticate')}")
-s, _, _ = fetch("/", auth=(USER, PW + "x"))
-ok(s == 401, f"GET / with a wrong password: {s}")
-s, _, _ = fetch("/", auth=("nobody", PW))
-ok(s == 401, f"GET / as an unknown user: {s}")
-s, _, _ = fetch("/_dash-layout", auth=None)
-ok(s == 401, f"GET /_dash-layout without credentials: {s}")
-s, h, page = fetch("/")
-html = page.decode()
-ok(s == 200 and "react-entry-point" in html, f"GET / with the right password: {s}, the Dash page")
-
-# --- headers, no dev tools, compression
-csp = h.get("Content-Security-Policy", "")
-ok("script-src 'self' 'sha256-" in csp and "unsafe-eval" not in csp and "frame-ancestors 'none'" in csp,
-   "Content-Security-Policy: script-src 'self' + hashes, no unsafe-eval, frame-ancestors 'none'")
-ok(h.get("X-Content-Type-Options") == "nosniff" and h.get("X-Frame-Options") == "DENY"
-   and h.get("Referrer-Policy") == "no-referrer",
-   "X-Content-Type-Options nosniff, X-Frame-Options DENY, Referrer-Policy no-referrer")
-config = json.loads(re.search(r'<script id="_dash-config" type="application/json">(.*?)</script>',
-                              html, re.S).group(1))
-scripts = re.findall(r'<script src="([^"]+)"', html)
-ok(config.get("ui") is False and config.get("props_check") is False and "hot_reload" not in config
-   and not any(".dev.js" in x for x in scripts),
-   "no Dash dev tools: ui/props_check off, no hot reload, production JS bundles")
-big = next((x for x in scripts if "dash_renderer" in x), scripts[0])
-s, h, body = fetch(big, headers={"Accept-Encoding": "gzip"})
-ok(s == 200 and h.get("Content-Encoding") == "gzip",
-   f"compressed response: {big.split('?')[0]} Content-Encoding {h.get('Content-Encoding')}, {len(body)} bytes")
-s, h, body = fetch("/_dash-update-component", body=json.dumps({
-    "output": "no-such.children", "outputs": {"id": "no-such", "property": "children"},
-    "inputs": [], "state": []}).encode())
-text = body.decode(errors="replace")
-ok(s >= 400 and "Traceback" not in text and "__debugger__" not in text and 'File "' not in text,
-   f"a bad callback request: {s}, no traceback or debugger in the body")
-def post_large(path, size):
-    # The server answers 413 from the Content-Length and may close before the body is read.
-    host, port = URL.split("//")[1].split(":")
-    conn = http.client.HTTPConnection(host, int(port), timeout=20)
-    conn.putrequest("POST", path)
-    conn.putheader("Authorization", auth_header(USER, PW))
-    conn.putheader("Content-Type", "application/json")
-    conn.putheader("Content-Length", str(size))
-    conn.endheaders()
-    try:
-        conn.send(b" " * size)
-    except OSError:
-        pass
-    try:
-        return conn.getresponse().status
-    except OSError as err:
-        return f"no response ({err})"
-    finally:
-        conn.close()
-
-
-s = post_large("/_dash-update-component", 300_000)
-ok(s == 413, f"a 300 kB request body: {s}")
-
-# --- a slider callback, built like the browser's from the callback map and the layout
-_, _, deps = fetch("/_dash-dependencies")
-_, _, layout = fetch("/_dash-layout")
-deps, layout = json.loads(deps), json.loads(layout)
-components = []
-
-
-def walk(node):
-    if isinstance(node, dict):
-        if "props" in node:
-            components.append(node["props"])
-        for v in node.values():
-            walk(v)
-    elif isinstance(node, list):
-        for v in node:
-            walk(v)
-
-
-walk(layout)
-
-
-def matches(cid, pattern):
-    return isinstance(cid, dict) and cid.keys() == pattern.keys() and all(
-        v == ["ALL"] or cid[k] == v for k, v in pattern.items())
-
-
-def values(specs, override):
-    out = []
-    for spec in specs:
-        sid, prop = spec["id"], spec["property"]
-        if sid.startswith("{"):
-            pat = json.loads(sid)
-            out.append([{"id": c["id"], "property": prop, "value": c.get(prop)}
-                        for c in components if matches(c.get("id"), pat)])
-            continue
-        props = next((c for c in components if c.get("id") == sid), {})
-        value = props.get(prop, "" if prop == "search" else None)
-        out.append({"id": sid, "property": prop, "value": override.get(f"{sid}.{prop}", value)})
-    return out
-
-
-cb = next(d for d in deps if "slider-m.value" in d["output"])
-outputs = [dict(zip(("id", "property"), x.rsplit(".", 1)))
-           for x in cb["output"].strip(".").split("...")]
-
-
-def call(changed, override, store):
-    body = {"output": cb["output"], "outputs": outputs,
-            "inputs": values(cb["inputs"], override), "changedPropIds": changed,
-            "state": [{"id": "view-store", "property": "data", "value": store}]}
-    s, _, raw = fetch("/_dash-update-component", body=json.dumps(body).encode())
-    return s, (json.loads(raw)["response"] if s == 200 else raw[:300])
-
-
-SUP = str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789")
-
-
-def number(text):
-    """The first number in a readout: 5365, −1.5, 1.234×10⁵ or 1.234e5."""
-    m = re.search(r"([−-]?[0-9.]+)(?:×10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)|[eE]([+-]?[0-9]+))?", text)
-    exp = (m.group(2) or "").translate(SUP) or m.group(3) or "0"
-    return float(m.group(1).replace("−", "-")) * 10.0 ** int(exp)
-
-
-def rows(node, out):
-    """label -> first value cell of every table row in a component tree."""
-    if isinstance(node, dict):
-        if node.get("type") == "Tr":
-            cells = node["props"]["children"]
-            label = cells[0]["props"]["children"]
-            if len(cells) > 1 and isinstance(cells[1]["props"].get("children"), str):
-                out[label] = cells[1]["props"]["children"]
-        for v in node.values():
-            rows(v, out)
-    elif isinstance(node, list):
-        for v in node:
-            rows(v, out)
-    return out
-
-
-def readout_tree(resp, base):
-    """The readouts of a reply: a component tree on the first render, later a Patch of
-    the value cells, applied here to the first render's tree."""
-    children = resp["readouts"]["children"]
-    if not (isinstance(children, dict) and "operations" in children):
-        return children
-    tree = copy.deepcopy(base)
-    for op in children["operations"]:
-        node = tree
-        for key in op["location"][:-1]:
-            node = node[key]
-        node[op["location"][-1]] = op["params"]["value"]
-    return tree
-
-
-def compare(resp, m, f_n, zeta, ba, what, base=None):
-    r = regulate(Suspension(m=m, f_n=f_n, zeta=zeta), ba=ba)
-    table = rows(readout_tree(resp, base), {})
-    shown = {k.split(" ")[0]: v for k, v in table.items()}
-    for name, expected in (("k₁", r.k1), ("k₂", r.k2), ("f_q", r.f_q), ("ζ_q", r.zeta_q)):
-        got = number(shown[name])
-        ok(math.isclose(got, float(expected), rel_tol=1e-3),
-           f"{what}: readout {name} = {shown[name]}; suspdash.regulate gives {float(expected):.6g}")
-    label = resp["ba-value"]["children"]
-    ok(math.isclose(number(label), ba, rel_tol=1e-3), f"{what}: b/a label '{label}' (b/a = {ba:.6g})")
-
-
-p = {c["id"]: c.get("value") for c in components if isinstance(c.get("id"), str)}
-m0, fn0, zeta0, ba0 = p["slider-m"], p["slider-fn"], p["slider-zeta"], 10.0 ** p["slider-ba"]
-s, first = call([], {}, None)
-if ok(s == 200, f"initial callback (page load): {s}"):
-    compare(first, m0, fn0, zeta0, ba0, "defaults")
-    store = first["view-store"]["data"]
-    base = first["readouts"]["children"]
-    s, resp = call(["slider-m.value"], {"slider-m.value": 1200}, store)
-    if ok(s == 200, f"slider m → 1200 kg: {s}"):
-        compare(resp, 1200, fn0, zeta0, ba0, "m = 1200 kg", base)
-        ok("m=1200" in resp["url"]["search"], f"link updated: {resp['url']['search']}")
-    s, resp = call(["slider-ba.value"], {"slider-ba.value": 6.5}, store)
-    if ok(s == 200, f"slider b/a → 10^6.5: {s}"):
-        compare(resp, m0, fn0, zeta0, 10.0 ** 6.5, "b/a = 10^6.5", base)
-
-# --- callbacks need credentials too, whatever the body says
-body = {"output": cb["output"], "outputs": outputs, "inputs": values(cb["inputs"], {}),
-        "changedPropIds": [], "state": [{"id": "view-store", "property": "data", "value": None}]}
-s, _, _ = fetch("/_dash-update-component", auth=None, body=json.dumps(body).encode())
-ok(s == 401, f"the callback without credentials: {s}")
-body["inputs"][0] = {"id": "url", "property": "pathname", "value": "/health"}
-s, _, _ = fetch("/_dash-update-component", auth=None, body=json.dumps(body).encode())
-ok(s == 401, f"the callback without credentials, an input forged as pathname=/health: {s}")
-sys.exit(write_counts())
-PYEOF
-py_rc=$?
-set -e
-if [[ -s $CHECK_COUNTS ]]; then
-  read -r n_checks n_fails <"$CHECK_COUNTS"
-  CHECKS=$((CHECKS + n_checks)); FAILS=$((FAILS + n_fails))
-fi
-if ((py_rc != 0)) && [[ ${n_fails:-0} == 0 ]]; then
-  fail "the HTTP checks stopped with an error (exit $py_rc)"
-fi
+log "== HTTP checks ($PY -m suspdash.testing.container_probe, numbers compared with suspdash.regulate)"
+export CHECK_USER=ci CHECK_PASSWORD=$PASSWORD
+probe "http://127.0.0.1:$PORT"
 
 log "== container checks"
 if out=$(podman healthcheck run "$CTR" 2>&1); then
@@ -566,7 +372,7 @@ log "container log (first and last lines):"
 { head -n 6 <<<"$logs"; echo "..."; tail -n 6 <<<"$logs"; } | sed 's/^/  | /'
 
 # ------------------------------------------ a second container: prefix, users from env
-PORT2=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+PORT2=$("$PY" -m suspdash.testing.server --free-port)
 HASH=$("$PY" -c 'import sys; from werkzeug.security import generate_password_hash as h; print(h(sys.argv[1]))' "$PASSWORD")
 log "== a second container on 127.0.0.1:$PORT2: SUSPDASH_URL_PREFIX=/suspdash/, SUSPDASH_AUTH_USERS=ci:${HASH%%\$*}:…"
 podman_q run --detach --name "$CTR2" --network host \
@@ -575,39 +381,7 @@ podman_q run --detach --name "$CTR2" --network host \
   --env SUSPDASH_URL_PREFIX=/suspdash/ --env "SUSPDASH_AUTH_USERS=ci:$HASH" \
   --env SUSPDASH_WORKERS=1 --env SUSPDASH_LOG_LEVEL=warning --env SUSPDASH_ACCESS_LOG=0 \
   "$IMAGE" >/dev/null
-export CHECK_URL="http://127.0.0.1:$PORT2"
-set +e
-"$PY" - <<'PYEOF'
-import os, sys, time
-
-sys.path.insert(0, os.path.join(os.getcwd(), "scripts"))
-from checklib import PW, USER, fetch, ok, write_counts
-
-
-def get(path, auth=None):
-    s, _, body = fetch(path, auth=auth)
-    return s, body.decode(errors="replace")
-
-
-deadline = time.monotonic() + 60
-while get("/suspdash/health")[0] != 200 and time.monotonic() < deadline:
-    time.sleep(0.5)
-ok(get("/suspdash/health")[0] == 200, "GET /suspdash/health without credentials: 200")
-ok(get("/suspdash/")[0] == 401, f"GET /suspdash/ without credentials: {get('/suspdash/')[0]}")
-ok(get("/suspdash/", (USER, PW + "x"))[0] == 401, "GET /suspdash/ with a wrong password: 401")
-s, html = get("/suspdash/", (USER, PW))
-ok(s == 200 and '"url_base_pathname":"\\u002fsuspdash\\u002f"' in html,
-   f"GET /suspdash/ with the right password (checked against the hash): {s}, served under the prefix")
-ok(get("/suspdash/_dash-layout", (USER, PW))[0] == 200, "GET /suspdash/_dash-layout: 200")
-ok(get("/", (USER, PW))[0] == 404 and get("/health", (USER, PW))[0] == 404,
-   "nothing is served outside the prefix: / and /health are 404")
-sys.exit(write_counts())
-PYEOF
-py_rc=$?
-set -e
-read -r n_checks n_fails <"$CHECK_COUNTS" || { n_checks=0; n_fails=0; }
-CHECKS=$((CHECKS + n_checks)); FAILS=$((FAILS + n_fails))
-((py_rc == 0 || n_fails > 0)) || fail "the prefix checks stopped with an error (exit $py_rc)"
+probe --prefix /suspdash/ "http://127.0.0.1:$PORT2"
 if podman healthcheck run "$CTR2" >/dev/null 2>&1; then
   pass "podman healthcheck run: healthy (the HEALTHCHECK follows SUSPDASH_URL_PREFIX and SUSPDASH_PORT)"
 else

@@ -243,3 +243,19 @@ def serve_in_thread(wsgi_app, name: str = "dash-test-server"):
         server.shutdown()
         thread.join(timeout=10)
         server.server_close()
+
+
+def main(argv=None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description="Helpers of the harness for shell scripts.")
+    ap.add_argument("--free-port", action="store_true",
+                    help="print a TCP port free on 127.0.0.1 right now")
+    args = ap.parse_args(argv)
+    if args.free_port:
+        print(free_port())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
