@@ -57,20 +57,18 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # this checkout's suspdash
 
-from suspdash.testing import HarnessError, chromium  # noqa: E402  (the checkout's harness)
-from suspdash.testing.chromium import GRAPHS, VIEWPORT, record, wait_for_graphs  # noqa: E402
-from suspdash.testing.dash_client import (  # noqa: E402
+from suspdash.testing import HarnessError, chromium
+from suspdash.testing.chromium import GRAPHS, VIEWPORT, record, wait_for_graphs
+from suspdash.testing.dash_client import (
     CHROMIUM_ENCODING,
     UPDATE_PATH,
     KeepAlive,
     is_patch,
 )
-from suspdash.testing.report import machine, verdict, version  # noqa: E402
-from suspdash.testing.server import Gunicorn, exit_on_signals  # noqa: E402
+from suspdash.testing.report import machine, verdict, version
+from suspdash.testing.server import Gunicorn, exit_on_signals
 
 ENCODINGS = ("identity", "gzip", CHROMIUM_ENCODING)
 

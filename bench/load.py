@@ -86,12 +86,10 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # this checkout's suspdash
 
-from suspdash.testing import HarnessError  # noqa: E402  (the checkout, not an installed copy)
-from suspdash.testing.dash_client import (  # noqa: E402
+from suspdash.testing import HarnessError
+from suspdash.testing.dash_client import (
     CHROMIUM_UA,
     UNSET,
     KeepAlive,
@@ -99,9 +97,9 @@ from suspdash.testing.dash_client import (  # noqa: E402
     accept_encoding,
     apply_response,
 )
-from suspdash.testing.report import load_average, machine, verdict, version  # noqa: E402
-from suspdash.testing.server import Gunicorn, exit_on_signals, read_file  # noqa: E402
-from suspdash.ui import ids  # noqa: E402  (the component ids are a contract)
+from suspdash.testing.report import load_average, machine, verdict, version
+from suspdash.testing.server import Gunicorn, exit_on_signals, read_file
+from suspdash.ui import ids  # the component ids are a contract
 
 REQUEST_TIMEOUT = 10.0      # [s] a request that takes longer is an error
 TARGET_USERS = 50

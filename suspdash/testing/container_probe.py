@@ -40,6 +40,7 @@ from suspdash.testing.dash_client import (
     apply_response,
     basic_auth,
     config,
+    dicts,
     fetch,
     post_oversized,
 )
@@ -86,19 +87,15 @@ def number(text: str) -> float:
     return float(m.group(1).replace("−", "-")) * 10.0 ** int(exp)
 
 
-def rows(node, out: dict) -> dict:
+def rows(tree) -> dict:
     """label -> first value cell of every table row in a component tree."""
-    if isinstance(node, dict):
+    out = {}
+    for node in dicts(tree):
         if node.get("type") == "Tr":
             cells = node["props"]["children"]
             label = cells[0]["props"]["children"]
             if len(cells) > 1 and isinstance(cells[1]["props"].get("children"), str):
                 out[label] = cells[1]["props"]["children"]
-        for v in node.values():
-            rows(v, out)
-    elif isinstance(node, list):
-        for v in node:
-            rows(v, out)
     return out
 
 
@@ -106,7 +103,7 @@ def compare(p: Probe, resp: dict, m, f_n, zeta, ba, what: str, base=None) -> Non
     """The readouts of a reply (a tree on the first render, later a Patch of its value
     cells, applied to ``base``) and the b/a label against suspdash.regulate."""
     r = regulate(Suspension(m=m, f_n=f_n, zeta=zeta), ba=ba)
-    table = rows(apply_patch(base, resp["readouts"]["children"]), {})
+    table = rows(apply_patch(base, resp["readouts"]["children"]))
     shown = {k.split(" ")[0]: v for k, v in table.items()}
     for name, expected in (("k₁", r.k1), ("k₂", r.k2), ("f_q", r.f_q), ("ζ_q", r.zeta_q)):
         got = number(shown[name])

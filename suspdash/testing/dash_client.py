@@ -224,21 +224,27 @@ class KeepAlive:
 
 # -------------------------------------------------------------------- callback requests
 
-def components(node, out: dict | None = None) -> dict:
+def dicts(node):
+    """Every object of a JSON tree (a layout, a component tree), each before its contents."""
+    if isinstance(node, dict):
+        yield node
+        for v in node.values():
+            yield from dicts(v)
+    elif isinstance(node, list):
+        for v in node:
+            yield from dicts(v)
+
+
+def components(layout) -> dict:
     """id (a string; a pattern id as its sorted JSON) → props, for every component of a
     layout."""
-    out = {} if out is None else out
-    if isinstance(node, dict):
+    out = {}
+    for node in dicts(layout):
         props = node.get("props")
         if isinstance(props, dict) and "id" in props:
             key = props["id"] if isinstance(props["id"], str) else json.dumps(
                 props["id"], sort_keys=True)
             out[key] = props
-        for v in node.values():
-            components(v, out)
-    elif isinstance(node, list):
-        for v in node:
-            components(v, out)
     return out
 
 
