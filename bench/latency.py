@@ -221,6 +221,7 @@ def open_page(browser, base: str):
     wait_for_graphs(page, GRAPHS, timeout=30.0, problems=log.problems)
     page.wait_for_load_state("networkidle")
     page.evaluate(SETTLE_JS)
+    return page
 
 
 def capture(page, label: str, slider: str) -> Captured:
