@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: run serve test lint bench screenshot clean
+.PHONY: run serve test test-fast lint bench screenshot clean
 
 $(STAMP): requirements.txt requirements-dev.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -15,12 +15,16 @@ $(STAMP): requirements.txt requirements-dev.txt
 run: $(STAMP)            ## Dash's own server on http://127.0.0.1:8050
 	$(BIN)/python app.py
 
-serve: $(STAMP)          ## the production server (gunicorn)
-	$(BIN)/gunicorn --workers 2 --threads 4 --no-control-socket -b 127.0.0.1:8050 app:server
+serve: $(STAMP)          ## the production server: the image's command, on 127.0.0.1:8050
+	$(BIN)/gunicorn --config gunicorn.conf.py --no-control-socket app:server
 
-test: $(STAMP)           ## lint, then the whole suite (browser tests included)
+test: $(STAMP)           ## lint, then the whole suite (browser and server tests included)
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest
+
+test-fast: $(STAMP)      ## lint, then every test that starts no browser and no server
+	$(BIN)/ruff check .
+	$(BIN)/python -m pytest -m "not browser and not server"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
