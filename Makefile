@@ -22,9 +22,9 @@ test: $(STAMP)           ## lint, then the whole suite (browser and server tests
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest
 
-test-fast: $(STAMP)      ## lint, then every test that starts no browser and no server
+test-fast: $(STAMP)      ## lint, then every test that starts no browser and no server (2 processes)
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest -m "not browser and not server"
+	$(BIN)/python -m pytest -n 2 -m "not browser and not server"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
