@@ -17,10 +17,7 @@ bands are those of ISO 2631-1 Annex C.
 References
 ----------
 .. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
-   [A study of suspension optimisation]. The equation, figure and table numbers in
-   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
-   misprints and the corrections implemented here. The journal, volume, year and pages
-   are not in the text of the paper the project works from (an OCR).
+   [A study of suspension optimisation]; see :mod:`suspdash`.
 .. [2] ISO 2631-1:1997, Mechanical vibration and shock — Evaluation of human exposure to
    whole-body vibration — Part 1: General requirements.
 """

@@ -3,10 +3,7 @@
 References
 ----------
 .. [1] 宮部 道夫, 阿知波 重春 (Miyabe and Achiwa), "サスペンション最適化の一考察"
-   [A study of suspension optimisation]. The equation, figure and table numbers in
-   suspdash, (3·6), Fig. 4-2, Table 4-1, are the paper's; docs/errata.md lists its
-   misprints and the corrections implemented here. The journal, volume, year and pages
-   are not in the text of the paper the project works from (an OCR).
+   [A study of suspension optimisation]; see :mod:`suspdash`.
 """
 
 from __future__ import annotations
