@@ -30,7 +30,6 @@ from .. import (
     closed_loop,
     comfort_metrics,
     critical_ba,
-    default_duration,
     gain_response,
     half_sine_force,
     half_sine_response,
@@ -285,17 +284,19 @@ def _design(p: Params, d: DesignSettings) -> DesignResults:
     sigma = d.sigma if d.form == "stroke" else 0.0
     sweep = lq_regulate(s, SWEEP_BA, form=d.form, stroke=sigma)
     now = lq_regulate(s, ba, form=d.form, stroke=sigma)
-    paper = regulate(s, ba)
+    paper, passive = regulate(s, ba), regulate(s, 0.0)
     k1, k2 = float(now.k1), float(now.k2)
-    # one uniform grid long enough for the slowest of the three loops
+    # one uniform grid long enough for the slowest of the three loops (default_duration
+    # of the paper's and the passive loop, and the chosen loop's window)
+    tau = 0.5 / f_in
     tail = closed_loop(s, k1, k2).decay_window if ba > 0 else 0.0
-    T = max(default_duration(s, 0.0, f_in), default_duration(s, ba, f_in), 0.5 / f_in + tail)
+    T = max(tau + passive.loop.decay_window, tau + paper.loop.decay_window, tau + tail)
     t = np.linspace(0.0, T, DESIGN_SAMPLES)
     responses = (gain_response(s, k1, k2, f_in, Z, t), half_sine_response(s, ba, f_in, Z, t),
                  half_sine_response(s, 0.0, f_in, Z, t))
     return DesignResults(
         params=p, settings=d, s=s, sweep=sweep, paper_sweep=regulate(s, SWEEP_BA),
-        chosen=now, paper=paper, passive=regulate(s, 0.0), t=t, responses=responses,
+        chosen=now, paper=paper, passive=passive, t=t, responses=responses,
         comfort=tuple(comfort_metrics(t, r.acceleration) for r in responses),
         metrics=tuple(response_metrics(r, ba=ba) for r in responses),
         h_passive=np.abs(acceleration_response(s, FREQS)),
