@@ -1,10 +1,14 @@
-# `make run` and `make test` work from a fresh clone: they create .venv when missing.
+# `make run` and `make test` work from a fresh clone: they create .venv when missing, and
+# `make test` installs the system packages its tests need (Debian's Chromium) when missing.
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+#: Debian packages of the browser tests; installed once, then this stamp says so.
+TEST_PACKAGES := chromium chromium-driver
+SYSTEM_STAMP  ?= $(VENV)/.system-packages
 
-.PHONY: run serve test test-fast lint bench screenshot clean
+.PHONY: run serve test test-fast lint bench screenshot image-check system-packages clean
 
 $(STAMP): requirements.txt requirements-dev.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -12,13 +16,19 @@ $(STAMP): requirements.txt requirements-dev.txt
 	$(BIN)/python -m pip install --quiet -r requirements-dev.txt
 	touch $(STAMP)
 
+$(SYSTEM_STAMP): scripts/system-packages.sh
+	bash scripts/system-packages.sh $(TEST_PACKAGES)
+	mkdir -p $(dir $(SYSTEM_STAMP)) && touch $(SYSTEM_STAMP)
+
+system-packages: $(SYSTEM_STAMP)   ## the test's system packages (apt-get as root on Debian)
+
 run: $(STAMP)            ## Dash's own server on http://127.0.0.1:8050
 	$(BIN)/python app.py
 
 serve: $(STAMP)          ## the production server: the image's command, on 127.0.0.1:8050
 	$(BIN)/gunicorn --config gunicorn.conf.py --no-control-socket app:server
 
-test: $(STAMP)           ## lint, then the whole suite (browser and server tests included)
+test: $(STAMP) $(SYSTEM_STAMP)  ## lint, then the whole suite (browser and server tests included)
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest
 
@@ -31,6 +41,13 @@ lint: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python bench/core.py
+
+screenshot: $(STAMP)     ## docs/screenshot.png (Chromium and a CJK font for the Japanese)
+	bash scripts/system-packages.sh chromium fonts-noto-cjk
+	$(BIN)/python scripts/screenshot.py
+
+image-check:             ## the Docker image built, run and checked with podman (installs it)
+	bash scripts/container_check.sh
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache .hypothesis

@@ -16,7 +16,9 @@ from suspdash.ui import ids
 
 from . import HarnessError
 
-CHROMIUM = "/usr/bin/chromium"
+#: Debian's browser; CHROMIUM in the environment points elsewhere (as for
+#: scripts/system-packages.sh, which installs it for `make test`).
+CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 #: The flags it runs with here (as root, in a container, without a GPU or the network).
 ARGS = ("--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
         "--disable-background-networking", "--disable-component-update", "--disable-sync",
@@ -38,8 +40,8 @@ def missing() -> str | None:
     """Why Chromium cannot run here, or None."""
     if os.access(CHROMIUM, os.X_OK):
         return None
-    return (f"Debian's Chromium is missing at {CHROMIUM} (apt-get install chromium); "
-            "never `playwright install` here")
+    return (f"Debian's Chromium is missing at {CHROMIUM} (`make test` installs it as root "
+            "on Debian: scripts/system-packages.sh); never `playwright install` here")
 
 
 def version() -> str:
