@@ -9,6 +9,7 @@ Debian), the fresh-clone CI run shows it doing so.
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -18,6 +19,14 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 NOBODY = 65534
+#: make's own line about a failed recipe ("make[1]: ***" when run from make test)
+MAKE_ERROR = re.compile(r"make(\[\d+\])?: \*\*\* ")
+#: a make that runs inside `make test` inherits its level and flags: not wanted here
+MAKE_VARS = ("MAKELEVEL", "MAKEFLAGS", "MFLAGS", "MAKEOVERRIDES")
+
+
+def _env(extra: dict) -> dict:
+    return {**{k: v for k, v in os.environ.items() if k not in MAKE_VARS}, **extra}
 
 
 def make(tmp_path: Path, env: dict, *, as_nobody: bool = False) -> subprocess.CompletedProcess:
@@ -33,7 +42,7 @@ def make(tmp_path: Path, env: dict, *, as_nobody: bool = False) -> subprocess.Co
     cmd = ["make", "-s", "--no-print-directory", "system-packages", f"SYSTEM_STAMP={stamp}"]
     if as_nobody and os.geteuid() == 0:
         cmd = ["setpriv", f"--reuid={NOBODY}", f"--regid={NOBODY}", "--clear-groups", *cmd]
-    return subprocess.run(cmd, cwd=work, env={**os.environ, **env}, capture_output=True,
+    return subprocess.run(cmd, cwd=work, env=_env(env), capture_output=True,
                           text=True, timeout=60, check=False)
 
 
@@ -55,7 +64,7 @@ def hidden(open_dir):
 def _one_line_naming_chromium(result) -> str:
     lines = result.stderr.strip().splitlines()
     assert result.returncode != 0, result
-    ours = [x for x in lines if not x.startswith("make: *** ")]   # make's own failure line
+    ours = [x for x in lines if not MAKE_ERROR.match(x)]          # make's own failure line
     assert len(ours) == 1, result.stderr
     line = ours[0]
     assert "missing system packages: chromium;" in line, line
@@ -100,10 +109,10 @@ def test_a_derivative_of_debian_may_install(tmp_path):
 
 def test_make_run_needs_no_system_package(tmp_path):
     """The app itself needs Python packages only: `make run` never reaches the script."""
-    plan = subprocess.run(["make", "-n", "--no-print-directory", "run"], cwd=ROOT,
+    plan = subprocess.run(["make", "-n", "--no-print-directory", "run"], cwd=ROOT, env=_env({}),
                           capture_output=True, text=True, timeout=60, check=True).stdout
     assert "app.py" in plan and "system-packages" not in plan, plan
     test_plan = subprocess.run(["make", "-n", "--no-print-directory", "test",
-                                f"SYSTEM_STAMP={tmp_path / 'stamp'}"], cwd=ROOT,
+                                f"SYSTEM_STAMP={tmp_path / 'stamp'}"], cwd=ROOT, env=_env({}),
                                capture_output=True, text=True, timeout=60, check=True).stdout
     assert "scripts/system-packages.sh chromium chromium-driver" in test_plan, test_plan
