@@ -42,7 +42,7 @@ lint: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python bench/core.py
 
-screenshot: $(STAMP)     ## docs/screenshot.png (Chromium and a CJK font for the Japanese)
+screenshot: $(STAMP)     ## docs/screenshot*.png: desk, phone, projector (Chromium and a CJK font)
 	bash scripts/system-packages.sh chromium fonts-noto-cjk
 	$(BIN)/python scripts/screenshot.py
 

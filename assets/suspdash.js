@@ -18,6 +18,22 @@ window.dash_clientside = Object.assign({}, window.dash_clientside, {
     setTitle: function (lang) {
       document.title = lang === "ja" ? "suspdash: LQ 最適サスペンション レギュレータ"
                                      : "suspdash: LQ optimal suspension regulator";
+    },
+    // Presentation mode on: ask for the full screen (the click allows it); off: leave it.
+    fullScreen: function () {
+      var page = document.getElementById("page");
+      var turningOn = !(page && page.classList.contains("present"));
+      var doc = document.documentElement;
+      if (turningOn && !document.fullscreenElement && doc.requestFullscreen) {
+        doc.requestFullscreen().catch(function () { /* refused: the mode works without */ });
+      } else if (!turningOn && document.fullscreenElement && document.exitFullscreen) {
+        document.exitFullscreen().catch(function () {});
+      }
+    },
+    // Presentation mode: the other sliders open over the plots, and close again.
+    moreControls: function (nClicks, className) {
+      var open = !(className || "").split(" ").includes("expanded");
+      return [open ? "panel controls expanded" : "panel controls", open ? "true" : "false"];
     }
   }
 });

@@ -1,10 +1,13 @@
-"""Produce docs/screenshot.png: the dashboard at Table 4-1's defaults, full page, 1280×720.
+"""Produce docs/screenshot.png (1280×720, full page), docs/screenshot-phone.png (390×844,
+a touch screen) and docs/screenshot-present.png (1024×768, presentation mode, Japanese):
+the dashboard at Table 4-1's defaults.
 
 The app (``app.server``) is served by werkzeug on 127.0.0.1 (a free port) in a thread;
 Debian's headless Chromium (/usr/bin/chromium, through Playwright; never
 ``playwright install``) opens ``/?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42``, waits until
-the three graphs have data and the readouts are filled, lets the plots settle and saves a
-full-page screenshot. The exit status is 1 if the page logs a console error or an uncaught
+the three graphs have data and the readouts are filled, lets the plots settle and saves
+each screenshot. The Japanese needs a CJK font (Debian's fonts-noto-cjk; `make screenshot`
+installs it). The exit status is 1 if the page logs a console error or an uncaught
 exception, a request fails, or it never renders (nothing is written then); 0 otherwise.
 
 Run::
@@ -23,15 +26,54 @@ sys.path.insert(0, str(ROOT))
 from suspdash.testing import chromium  # noqa: E402  (the checkout's harness)
 from suspdash.testing.server import serve_in_thread  # noqa: E402
 
-OUT = ROOT / "docs" / "screenshot.png"
+DOCS = ROOT / "docs"
 QUERY = "/?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42"
+#: (file, viewport, touch screen, link suffix, full page): the desk, the phone (its first
+#: screen: the plots with the b/a bar) and the projector in presentation mode, in Japanese.
+SHOTS = (
+    ("screenshot.png", (1280, 720), False, "", True),
+    ("screenshot-phone.png", (390, 844), True, "", False),
+    ("screenshot-present.png", (1024, 768), False, "&present=1&lang=ja", False),
+)
 RENDER_TIMEOUT_S = 30.0
 
 # Fonts loaded and two frames drawn after the last change.
 SETTLE_JS = """
 () => document.fonts.ready.then(() => new Promise((r) =>
-  requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 100)))))
+  requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 300)))))
 """
+
+
+def shoot(browser, base: str, name: str, size: tuple, touch: bool, query: str,
+          full: bool) -> bool:
+    """One screenshot; False (nothing written) if the page logged an error or never drew."""
+    context = browser.new_context(viewport={"width": size[0], "height": size[1]},
+                                  has_touch=touch, is_mobile=touch)
+    page = context.new_page()
+    errors = chromium.record(page, levels=("error",)).problems
+    page.goto(base + QUERY + query)
+    try:   # all three graphs hold data and the readouts have text
+        chromium.wait_for_graphs(page, timeout=RENDER_TIMEOUT_S, min_points=2,
+                                 problems=errors)
+    except chromium.RenderTimeout as err:
+        print(f"{name}: {err}; no screenshot written", file=sys.stderr)
+        return False
+    page.wait_for_load_state("networkidle")
+    page.mouse.move(0, 0)
+    page.evaluate(SETTLE_JS)
+    if errors:
+        print(f"{name}: the page logged errors; no screenshot written:", file=sys.stderr)
+        for e in errors:
+            print("  " + e, file=sys.stderr)
+        return False
+    out = DOCS / name
+    page.screenshot(path=str(out), full_page=full, animations="disabled", caret="hide")
+    extent = page.evaluate("() => [document.documentElement.scrollWidth, "
+                           "document.documentElement.scrollHeight]")
+    context.close()
+    print(f"wrote {out.relative_to(ROOT)}: page {extent[0]}×{extent[1]} CSS px, "
+          f"{out.stat().st_size} bytes")
+    return True
 
 
 def main() -> int:
@@ -40,32 +82,11 @@ def main() -> int:
     if chromium.missing():
         print(chromium.missing(), file=sys.stderr)
         return 1
+    DOCS.mkdir(parents=True, exist_ok=True)
     with serve_in_thread(app.server, name="screenshot-server") as base, \
             chromium.launch() as browser:
-        page = browser.new_page(viewport=chromium.VIEWPORT)
-        errors = chromium.record(page, levels=("error",)).problems
-        page.goto(base + QUERY)
-        try:   # all three graphs hold data and the readouts have text
-            chromium.wait_for_graphs(page, timeout=RENDER_TIMEOUT_S, min_points=2,
-                                     problems=errors)
-        except chromium.RenderTimeout as err:
-            print(f"{err}; no screenshot written", file=sys.stderr)
-            return 1
-        page.wait_for_load_state("networkidle")
-        page.mouse.move(0, 0)
-        page.evaluate(SETTLE_JS)
-        if errors:
-            print("the page logged errors; no screenshot written:", file=sys.stderr)
-            for e in errors:
-                print("  " + e, file=sys.stderr)
-            return 1
-        OUT.parent.mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(OUT), full_page=True, animations="disabled", caret="hide")
-        size = page.evaluate("() => [document.documentElement.scrollWidth, "
-                             "document.documentElement.scrollHeight]")
-    print(f"wrote {OUT.relative_to(ROOT)}: {size[0]}×{size[1]} CSS px, "
-          f"{OUT.stat().st_size} bytes")
-    return 0
+        ok = [shoot(browser, base, *shot) for shot in SHOTS]
+    return 0 if all(ok) else 1
 
 
 if __name__ == "__main__":

@@ -118,7 +118,7 @@ def test_first_render_of_a_complete_link_writes_no_url():
 def test_store_keys():
     store = first_render()["store"]
     assert store == {"curves": [300.0, 1.0, 0.3], "grid": [300.0, 1.0, 0.3, 2.0, 29.42, 4],
-                     "lang": "en", "params": defaults()}
+                     "lang": "en", "params": defaults(), "present": False}
 
 
 def test_a_sync_before_anything_is_rendered_renders_everything():
@@ -193,7 +193,7 @@ def test_url_trigger_sets_the_controls_and_writes_no_url():
     step = out["store"]["grid"][-1]
     assert out["store"] == {"curves": [1200.0, 2.5, 0.7],
                             "grid": [1200.0, 2.5, 0.7, 4.0, -5.0, step],
-                          "lang": "en", "params": p}
+                          "lang": "en", "params": p, "present": False}
 
 
 def test_url_trigger_with_regulator_off_unticks_the_toggle():

@@ -83,10 +83,11 @@ def test_the_language_callback_translates_every_span_of_the_layout():
 
 
 def test_choices_in_the_link():
-    assert parse_choices("?lang=ja&view=paper") == ({"lang": "ja", "view": "paper"}, [])
-    assert parse_choices("") == ({"lang": "en", "view": "live"}, [])
+    assert parse_choices("?lang=ja&view=paper&present=1") == (
+        {"lang": "ja", "view": "paper", "present": "1"}, [])
+    assert parse_choices("") == ({"lang": "en", "view": "live", "present": "0"}, [])
     choices, messages = parse_choices("?lang=fr&view=3d")
-    assert choices == {"lang": "en", "view": "live"}
+    assert choices == {"lang": "en", "view": "live", "present": "0"}
     assert messages == ["lang = 'fr' rejected: allowed en, ja; using en",
                         "view = '3d' rejected: allowed live, paper, equations, design; using live"]
     _, messages_ja = parse_choices("?lang=ja&view=3d")

@@ -26,7 +26,7 @@ from dash import (
 from dash.exceptions import PreventUpdate
 
 from .. import ParameterError
-from . import ids
+from . import ids, present
 from .design import design_view
 from .equations import equations_markdown
 from .export import export_file
@@ -89,6 +89,8 @@ OUTPUTS = {
     "tab_stores": {"paper": Output(ids.PAPER_STORE, "data"),
                    "equations": Output(ids.EQUATIONS_STORE, "data"),
                    "design": Output(ids.DESIGN_STORE, "data")},
+    "page_class": Output(ids.PAGE, "className"),
+    "present_pressed": Output(ids.PRESENT_BUTTON, "aria-pressed"),
 }
 #: The main callback's inputs, by name.
 INPUTS = {
@@ -102,6 +104,7 @@ INPUTS = {
     "presets": Input({"type": ids.PRESET, "index": ALL}, "n_clicks"),
     "lang": Input(ids.LANG_SWITCH, "value"),
     "view": Input(ids.TABS, "value"),
+    "present": Input(ids.PRESENT_BUTTON, "n_clicks"),
 }
 
 
@@ -179,6 +182,7 @@ class Step:
     set_controls: bool = False    # copy the state to the controls (a link, a preset)
     write_url: bool = True        # write the state to the link
     tab_only: bool = False        # the tab changed: only the link and the tab's store
+    present: bool = False         # presentation mode (large type, one screen)
 
 
 def _sync_trigger(trigger, values, drags, store):
@@ -198,8 +202,11 @@ def _sync_trigger(trigger, values, drags, store):
 def _language_and_view(step: Step, lang_value, view_value) -> None:
     """The link says which language and tab on a first render or a link change; later
     the switch and the tabs do."""
+    choices, _ = parse_choices(step.search)
+    step.present = choices["present"] == "1"          # the link holds it in either case
+    if step.trigger == ids.PRESENT_BUTTON + ".n_clicks":
+        step.present = not step.present
     if step.trigger in (None, ids.URL + ".search") or step.store is None:
-        choices, _ = parse_choices(step.search)
         step.lang, step.view = choices["lang"], choices["view"]
     else:
         step.lang = lang_value if lang_value in LANGS else "en"
@@ -245,11 +252,13 @@ def _no_outputs() -> dict:
             "figures": dict.fromkeys(("locus", "kappa", "accel"), no_update),
             "readouts": no_update, "message": no_update, "ba_label": no_update,
             "store": no_update, "lang": no_update, "view": no_update,
-            "tab_stores": dict.fromkeys(TAB_VIEWS, no_update)}
+            "tab_stores": dict.fromkeys(TAB_VIEWS, no_update),
+            "page_class": no_update, "present_pressed": no_update}
 
 
 def _query(step: Step, params: dict) -> str:
-    return encode_query(params, parse_design(step.search)[0], lang=step.lang, view=step.view)
+    return encode_query(params, parse_design(step.search)[0], lang=step.lang, view=step.view,
+                        present="1" if step.present else "0")
 
 
 def _tab_switch(step: Step) -> dict:
@@ -283,7 +292,10 @@ def _figures(step: Step, res, first: bool) -> tuple[dict, list, list]:
     for name, base, updates in (("locus", locus_base, locus_updates(res, curves, lang)),
                                 ("kappa", kappa_base, kappa_updates(res, curves, lang)),
                                 ("accel", accel_base, accel_updates(res, grid, lang, step_))):
-        figs[name] = apply_updates(base(lang) if first else Patch(), updates)
+        if step.present:
+            updates = present.updates(updates)
+        full = (present.figure if step.present else dict)(base(lang)) if first else Patch()
+        figs[name] = apply_updates(full, updates)
     return figs, curves_key, grid_key
 
 
@@ -307,10 +319,12 @@ def produce(step: Step) -> dict:
         return _tab_switch(step)
     res = _bundle(step).live
     lang, store = step.lang, step.store
-    first = store is None or store.get("lang") != lang    # a new language redraws all
+    # a new language or presentation style redraws all
+    first = store is None or store.get("lang") != lang or store.get("present") != step.present
     figs, curves_key, grid_key = _figures(step, res, first)
     query = _query(step, step.params)
-    store_out = {"curves": curves_key, "grid": grid_key, "lang": lang, "params": step.params}
+    store_out = {"curves": curves_key, "grid": grid_key, "lang": lang, "params": step.params,
+                 "present": step.present}
     from_link = step.trigger in (None, ids.URL + ".search") or store is None
     return {
         "url": query if (step.write_url and query != step.search) else no_update,
@@ -324,6 +338,8 @@ def produce(step: Step) -> dict:
         "lang": lang if from_link else no_update,
         "view": step.view if from_link else no_update,
         "tab_stores": _tab_stores(step.view, store_out),
+        "page_class": "page present" if step.present else "page",
+        "present_pressed": "true" if step.present else "false",
     }
 
 
@@ -369,7 +385,8 @@ def translate(lang: str, keys: list[str], presets: list[str]) -> dict:
             "preset_titles": [preset_title(n, lang) for n in presets],
             "tabs": {v: tr(lang, "tab_" + v) for v in ("live", *TAB_VIEWS)},
             "toggle": toggle_options(lang), "speed": speed_options(lang),
-            "form": form_options(lang), "wk": wk_options(lang)}
+            "form": form_options(lang), "wk": wk_options(lang),
+            "present_title": tr(lang, "present_title")}
 
 
 def params_from_store(data) -> tuple[dict, str]:
@@ -453,7 +470,7 @@ def export_download(kind: str, data) -> dict:
 
 def _register_main(app) -> None:
     @app.callback(output=OUTPUTS, inputs=INPUTS, state={"store": State(ids.VIEW_STORE, "data")})
-    def on_change(search, values, drags, Z, toggle, presets, lang, view, store):
+    def on_change(search, values, drags, Z, toggle, presets, lang, view, present, store):
         return update(_trigger(callback_context), search,
                       [values[n] for n in SLIDER_ORDER], [drags[n] for n in SLIDER_ORDER],
                       Z, toggle, store, lang, view)
@@ -470,6 +487,7 @@ def _register_language(app) -> None:
         "toggle": Output(ids.TOGGLE_CONTROL, "options"),
         "speed": Output(ids.SWEEP_SPEED, "options"),
         "form": Output(ids.DESIGN_FORM, "options"), "wk": Output(ids.CHECK_WK, "options"),
+        "present_title": Output(ids.PRESENT_BUTTON, "title"),
     }
 
     @app.callback(output=output, inputs={"lang": Input(ids.LANG_SWITCH, "value")},
@@ -535,6 +553,15 @@ def _register_clientside(app) -> None:
     app.clientside_callback(
         ClientsideFunction("suspdash", "setTitle"),
         Input(ids.LANG_SWITCH, "value"), prevent_initial_call=True)
+    # presentation mode: the browser's full screen needs the click (the server restyles)
+    app.clientside_callback(
+        ClientsideFunction("suspdash", "fullScreen"),
+        Input(ids.PRESENT_BUTTON, "n_clicks"), prevent_initial_call=True)
+    app.clientside_callback(
+        ClientsideFunction("suspdash", "moreControls"),
+        Output(ids.CONTROLS, "className"), Output(ids.MORE_CONTROLS, "aria-expanded"),
+        Input(ids.MORE_CONTROLS, "n_clicks"), State(ids.CONTROLS, "className"),
+        prevent_initial_call=True)
 
 
 def register(app) -> None:

@@ -44,6 +44,13 @@ _LIVE: dict[str, tuple[str, str]] = {
                "式 (2·1)–(4·4) は導出どおりに計算し、論文の誤植は訂正しています"
                "(「数式」タブと docs/errata.md を参照)。"),
     "language": ("Language", "言語"),
+    "present": ("Presentation mode", "プレゼンテーション表示"),
+    "present_title": ("Large type, the b/a slider and the three plots on one screen, in full "
+                      "screen; the link keeps it",
+                      "大きな文字で b/a スライダと三つのグラフを一画面に、全画面で表示します。"
+                      "リンクにも残ります"),
+    "more_controls": ("All parameters", "すべてのパラメータ"),
+    "to_controls": ("All parameters ↓", "すべてのパラメータ ↓"),
     "parameters": ("Parameters", "パラメータ"),
     "presets": ("Presets: the paper's Table 4-1", "プリセット: 論文の表 4-1"),
     "defaults": ("Defaults", "初期値"),

@@ -55,3 +55,10 @@ DESIGN_READOUTS = "design-readouts"
 DESIGN_MESSAGE = "design-message"
 GRAPH_DESIGN = {"locus": "graph-design-locus", "accel": "graph-design-accel",
                 "weighted": "graph-design-weighted", "frequency": "graph-design-frequency"}
+
+# presentation mode and the phone's control bar
+PAGE = "page"
+PRESENT_BUTTON = "present-button"
+MORE_CONTROLS = "more-controls"      # presentation mode: the other sliders, one tap away
+CONTROLS = "controls"
+BA_CONTROL = "control-ba"

@@ -81,7 +81,9 @@ def _slider(name: str, sid: str, lo: float, hi: float, step: float, marks: dict)
     if is_ba:
         label.append(html.Span(f"= {format_number(d['ba'])} kg²", id=ids.BA_VALUE,
                                className="ba-value"))
-    return html.Div(className="control", children=[
+    extra = {"id": ids.BA_CONTROL, "className": "control control-ba"} if is_ba else {
+        "className": "control"}
+    return html.Div(**extra, children=[
         html.Label(label, htmlFor=sid, id=f"{sid}-label"),
         dcc.Slider(
             id=sid, min=lo, max=hi, step=step, value=value, marks=marks,
@@ -90,7 +92,9 @@ def _slider(name: str, sid: str, lo: float, hi: float, step: float, marks: dict)
             tooltip={"placement": "bottom", "always_visible": False,
                      **({"transform": "pow10"} if is_ba else {})},
         ),
-        *([_sweep_controls()] if is_ba else []),
+        *([_sweep_controls(),
+           html.A(text("to_controls"), href="#" + ids.CONTROLS, className="to-controls")]
+          if is_ba else []),
     ])
 
 
@@ -114,8 +118,11 @@ def _sweep_controls() -> html.Div:
 def _controls() -> html.Section:
     z = BY_NAME["Z"]
     names = [*PRESETS, "defaults"]
-    return html.Section(className="panel controls", children=[
+    return html.Section(id=ids.CONTROLS, className="panel controls", children=[
         html.H2(text("parameters")),
+        html.Button(text("more_controls"), id=ids.MORE_CONTROLS, n_clicks=0,
+                    className="more-controls", **{"aria-expanded": "false",
+                                                  "aria-controls": ids.CONTROLS}),
         *[_slider(*spec) for spec in SLIDER_SPECS],
         dcc.Checklist(id=ids.TOGGLE_CONTROL, className="toggle",
                       options=toggle_options("en"), value=["on"]),
@@ -224,7 +231,8 @@ def wk_options(lang: str) -> list[dict]:
 
 def build_layout() -> html.Div:
     """The page: controls on the left; live plots, paper figures and equations in tabs."""
-    tabs = dcc.Tabs(id=ids.TABS, value="live", className="tabs", children=[
+    # mobile_breakpoint=0: the tabs stay in one row on a phone (stacked they fill a screen)
+    tabs = dcc.Tabs(id=ids.TABS, value="live", className="tabs", mobile_breakpoint=0, children=[
         dcc.Tab(label=tr("en", "tab_live"), value="live", id=ids.TAB_LIVE,
                 children=_live_tab()),
         dcc.Tab(label=tr("en", "tab_paper"), value="paper", id=ids.TAB_PAPER,
@@ -234,7 +242,7 @@ def build_layout() -> html.Div:
         dcc.Tab(label=tr("en", "tab_design"), value="design", id=ids.TAB_DESIGN,
                 children=_design_tab()),
     ])
-    return html.Div(className="page", children=[
+    return html.Div(id=ids.PAGE, className="page", children=[
         dcc.Location(id=ids.URL, refresh=False),
         dcc.Store(id=ids.VIEW_STORE, storage_type="memory"),
         dcc.Store(id=ids.PAPER_STORE, storage_type="memory"),
@@ -244,6 +252,9 @@ def build_layout() -> html.Div:
             html.Div(className="header-text", children=[
                 html.H1(text("title")), html.P(text("intro"))]),
             html.Div(className="lang", children=[
+                html.Button(text("present"), id=ids.PRESENT_BUTTON, n_clicks=0,
+                            className="present-button", title=tr("en", "present_title"),
+                            **{"aria-pressed": "false"}),
                 html.Label(text("language"), htmlFor=ids.LANG_SWITCH),
                 dcc.RadioItems(id=ids.LANG_SWITCH, inline=True, value="en",
                                options=[{"label": name, "value": code}

@@ -66,9 +66,12 @@ def axis(title: str, **extra) -> dict:
 
 
 def layout(title: str, **extra) -> dict:
-    """The common layout: font, white background, a left-aligned title, the legend above."""
+    """The common layout: font, white background, a left-aligned title, the legend above,
+    no drag action (so a swipe over a plot scrolls the page on a phone)."""
     return {"font": FONT, "paper_bgcolor": "white", "plot_bgcolor": "white",
             "margin": {"l": 64, "r": 24, "t": 78, "b": 56}, "hovermode": "closest",
+            # a finger on a plot scrolls the page; zoom and pan from the toolbar
+            "dragmode": False,
             "title": {"text": title, "x": 0, "xref": "paper", "y": 0.985, "yref": "container",
                       "yanchor": "top", "font": {"size": 16}},
             "legend": {"orientation": "h", "y": 1.0, "yanchor": "bottom", "x": 0,

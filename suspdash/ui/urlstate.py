@@ -239,6 +239,8 @@ def parse_design(search: str | None, lang: str = "en") -> tuple[dict, list[str]]
 CHOICES: dict[str, tuple[tuple[str, ...], str]] = {
     "lang": (("en", "ja"), "language of every label"),
     "view": (("live", "paper", "equations", "design"), "the tab shown"),
+    "present": (("0", "1"), "presentation mode: large type, the b/a slider and the plots on "
+                            "one screen"),
 }
 
 

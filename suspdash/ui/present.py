@@ -1,0 +1,110 @@
+"""Presentation mode for the projector: the live figures in large type with thick lines.
+
+Pure functions of plain-dict figures and of their (path, value) updates, so the same
+figures serve the desk and the projector: :func:`figure` restyles a full figure (the
+first render), :func:`updates` the parts a later Patch replaces (the annotations).
+Sizes are CSS pixels at 100 % zoom: tick labels ≥ 16 px and titles ≥ 20 px are legible
+from the back of a lecture room on a 1024×768 projector.
+"""
+
+from __future__ import annotations
+
+import copy
+
+__all__ = ["ANNOTATION", "AXIS_TITLE", "BASE", "LEGEND", "LINE_SCALE", "MARKER_SCALE",
+           "TICKS", "TITLE", "figure", "updates"]
+
+BASE = 16          #: the figure's font (and so the tick labels) [px]
+TICKS = 16         #: tick labels [px]
+AXIS_TITLE = 18    #: axis titles [px]
+TITLE = 22         #: the figure's title [px]
+LEGEND = 16        #: legend entries [px]
+ANNOTATION = 16    #: labels on the plot [px]
+LINE_SCALE = 1.6   #: line widths ×
+MARKER_SCALE = 1.3  #: marker sizes ×
+GRID = "#c8c8c8"   #: darker grid lines for a washed-out projector image
+WRAP = 24          #: a title longer than this many characters breaks before its tag
+SHORT_AXIS = 0.3   #: an axis shorter than this share of the plot gets 3 ticks (no overlap)
+
+
+def _font(node: dict, size: int) -> None:
+    node["font"] = {**node.get("font", {}), "size": max(size, node.get("font", {}).get(
+        "size", 0))}
+
+
+def _wrap(title: str) -> str:
+    """A long title in two lines: the words, then the equation tag "(3·6)" (a third of the
+    projector's width holds ~25 characters at the title's size)."""
+    head, sep, tag = title.rpartition(" (")
+    if len(title) <= WRAP or not sep or "<br>" in title:
+        return title
+    return f"{head}<br>({tag}"
+
+
+def _annotations(notes: list) -> list:
+    out = []
+    for note in notes:
+        note = dict(note)
+        _font(note, ANNOTATION)
+        out.append(note)
+    return out
+
+
+def _axis(ax: dict) -> None:
+    ax["tickfont"] = {**ax.get("tickfont", {}), "size": TICKS}
+    lo, hi = ax.get("domain", (0.0, 1.0))
+    if hi - lo < SHORT_AXIS:
+        ax["nticks"] = 3
+    title = ax.get("title")
+    if isinstance(title, dict):
+        ax["title"] = {**title, "font": {**title.get("font", {}), "size": AXIS_TITLE}}
+    if "gridcolor" in ax:
+        ax["gridcolor"] = GRID
+    if "linewidth" in ax:
+        ax["linewidth"] = 2
+
+
+def _trace(trace: dict) -> None:
+    if isinstance(trace.get("line"), dict) and "width" in trace["line"]:
+        trace["line"] = {**trace["line"], "width": trace["line"]["width"] * LINE_SCALE}
+    marker = trace.get("marker")
+    if isinstance(marker, dict) and isinstance(marker.get("size"), (int, float)):
+        trace["marker"] = {**marker, "size": marker["size"] * MARKER_SCALE}
+
+
+def figure(fig: dict) -> dict:
+    """A copy of ``fig`` in presentation style: larger fonts, thicker lines, darker grid."""
+    fig = copy.deepcopy(fig)
+    layout = fig["layout"]
+    _font(layout, BASE)
+    if isinstance(layout.get("title"), dict):
+        layout["title"] = {**layout["title"], "text": _wrap(layout["title"].get("text", "")),
+                           "font": {**layout["title"].get("font", {}), "size": TITLE}}
+    if isinstance(layout.get("legend"), dict):
+        _font(layout["legend"], LEGEND)
+    for key, value in layout.items():
+        if key.startswith(("xaxis", "yaxis")) and isinstance(value, dict):
+            _axis(value)
+    if "annotations" in layout:
+        layout["annotations"] = _annotations(layout["annotations"])
+    for shape in layout.get("shapes", []):
+        if isinstance(shape.get("line"), dict) and "width" in shape["line"]:
+            shape["line"] = {**shape["line"], "width": shape["line"]["width"] * LINE_SCALE}
+    for trace in fig["data"]:
+        _trace(trace)
+    return fig
+
+
+def updates(items: list) -> list:
+    """(path, value) updates with what they replace restyled as :func:`figure` styles it:
+    annotations and shapes (the current-b/a labels and lines move with b/a)."""
+    out = []
+    for path, value in items:
+        if path == ("layout", "annotations"):
+            value = _annotations(value)
+        elif path == ("layout", "shapes"):
+            value = [({**s, "line": {**s["line"], "width": s["line"]["width"] * LINE_SCALE}}
+                      if isinstance(s.get("line"), dict) and "width" in s["line"] else s)
+                     for s in value]
+        out.append((path, value))
+    return out

@@ -1,0 +1,199 @@
+"""Presentation mode on the projector and the phone layout, in headless Chromium.
+
+Projector: at 1024×768 and 1280×720 the b/a slider and the three live plots are on one
+screen without scrolling, in large type; `present=1` in the link opens it, the button
+turns it on and off and the link follows. Phone (390×844): nothing wider than the screen
+on any tab, the b/a slider stays on screen while each plot is in view, a swipe over a plot
+scrolls the page and leaves its axes alone, and every touch target is ≥ 24×24 px.
+"""
+
+from __future__ import annotations
+
+import contextlib
+
+import pytest
+from playwright.sync_api import expect
+
+from suspdash.ui import ids
+from tests.browser import (
+    _LOGS,
+    _PENDING_JS,
+    TIMEOUT_MS,
+    assert_console_clean,
+    record,
+    search,
+    wait_for_first_render,
+    wait_for_idle,
+    wait_for_search,
+    wait_for_search_change,
+)
+
+pytestmark = [pytest.mark.browser]
+
+LINK = "?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42"
+GRAPHS = (ids.GRAPH_LOCUS, ids.GRAPH_KAPPA, ids.GRAPH_ACCEL)
+VIEWS = ("live", "paper", "equations", "design")
+
+
+@contextlib.contextmanager
+def screen(browser, width: int, height: int, touch: bool = False):
+    """A page of its own size (and touch screen), its console recorded."""
+    context = browser.new_context(viewport={"width": width, "height": height},
+                                  has_touch=touch, is_mobile=touch)
+    context.set_default_timeout(TIMEOUT_MS)
+    context.add_init_script(_PENDING_JS)
+    pg = context.new_page()
+    _LOGS[id(pg)] = record(pg)
+    try:
+        yield pg
+    finally:
+        _LOGS.pop(id(pg), None)
+        context.close()
+
+
+def open_view(pg, url: str, view: str) -> None:
+    """Load ``url`` and wait until the tab ``view`` is drawn and no callback is in flight."""
+    pg.goto(url)
+    if view == "live":
+        wait_for_first_render(pg)
+    else:
+        pg.wait_for_load_state("networkidle")
+        pg.locator(".tab--selected").wait_for()
+    wait_for_idle(pg)
+
+
+def box(pg, selector: str) -> dict:
+    """The element's box in the viewport (CSS px)."""
+    return pg.evaluate("(s) => { const r = document.querySelector(s).getBoundingClientRect();"
+                       " return {x: r.left, y: r.top, r: r.right, b: r.bottom,"
+                       " w: r.width, h: r.height}; }", selector)
+
+
+def inside(b: dict, width: int, height: int) -> bool:
+    return b["x"] >= 0 and b["y"] >= 0 and b["r"] <= width + 0.5 and b["b"] <= height + 0.5
+
+
+def font_sizes(pg, graph: str, selector: str) -> list[float]:
+    return pg.evaluate("([g, s]) => Array.from(document.querySelectorAll(`#${g} ${s}`))"
+                       ".map(e => parseFloat(getComputedStyle(e).fontSize))", [graph, selector])
+
+
+@pytest.mark.parametrize(("width", "height", "lang"), [(1024, 768, "en"), (1280, 720, "ja"),
+                                                       (1024, 768, "ja"), (1280, 720, "en")])
+def test_presentation_mode_puts_the_slider_and_the_plots_on_one_screen(
+        browser, live_server, width, height, lang):
+    with screen(browser, width, height) as pg:
+        pg.goto(f"{live_server}/{LINK}&lang={lang}&present=1")
+        wait_for_first_render(pg)
+        wait_for_idle(pg)
+        assert "present" in pg.get_attribute("#" + ids.PAGE, "class").split()
+        assert pg.evaluate("window.scrollY") == 0
+        for sel in [f"#{ids.SLIDER_BA} [role=slider]", *(f"#{g}" for g in GRAPHS)]:
+            b = box(pg, sel)
+            assert inside(b, width, height), (sel, b)
+        for g in GRAPHS:
+            ticks = font_sizes(pg, g, ".xtick text, .ytick text")
+            assert ticks and min(ticks) >= 16, (g, ticks)
+            titles = font_sizes(pg, g, ".gtitle")
+            assert titles and min(titles) >= 20, (g, titles)
+        # the other parameters: one tap away, and closed again
+        more, zeta = pg.locator("#" + ids.MORE_CONTROLS), pg.locator("#" + ids.SLIDER_ZETA)
+        expect(zeta).to_be_hidden()
+        more.click()
+        expect(zeta).to_be_visible()
+        expect(more).to_have_attribute("aria-expanded", "true")
+        more.click()
+        expect(zeta).to_be_hidden()
+        assert_console_clean(pg)
+
+
+def test_the_button_turns_presentation_mode_on_and_off_and_the_link_keeps_it(
+        browser, live_server):
+    with screen(browser, 1024, 768) as pg:
+        pg.goto(f"{live_server}/{LINK}")
+        wait_for_first_render(pg)
+        button = pg.locator("#" + ids.PRESENT_BUTTON)
+        assert button.get_attribute("aria-pressed") == "false"
+        button.click()
+        wait_for_search(pg, LINK + "&present=1")
+        wait_for_idle(pg)
+        assert "present" in pg.get_attribute("#" + ids.PAGE, "class").split()
+        assert button.get_attribute("aria-pressed") == "true"
+        large = font_sizes(pg, ids.GRAPH_ACCEL, ".xtick text")
+        assert min(large) >= 16
+        button.click()
+        wait_for_search(pg, LINK)
+        wait_for_idle(pg)
+        assert "present" not in pg.get_attribute("#" + ids.PAGE, "class").split()
+        assert max(font_sizes(pg, ids.GRAPH_ACCEL, ".xtick text")) < min(large)
+        assert_console_clean(pg)
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_on_a_phone_nothing_is_wider_than_the_screen(browser, live_server, lang):
+    with screen(browser, 390, 844, touch=True) as pg:
+        for view in VIEWS:
+            open_view(pg, f"{live_server}/{LINK}&lang={lang}&view={view}", view)
+            width = pg.evaluate("document.documentElement.scrollWidth")
+            assert width <= 390, (view, width)
+        assert_console_clean(pg)
+
+
+def test_on_a_phone_the_ba_slider_stays_on_screen_beside_each_plot(browser, live_server):
+    with screen(browser, 390, 844, touch=True) as pg:
+        pg.goto(f"{live_server}/{LINK}")
+        wait_for_first_render(pg)
+        for g in GRAPHS:
+            pg.locator("#" + g).scroll_into_view_if_needed()
+            graph, thumb = box(pg, "#" + g), box(pg, f"#{ids.SLIDER_BA} [role=slider]")
+            assert inside(thumb, 390, 844), (g, thumb)
+            visible = min(graph["b"], thumb["y"]) - max(graph["y"], 0)
+            assert visible >= 0.5 * graph["h"], (g, graph, thumb)   # the plot is in view
+        # and it works there: a key press moves b/a, the link follows
+        pg.locator(f"#{ids.SLIDER_BA} [role=slider]").press("ArrowRight")
+        assert "ba=1.02329" in wait_for_search_change(pg, LINK)
+        assert_console_clean(pg)
+
+
+def test_a_swipe_over_a_plot_scrolls_the_page_and_leaves_its_axes(browser, live_server):
+    with screen(browser, 390, 844, touch=True) as pg:
+        pg.goto(f"{live_server}/{LINK}")
+        wait_for_first_render(pg)
+        wait_for_idle(pg)
+        gd = f"#{ids.GRAPH_KAPPA} .js-plotly-plot"
+        pg.locator(gd).scroll_into_view_if_needed()
+        ranges = ("(s) => { const l = document.querySelector(s)._fullLayout;"
+                  " return [l.xaxis.range.slice(), l.yaxis.range.slice()]; }")
+        before, y0 = pg.evaluate(ranges, gd), pg.evaluate("window.scrollY")
+        b = box(pg, gd)
+        x, y = b["x"] + b["w"] / 2, b["y"] + b["h"] * 0.7
+        cdp = pg.context.new_cdp_session(pg)
+        cdp.send("Input.dispatchTouchEvent", {"type": "touchStart",
+                                              "touchPoints": [{"x": x, "y": y}]})
+        for i in range(1, 11):
+            cdp.send("Input.dispatchTouchEvent", {"type": "touchMove",
+                                                  "touchPoints": [{"x": x, "y": y - 20 * i}]})
+        cdp.send("Input.dispatchTouchEvent", {"type": "touchEnd", "touchPoints": []})
+        pg.wait_for_timeout(500)
+        assert pg.evaluate("window.scrollY") > y0 + 100
+        assert pg.evaluate(ranges, gd) == before
+        assert_console_clean(pg)
+
+
+TARGETS = ("[role=slider], input[type=checkbox], input[type=radio], button, "
+           "input[type=number], input[type=text], a[href], .tab")
+
+
+@pytest.mark.parametrize("view", ["live", "design"])
+def test_on_a_phone_every_touch_target_is_at_least_24_px(browser, live_server, view):
+    with screen(browser, 390, 844, touch=True) as pg:
+        open_view(pg, f"{live_server}/{LINK}&view={view}", view)
+        small = pg.evaluate("(s) => Array.from(document.querySelectorAll(s))"
+                            ".filter(e => e.offsetParent !== null || "
+                            "getComputedStyle(e).position === 'fixed')"
+                            ".map(e => [e.id || e.className || e.tagName, "
+                            "e.getBoundingClientRect().width, e.getBoundingClientRect().height])"
+                            ".filter(([, w, h]) => w > 0 && (w < 24 || h < 24))", TARGETS)
+        assert not small, small
+        assert search(pg).startswith(LINK)
+        assert_console_clean(pg)
