@@ -4,12 +4,24 @@ from __future__ import annotations
 
 import os
 
+import flask
 from dash import Dash
 
 from suspdash.ui.callbacks import register
-from suspdash.ui.i18n import tr
+from suspdash.ui.i18n import lang_or_default, tr
 from suspdash.ui.layout import build_layout
 from suspdash.ui.serving import Settings, harden
+
+
+class SuspdashApp(Dash):
+    """Dash whose page comes in the link's language (``?lang=ja``): ``<html lang>`` and
+    the title are right from the first paint; assets/suspdash.js keeps them so after a
+    switch on the page."""
+
+    def interpolate_index(self, **kwargs):
+        lang = lang_or_default(flask.request.args.get("lang"))
+        kwargs["title"] = tr(lang, "page_title")
+        return super().interpolate_index(**kwargs).replace("<html>", f'<html lang="{lang}">', 1)
 
 
 def create_app(settings: Settings | None = None) -> Dash:
@@ -19,7 +31,7 @@ def create_app(settings: Settings | None = None) -> Dash:
     found next to this file.
     """
     settings = Settings.from_env() if settings is None else settings
-    app = Dash(
+    app = SuspdashApp(
         __name__,
         title=tr("en", "page_title"),   # assets/suspdash.js follows the language
         update_title=None,

@@ -14,10 +14,13 @@ window.dash_clientside = Object.assign({}, window.dash_clientside, {
       if (x <= 0) { x = 0; dir = 1; }
       return [Math.round(x * 100) / 100, dir];
     },
-    // The page title follows the language (the strings are i18n.TEXT["page_title"]).
+    // The page title and <html lang> follow the language (the titles are
+    // i18n.TEXT["page_title"]; the first page already comes with both, see app.py).
     setTitle: function (lang) {
-      document.title = lang === "ja" ? "suspdash: LQ 最適サスペンション レギュレータ"
-                                     : "suspdash: LQ optimal suspension regulator";
+      var ja = lang === "ja";
+      document.title = ja ? "suspdash: LQ 最適サスペンション レギュレータ"
+                          : "suspdash: LQ optimal suspension regulator";
+      document.documentElement.lang = ja ? "ja" : "en";
     }
   }
 });
