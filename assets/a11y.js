@@ -1,0 +1,92 @@
+// Accessibility of Dash 4's own components, which take no aria props (WCAG 2.1 AA):
+// - a slider's thumb and number box are named by the slider's <label id="<slider>-label">;
+//   the b/a thumb also says its value in kg² (aria-valuetext);
+// - RadioItems and Checklist render role=listbox with role=option labels around native
+//   inputs (an interactive role holding a focusable control): they become a radiogroup /
+//   group of plain labelled inputs, named by <label for=<id>>;
+// - the tabs of dcc.Tabs are divs no key can reach: role=tab, focusable, Enter or Space
+//   selects, the arrow keys (Home, End) move between them;
+// - the Plotly modebar's names are Plotly's English: marked lang="en".
+// Applied on every change of the page (a MutationObserver), each fix only when missing.
+(function () {
+  function set(el, name, value) {
+    if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+  }
+  function labelOf(id) {
+    return id ? document.getElementById(id + "-label") : null;
+  }
+  function sliders() {
+    document.querySelectorAll(".dash-slider-container[id]").forEach(function (box) {
+      var label = labelOf(box.id);
+      box.querySelectorAll("[role=slider], input").forEach(function (el) {
+        if (label) set(el, "aria-labelledby", label.id);
+        var now = el.getAttribute("aria-valuenow");
+        if (box.id === "slider-ba" && now !== null && window.dccFunctions &&
+            window.dccFunctions.pow10) {
+          set(el, "aria-valuetext", window.dccFunctions.pow10(parseFloat(now)));
+        }
+      });
+    });
+  }
+  function optionLists() {
+    document.querySelectorAll(".dash-options-list").forEach(function (list) {
+      set(list, "role", list.classList.contains("dash-radioitems") ? "radiogroup" : "group");
+      var label = labelOf(list.id);
+      if (label) set(list, "aria-labelledby", label.id);
+    });
+    document.querySelectorAll(".dash-options-list-option[role], .dash-options-list-option" +
+                              "[aria-selected]").forEach(function (option) {
+      option.removeAttribute("role");
+      option.removeAttribute("aria-selected");
+    });
+  }
+  function tabs() {
+    document.querySelectorAll(".tab-container").forEach(function (list) {
+      set(list, "role", "tablist");
+      list.querySelectorAll(".tab").forEach(function (tab) {
+        set(tab, "role", "tab");
+        set(tab, "tabindex", "0");
+        set(tab, "aria-selected", tab.classList.contains("tab--selected") ? "true" : "false");
+      });
+    });
+  }
+  function modebars() {
+    document.querySelectorAll(".modebar:not([lang])").forEach(function (bar) {
+      bar.setAttribute("lang", "en");
+    });
+  }
+  function fix() {
+    sliders();
+    optionLists();
+    tabs();
+    modebars();
+  }
+  var KEYS = { ArrowRight: 1, ArrowDown: 1, ArrowLeft: -1, ArrowUp: -1 };
+  document.addEventListener("keydown", function (event) {
+    var tab = event.target.closest && event.target.closest(".tab-container .tab");
+    if (!tab) return;
+    var all = Array.prototype.slice.call(tab.parentNode.querySelectorAll(".tab"));
+    var i = all.indexOf(tab), next = null;
+    if (event.key === "Enter" || event.key === " ") {
+      event.preventDefault();
+      tab.click();
+      return;
+    }
+    if (KEYS[event.key]) next = all[(i + KEYS[event.key] + all.length) % all.length];
+    if (event.key === "Home") next = all[0];
+    if (event.key === "End") next = all[all.length - 1];
+    if (next) {
+      event.preventDefault();
+      next.focus();
+    }
+  });
+  function start() {
+    fix();
+    new MutationObserver(fix).observe(document.body, {
+      childList: true, subtree: true, attributes: true,
+      attributeFilter: ["aria-valuenow", "aria-selected", "role", "class"]
+    });
+  }
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
+  else start();
+})();
