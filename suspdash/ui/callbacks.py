@@ -27,6 +27,7 @@ from dash.exceptions import PreventUpdate
 
 from .. import ParameterError
 from . import ids
+from .describe import DESIGN_GRAPHS, LIVE_GRAPHS, design_alts, live_alts
 from .design import design_view
 from .equations import equations_markdown
 from .export import export_file
@@ -67,6 +68,7 @@ from .urlstate import (
 
 SLIDER_ORDER = ("zeta", "m", "f_n", "ba", "f_in")
 SLIDER_IDS = tuple(ids.SLIDERS[name] for name in SLIDER_ORDER)
+GRAPHS = (ids.GRAPH_LOCUS, ids.GRAPH_KAPPA, ids.GRAPH_ACCEL)    # in describe.LIVE_GRAPHS' order
 #: The views whose tab has a store of its own (see _tab_stores).
 TAB_VIEWS = ("paper", "equations", "design")
 
@@ -89,6 +91,9 @@ OUTPUTS = {
     "tab_stores": {"paper": Output(ids.PAPER_STORE, "data"),
                    "equations": Output(ids.EQUATIONS_STORE, "data"),
                    "design": Output(ids.DESIGN_STORE, "data")},
+    # the graphs' text alternatives (describe.py), on each graph's box
+    "alt": {name: Output(ids.graph_box(gid), "aria-label")
+            for name, gid in zip(LIVE_GRAPHS, GRAPHS, strict=True)},
 }
 #: The main callback's inputs, by name.
 INPUTS = {
@@ -245,7 +250,8 @@ def _no_outputs() -> dict:
             "figures": dict.fromkeys(("locus", "kappa", "accel"), no_update),
             "readouts": no_update, "message": no_update, "ba_label": no_update,
             "store": no_update, "lang": no_update, "view": no_update,
-            "tab_stores": dict.fromkeys(TAB_VIEWS, no_update)}
+            "tab_stores": dict.fromkeys(TAB_VIEWS, no_update),
+            "alt": dict.fromkeys(LIVE_GRAPHS, no_update)}
 
 
 def _query(step: Step, params: dict) -> str:
@@ -324,6 +330,7 @@ def produce(step: Step) -> dict:
         "lang": lang if from_link else no_update,
         "view": step.view if from_link else no_update,
         "tab_stores": _tab_stores(step.view, store_out),
+        "alt": live_alts(res, lang),
     }
 
 
@@ -400,16 +407,15 @@ def equations_output(data) -> str:
     return equations_markdown(Bundle.of(params), lang)
 
 
-DESIGN_GRAPHS = ("locus", "accel", "weighted", "frequency")
 DESIGN_CONTROLS = {"form": (ids.DESIGN_FORM, "value"), "sigma": (ids.SLIDER_STROKE, "value"),
                    "zeta_min": (ids.INPUT_ZETA_MIN, "value"), "t_s": (ids.INPUT_TS, "value"),
                    "wk": (ids.CHECK_WK, "value")}
 
 
 def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=None) -> dict:
-    """The Design tab's outputs, by name: four figures, the readout table, a message for
-    rejected settings, whether the stroke slider is unused, the link (with the settings
-    in it) and the five controls.
+    """The Design tab's outputs, by name: four figures and their text alternatives, the
+    readout table, a message for rejected settings, whether the stroke slider is unused,
+    the link (with the settings in it) and the five controls.
 
     Triggered by the state (the tab shown, a slider moved, Back): the link's settings
     win and are copied to the controls. Triggered by a control: its settings win and
@@ -426,7 +432,8 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
         design, messages = check_design(
             {"form": form, "sigma": sigma, "zeta_min": zeta_min, "t_s": t_s,
              "wk": isinstance(wk, list) and "on" in wk}, lang)
-    view = design_view(Bundle.of(params, DesignSettings.of(design)), lang)
+    bundle = Bundle.of(params, DesignSettings.of(design))
+    view = design_view(bundle, lang)
     url_out = no_update
     if not from_link:
         base, _ = parse_query(search)
@@ -438,6 +445,7 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
     if not from_link:     # keep what the user typed (a rejected value stays visible)
         controls = dict.fromkeys(DESIGN_CONTROLS, no_update)
     return {"figures": {k: getattr(view, k) for k in DESIGN_GRAPHS},
+            "alt": design_alts(bundle.design, lang),
             "readouts": view.readouts, "message": _message(messages, lang),
             "stroke_disabled": design["form"] != "stroke", "url": url_out,
             "controls": controls}
@@ -493,6 +501,8 @@ def _register_tabs(app) -> None:
 
     output = {
         "figures": {k: Output(ids.GRAPH_DESIGN[k], "figure") for k in DESIGN_GRAPHS},
+        "alt": {k: Output(ids.graph_box(ids.GRAPH_DESIGN[k]), "aria-label")
+                for k in DESIGN_GRAPHS},
         "readouts": Output(ids.DESIGN_READOUTS, "children"),
         "message": Output(ids.DESIGN_MESSAGE, "children"),
         "stroke_disabled": Output(ids.SLIDER_STROKE, "disabled"),

@@ -154,6 +154,30 @@ _LIVE: dict[str, tuple[str, str]] = {
     "with_regulator": ("with regulator", "レギュレータあり"),
     "with_regulator_off": ("with regulator (off: b/a = 0)", "レギュレータあり (オフ: b/a = 0)"),
     "axle_force": ("axle force f", "車軸力 f"),
+    # text alternatives of the plots (describe.py): what a screen reader says of a graph
+    "alt_locus": ("{title}: the closed-loop poles as b/a goes from 10⁰ to 10¹⁰ kg². {now} "
+                  "Passive poles: {passive} rad/s. {critical}",
+                  "{title}: b/a を 10⁰ から 10¹⁰ kg² まで変えたときの閉ループ系の根。{now}"
+                  "原系の根: {passive} rad/s。{critical}"),
+    "alt_locus_now": ("At b/a = {ba} kg² the poles are λ₁, λ₂ = {poles} rad/s.",
+                      "b/a = {ba} kg² のとき根は λ₁, λ₂ = {poles} rad/s。"),
+    "alt_off": ("Regulator off (b/a = 0): the poles are the passive ones.",
+                "レギュレータ オフ (b/a = 0): 根は原系の根です。"),
+    "alt_critical": ("The poles meet on the real axis at the critical b/a = {ba} kg².",
+                     "根は臨界 b/a = {ba} kg² で実軸上に重なります。"),
+    "alt_critical_none": ("Critical b/a: {text}.", "臨界 b/a: {text}。"),
+    "alt_kappa": ("{title}, for b/a from 10⁰ to 10¹⁰ kg². At b/a = {ba} kg²: κ₁ = {k1}, "
+                  "κ₂ = {k2}.",
+                  "{title}。b/a は 10⁰ から 10¹⁰ kg² まで。b/a = {ba} kg² のとき κ₁ = {k1}, "
+                  "κ₂ = {k2}。"),
+    "alt_accel": ("{title}, for f_in = {f_in} Hz and Z = {Z} N: peak |ẋ₂| = {ctrl} m/s² with "
+                  "the regulator, {passive} m/s² without it ({change}).",
+                  "{title}。f_in = {f_in} Hz, Z = {Z} N。|ẋ₂| の最大値はレギュレータありで "
+                  "{ctrl} m/s²、制御なしで {passive} m/s² ({change})。"),
+    "alt_accel_off": ("{title}, for f_in = {f_in} Hz and Z = {Z} N: regulator off (b/a = 0), "
+                      "peak |ẋ₂| = {passive} m/s².",
+                      "{title}。f_in = {f_in} Hz, Z = {Z} N。レギュレータ オフ (b/a = 0)、"
+                      "|ẋ₂| の最大値 {passive} m/s²。"),
     # design tab (issue 7)
     "tab_design": ("Design", "設計"),
     "d_intro": ("Beyond the paper: the paper's cost prices the acceleration the passive "
@@ -190,6 +214,25 @@ _LIVE: dict[str, tuple[str, str]] = {
                      "b/a = {ba} kg² のレギュレータと表示区間の乗り心地"),
     "d_crest": ("crest factor", "波高率"),
     "d_band": ("ISO 2631-1 comfort reaction", "ISO 2631-1 の快適性の目安"),
+    # the Design tab's text alternatives (describe.py)
+    "d_alt_locus": ("{title}: {form}. At b/a = {ba} kg² its poles are {chosen} rad/s; "
+                    "the paper's regulator {paper} rad/s; passive {passive} rad/s.",
+                    "{title}: {form}。b/a = {ba} kg² での根は {chosen} rad/s、"
+                    "論文のレギュレータ {paper} rad/s、制御なし {passive} rad/s。"),
+    "d_alt_accel": ("{title}: peak |ẋ₂| = {chosen} m/s² with {form}, {paper} m/s² with the "
+                    "paper's regulator, {passive} m/s² passive.",
+                    "{title}: |ẋ₂| の最大値は {form} で {chosen} m/s²、論文のレギュレータで "
+                    "{paper} m/s²、制御なしで {passive} m/s²。"),
+    "d_alt_weighted": ("{title}: weighted RMS a_w = {chosen} m/s² with {form}, {paper} m/s² "
+                       "with the paper's regulator, {passive} m/s² passive.",
+                       "{title}: 重み付き実効値 a_w は {form} で {chosen} m/s²、論文の"
+                       "レギュレータで {paper} m/s²、制御なしで {passive} m/s²。"),
+    "d_alt_frequency": ("{title}: the largest |ẍ₂/f| is {chosen} 1/kg at {f_chosen} Hz with "
+                        "{form}, {paper} 1/kg at {f_paper} Hz with the paper's regulator, "
+                        "{passive} 1/kg at {f_passive} Hz passive.",
+                        "{title}: |ẍ₂/f| の最大値は {form} で {chosen} 1/kg ({f_chosen} Hz)、"
+                        "論文のレギュレータで {paper} 1/kg ({f_paper} Hz)、制御なしで "
+                        "{passive} 1/kg ({f_passive} Hz)。"),
     # ISO 2631-1:1997 Annex C comfort reactions (suspdash.comfort.COMFORT_BANDS' names);
     # the English is the standard's wording
     "band_not_uncomfortable": ("not uncomfortable", "不快でない"),

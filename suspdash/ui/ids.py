@@ -39,6 +39,11 @@ PAPER_KEYS = ("2-1", "3-1", "3-2", "3-3", "3-4", "3-5", "3-6", "3-7",
               "4-2", "4-3", "4-4", "4-5", "4-6", "4-7")
 
 
+def graph_box(gid: str) -> str:
+    """Id of the box around graph ``gid`` (it carries the graph's text alternative)."""
+    return f"{gid}-box"
+
+
 def paper_graph(key: str) -> str:
     """Graph id of the paper's figure ``key``, e.g. ``graph-paper-3-4``."""
     return f"graph-paper-{key}"

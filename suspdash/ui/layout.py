@@ -102,7 +102,8 @@ def _sweep_controls() -> html.Div:
                     children=[text("play", className="when-paused"),
                               text("pause", className="when-playing")]),
         html.Span(className="sweep-speed", children=[
-            text("speed"), " ",
+            html.Label(text("speed"), htmlFor=ids.SWEEP_SPEED, id=ids.SWEEP_SPEED + "-label"),
+            " ",
             dcc.RadioItems(id=ids.SWEEP_SPEED, options=speed_options("en"), value=0.1,
                            inline=True, className="speed-options"),
         ]),
@@ -140,10 +141,15 @@ def _controls() -> html.Section:
     ])
 
 
-def graph(gid: str, figure: dict, config: dict = GRAPH_CONFIG) -> html.Div:
+def graph(gid: str, figure: dict, config: dict = GRAPH_CONFIG, named: bool = True) -> html.Div:
     """A graph in a box of fixed height: a responsive dcc.Graph fills its parent
-    (``height: 100%``), so the box, not the graph, sets the height (assets/style.css)."""
-    return html.Div(className="graph-box", children=[
+    (``height: 100%``), so the box, not the graph, sets the height (assets/style.css).
+
+    ``named``: the box is a ``role="figure"`` whose aria-label, the graph's text
+    alternative, the callbacks write (describe.py); a paper figure is named by its
+    caption instead."""
+    a11y = {"role": "figure"} if named else {}
+    return html.Div(className="graph-box", id=ids.graph_box(gid), **a11y, children=[
         dcc.Graph(id=gid, figure=figure, config=config, className="graph")])
 
 
@@ -160,10 +166,13 @@ def _live_tab() -> list:
 def _paper_tab() -> list:
     """One panel per paper figure; the paper callback fills them while the tab is shown."""
     return [html.Div(className="plots paper", children=[
-        html.Figure(className="panel", children=[
-            graph(ids.paper_graph(key), {"data": [], "layout": {}}, PAPER_GRAPH_CONFIG),
-            html.Figcaption(id=ids.paper_graph(key) + "-caption", className="caption"),
-        ]) for key in ids.PAPER_KEYS])]
+        html.Figure(className="panel", **{"aria-labelledby": ids.paper_graph(key) + "-caption"},
+                    children=[
+                        graph(ids.paper_graph(key), {"data": [], "layout": {}},
+                              PAPER_GRAPH_CONFIG, named=False),
+                        html.Figcaption(id=ids.paper_graph(key) + "-caption",
+                                        className="caption"),
+                    ]) for key in ids.PAPER_KEYS])]
 
 
 def _equations_tab() -> list:
@@ -179,12 +188,13 @@ def _design_tab() -> list:
     controls = html.Div(className="panel design-controls", children=[
         html.P(text("d_intro"), className="caption"),
         html.Div(className="control", children=[
-            html.Label(text("d_form"), htmlFor=ids.DESIGN_FORM),
+            html.Label(text("d_form"), htmlFor=ids.DESIGN_FORM, id=ids.DESIGN_FORM + "-label"),
             dcc.RadioItems(id=ids.DESIGN_FORM, value=d["form"], options=form_options("en"),
                            className="form-options")]),
         html.Div(className="control", children=[
             html.Label([html.Span("σ", className="sym"), html.Span(" [–]", className="unit"),
-                        " ", text("d_sigma", className="what")], htmlFor=ids.SLIDER_STROKE),
+                        " ", text("d_sigma", className="what")], htmlFor=ids.SLIDER_STROKE,
+                       id=ids.SLIDER_STROKE + "-label"),
             dcc.Slider(id=ids.SLIDER_STROKE, min=0.0, max=4.0, step=0.05, value=d["sigma"],
                        marks={v: f"{v:g}" for v in (0, 1, 2, 3, 4)}, updatemode="mouseup",
                        included=False, disabled=d["form"] != "stroke",
@@ -244,7 +254,8 @@ def build_layout() -> html.Div:
             html.Div(className="header-text", children=[
                 html.H1(text("title")), html.P(text("intro"))]),
             html.Div(className="lang", children=[
-                html.Label(text("language"), htmlFor=ids.LANG_SWITCH),
+                html.Label(text("language"), htmlFor=ids.LANG_SWITCH,
+                           id=ids.LANG_SWITCH + "-label"),
                 dcc.RadioItems(id=ids.LANG_SWITCH, inline=True, value="en",
                                options=[{"label": name, "value": code}
                                         for code, name in LANG_NAMES.items()]),
