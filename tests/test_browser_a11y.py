@@ -1,0 +1,332 @@
+"""WCAG 2.1 AA in a real headless Chromium: axe-core finds nothing on any view, language or
+screen size; <html lang> and every control's name follow the language; each plot says its
+key numbers in words; the whole page works from the keyboard with a visible focus.
+
+axe-core is the one bundled with axe-playwright-python, injected into pages of a browser
+context created with ``bypass_csp=True`` (the app's CSP forbids inline scripts) for these
+checks only; every other test here runs under the app's real CSP.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from pathlib import Path
+
+import pytest
+
+import suspdash as sd
+from suspdash.ui import ids
+from suspdash.ui.format import fmt, fmt_pole
+from suspdash.ui.i18n import LANG_NAMES, tr
+from suspdash.ui.results import Bundle, DesignSettings
+from suspdash.ui.urlstate import PRESETS, encode_query, parse_query
+from tests.browser import (
+    _PENDING_JS,
+    TIMEOUT_MS,
+    assert_console_clean,
+    open_app,
+    recorded_page,
+    search,
+    slider_thumb,
+    wait_for_drawn,
+    wait_for_idle,
+    wait_for_search,
+    wait_for_search_change,
+)
+
+pytestmark = [pytest.mark.browser]
+
+WCAG_AA = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
+SIZES = {"desktop": {"width": 1280, "height": 720}, "phone": {"width": 390, "height": 844}}
+VIEWS = ("live", "paper", "equations", "design")
+LINK = "?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10"
+DESIGN_GRAPHS = {"locus": "graph-design-locus", "accel": "graph-design-accel",
+                 "weighted": "graph-design-weighted", "frequency": "graph-design-frequency"}
+
+
+def _axe_script() -> str:
+    import axe_playwright_python
+
+    return (Path(axe_playwright_python.__file__).parent / "axe.min.js").read_text("utf-8")
+
+
+@pytest.fixture(scope="module")
+def axe_contexts(browser):
+    """One context per screen size, with the page's CSP bypassed so axe can be injected."""
+    contexts = {}
+    try:
+        for name, viewport in SIZES.items():
+            ctx = browser.new_context(viewport=viewport, bypass_csp=True)
+            ctx.set_default_timeout(TIMEOUT_MS)
+            ctx.add_init_script(_PENDING_JS)
+            contexts[name] = ctx
+        yield contexts
+    finally:
+        for ctx in contexts.values():
+            with contextlib.suppress(Exception):
+                ctx.close()
+
+
+# Each view is ready when what it draws is there (its callback has answered).
+_VIEW_READY = {
+    "live": "() => ['graph-locus', 'graph-kappa', 'graph-accel'].every((id) => {"
+            " const gd = document.querySelector('#' + id + ' .js-plotly-plot');"
+            " return gd && gd._fullData && gd._fullData.length > 1; })"
+            " && document.querySelector('#readouts').innerText.includes('k₁')",
+    "paper": "() => document.querySelectorAll('.paper figcaption').length === 14"
+             " && Array.from(document.querySelectorAll('.paper figure')).every((f) => {"
+             " const gd = f.querySelector('.js-plotly-plot');"
+             " return gd && gd._fullData && gd._fullData.length > 0"
+             " && f.querySelector('figcaption').innerText.length > 0; })",
+    "equations": "() => !!document.querySelector('#equations mjx-container')",
+    "design": "() => document.querySelectorAll('.design .js-plotly-plot').length === 4"
+              " && Array.from(document.querySelectorAll('.design .js-plotly-plot'))"
+              ".every((gd) => gd._fullData && gd._fullData.length > 1)"
+              " && document.querySelector('#design-readouts').innerText.length > 0",
+}
+
+
+def axe_violations(pg) -> list[dict]:
+    """axe-core's WCAG 2.1 A/AA violations on the page as it is now."""
+    pg.add_script_tag(content=_axe_script())
+    result = pg.evaluate("(tags) => axe.run(document, {runOnly: {type: 'tag', values: tags},"
+                         " resultTypes: ['violations']})", WCAG_AA)
+    return [{"id": v["id"], "impact": v["impact"], "help": v["help"],
+             "nodes": [n["target"] for n in v["nodes"]]} for v in result["violations"]]
+
+
+@pytest.mark.parametrize("size", list(SIZES))
+@pytest.mark.parametrize("lang", ["en", "ja"])
+@pytest.mark.parametrize("view", VIEWS)
+def test_axe_finds_no_wcag_aa_violation(axe_contexts, live_server, view, lang, size):
+    with recorded_page(axe_contexts[size]) as pg:
+        pg.goto(f"{live_server}/?view={view}&lang={lang}")
+        pg.wait_for_function(_VIEW_READY[view])
+        wait_for_idle(pg)
+        assert pg.evaluate("document.documentElement.lang") == lang
+        violations = axe_violations(pg)
+        assert not violations, violations
+        assert_console_clean(pg)
+
+
+# ------------------------------------------------------------------ language and names
+
+def _lang(pg) -> str:
+    return pg.evaluate("document.documentElement.lang")
+
+
+def switch_language(pg, lang: str) -> None:
+    pg.get_by_role("radio", name=LANG_NAMES[lang]).check()
+    pg.wait_for_function("(l) => document.documentElement.lang === l", arg=lang)
+    wait_for_idle(pg)
+
+
+def test_html_lang_and_title_follow_the_language(page, live_server):
+    served = page.request.get(live_server + "/?lang=ja").text()   # the first paint's
+    assert '<html lang="ja">' in served and f"<title>{tr('ja', 'page_title')}</title>" in served
+    open_app(page, live_server, "?lang=ja")
+    assert _lang(page) == "ja" and page.title() == tr("ja", "page_title")
+    switch_language(page, "en")
+    assert page.title() == tr("en", "page_title")
+    assert "lang=ja" not in search(page)
+    switch_language(page, "ja")
+    assert page.title() == tr("ja", "page_title") and "lang=ja" in search(page)
+    assert_console_clean(page)
+
+
+#: The description of each slider in its label (i18n key).
+SLIDER_NAMES = {ids.SLIDER_ZETA: "what_zeta", ids.SLIDER_M: "what_m", ids.SLIDER_FN: "what_f_n",
+                ids.SLIDER_BA: "what_ba", ids.SLIDER_FIN: "what_f_in"}
+
+
+def check_names(pg, lang: str) -> None:
+    """Every control of the live tab is found by its role and its name in ``lang``."""
+    for sid, key in SLIDER_NAMES.items():
+        thumb = pg.get_by_role("slider", name=tr(lang, key))
+        assert thumb.count() == 1, (sid, lang)
+        assert thumb.get_attribute("aria-valuenow") == slider_thumb(pg, sid) \
+            .get_attribute("aria-valuenow")
+        if sid != ids.SLIDER_BA:                        # b/a has no number box
+            assert pg.get_by_role("spinbutton", name=tr(lang, key)).count() == 1, (sid, lang)
+    assert pg.get_by_role("spinbutton", name=tr(lang, "what_Z")).count() == 1
+    assert pg.get_by_role("radiogroup", name=tr(lang, "language")).count() == 1
+    assert pg.get_by_role("radiogroup", name=tr(lang, "speed")).count() == 1
+    assert pg.get_by_role("radio", name=tr(lang, "speed_fast")).count() == 1
+    assert pg.get_by_role("checkbox", name=tr(lang, "toggle").strip()).count() == 1
+    for view in VIEWS:
+        assert pg.get_by_role("tab", name=tr(lang, "tab_" + view)).count() == 1
+    assert pg.get_by_role("tab", selected=True).count() == 1
+    assert pg.get_by_role("button", name=tr(lang, "play")).count() == 1
+    assert pg.get_by_role("button", name=tr(lang, "defaults"), exact=True).count() == 1
+    assert pg.get_by_role("button", name=tr(lang, "preset_name", fig="4-6")).count() == 1
+    assert pg.get_by_role("button", name=tr(lang, "export_csv")).count() == 1
+    ba = slider_thumb(pg, ids.SLIDER_BA).get_attribute("aria-valuetext")
+    assert ba.endswith(" kg²") and "×10^" in ba
+
+
+def test_every_control_is_named_in_the_language_shown(page, live_server):
+    open_app(page, live_server)
+    check_names(page, "en")
+    switch_language(page, "ja")
+    check_names(page, "ja")
+    assert page.get_by_role("slider", name=tr("en", "what_zeta")).count() == 0
+    assert_console_clean(page)
+
+
+# ------------------------------------------------------------------ text alternatives
+
+def alt(pg, gid: str) -> str:
+    return pg.get_attribute(f"#{ids.graph_box(gid)}", "aria-label") or ""
+
+
+def check_live_alts(pg, p: dict, lang: str) -> None:
+    """The live graphs' text alternatives hold the core's numbers for ``p``."""
+    s = sd.Suspension(p["m"], p["f_n"], p["zeta"])
+    reg, passive = sd.regulate(s, p["ba"]), sd.regulate(s, 0.0)
+    live = Bundle.of(p).live
+    locus = alt(pg, ids.GRAPH_LOCUS)
+    assert pg.get_by_role("figure", name=tr(lang, "locus_title")).count() == 1
+    for pole in (*reg.poles, *passive.poles):
+        assert fmt_pole(complex(pole)) in locus, (fmt_pole(complex(pole)), locus)
+    assert f"{fmt(sd.critical_ba(s))} kg²" in locus and f"{fmt(p['ba'])} kg²" in locus
+    kappa = alt(pg, ids.GRAPH_KAPPA)
+    assert f"κ₁ = {fmt(float(reg.kappa1))}" in kappa and f"κ₂ = {fmt(float(reg.kappa2))}" in kappa
+    accel = alt(pg, ids.GRAPH_ACCEL)
+    assert fmt(live.m_controlled.peak_acceleration) in accel
+    assert fmt(live.m_uncontrolled.peak_acceleration) in accel
+    assert tr(lang, "accel_title") in accel
+
+
+def test_each_plot_says_its_key_numbers(page, live_server):
+    open_app(page, live_server, LINK)
+    p = parse_query(LINK)[0]
+    check_live_alts(page, p, "en")
+    before = search(page)
+    thumb = slider_thumb(page, ids.SLIDER_BA)
+    thumb.focus()
+    page.keyboard.press("ArrowRight")                  # b/a × 10^0.01: new numbers
+    moved = parse_query(wait_for_search_change(page, before))[0]
+    wait_for_idle(page)
+    check_live_alts(page, moved, "en")
+    switch_language(page, "ja")
+    check_live_alts(page, moved, "ja")
+    crit = sd.critical_ba(sd.Suspension(moved["m"], moved["f_n"], moved["zeta"]))
+    assert tr("ja", "alt_critical", ba=fmt(crit)) in alt(page, ids.GRAPH_LOCUS)
+    # the Design tab: its four graphs, against the bundle's design results
+    page.get_by_role("tab", name=tr("ja", "tab_design")).click()
+    wait_for_drawn(page, DESIGN_GRAPHS.values())
+    d = Bundle.of(moved, DesignSettings()).design
+    accel, weighted = alt(page, DESIGN_GRAPHS["accel"]), alt(page, DESIGN_GRAPHS["weighted"])
+    for m, c in zip(d.metrics, d.comfort, strict=True):
+        assert fmt(m.peak_acceleration) in accel and fmt(c.a_w) in weighted
+    for pole in d.chosen.poles:
+        assert fmt_pole(complex(pole)) in alt(page, DESIGN_GRAPHS["locus"])
+    assert tr("ja", "d_freq_title") in alt(page, DESIGN_GRAPHS["frequency"])
+    # the paper's figures are named by their captions
+    page.get_by_role("tab", name=tr("ja", "tab_paper")).click()
+    caption = page.locator(f"#{ids.paper_graph('3-4')}-caption")
+    caption.wait_for()
+    page.wait_for_function("(id) => document.getElementById(id).innerText.length > 0",
+                           arg=f"{ids.paper_graph('3-4')}-caption")
+    assert page.get_by_role("figure", name=caption.inner_text()).count() == 1
+    wait_for_idle(page)
+    assert_console_clean(page)
+
+
+# ---------------------------------------------------------------------- the keyboard
+
+# What has the focus, and how its focus ring looks (computed style).
+_FOCUSED_JS = """
+() => {
+  const el = document.activeElement;
+  if (!el || el === document.body) return null;
+  const cs = getComputedStyle(el);
+  const group = el.closest('.modebar-group');
+  return {tag: el.tagName.toLowerCase(), role: el.getAttribute('role'),
+          type: el.getAttribute('type'), cls: String(el.className.baseVal ?? el.className),
+          id: el.id, style: cs.outlineStyle, width: parseFloat(cs.outlineWidth),
+          color: cs.outlineColor,
+          shown: group ? parseFloat(getComputedStyle(group).opacity) : 1};
+}
+"""
+
+
+def _luminance(rgb: str) -> float:
+    r, g, b = (int(float(v)) / 255 for v in rgb[rgb.index("(") + 1:rgb.index(")")]
+               .split(",")[:3])
+    lin = [c / 12.92 if c <= 0.03928 else ((c + 0.055) / 1.055) ** 2.4 for c in (r, g, b)]
+    return 0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2]
+
+
+def contrast(a: str, b: str) -> float:
+    hi, lo = sorted((_luminance(a), _luminance(b)), reverse=True)
+    return (hi + 0.05) / (lo + 0.05)
+
+
+def _kind(f: dict) -> str:
+    if "modebar-btn" in f["cls"]:
+        return "modebar"
+    if f["role"] in ("slider", "tab"):
+        return f["role"]
+    if f["tag"] == "input":
+        return f["type"]
+    return f["tag"]
+
+
+def test_tab_reaches_every_control_with_a_visible_focus(page, live_server):
+    open_app(page, live_server)
+    page.locator("body").focus()
+    seen = {}
+    for _ in range(120):
+        page.keyboard.press("Tab")
+        f = page.evaluate(_FOCUSED_JS)
+        if f is None:
+            continue
+        where = f"{_kind(f)} {f['id'] or f['cls']}"
+        assert f["style"] != "none" and f["width"] >= 2, (where, f)
+        for bg in ("rgb(255, 255, 255)", "rgb(246, 247, 249)"):   # panel and page
+            assert contrast(f["color"], bg) >= 3, (where, f["color"])
+        if f["shown"] < 1:          # the modebar fades in (0.3 s) when it gets the focus
+            page.wait_for_function("() => getComputedStyle(document.activeElement"
+                                   ".closest('.modebar-group')).opacity === '1'")
+        seen.setdefault(_kind(f), where)
+    for kind in ("tab", "slider", "button", "radio", "checkbox", "number", "modebar"):
+        assert kind in seen, (kind, sorted(seen))
+    assert_console_clean(page)
+
+
+def test_the_app_works_from_the_keyboard(page, live_server):
+    open_app(page, live_server)
+    wait_for_search(page, encode_query(parse_query("")[0]))
+    # a slider: the arrow key moves ζ by its step
+    before = search(page)
+    slider_thumb(page, ids.SLIDER_ZETA).focus()
+    page.keyboard.press("ArrowRight")
+    assert parse_query(wait_for_search_change(page, before))[0]["zeta"] == pytest.approx(0.31)
+    wait_for_idle(page)
+    # a tab: arrows move the focus along the tabs, Enter selects
+    page.locator(f"#{ids.TAB_LIVE}").focus()
+    page.keyboard.press("ArrowRight")
+    assert page.evaluate("document.activeElement.id") == ids.TAB_PAPER
+    page.keyboard.press("Enter")
+    page.wait_for_function("() => window.location.search.includes('view=paper')")
+    page.keyboard.press("ArrowLeft")
+    page.keyboard.press(" ")
+    page.wait_for_function("() => !window.location.search.includes('view=')")
+    assert page.get_by_role("tab", selected=True).inner_text() == tr("en", "tab_live")
+    wait_for_idle(page)
+    # the language: the arrow key in the radio group picks 日本語
+    page.get_by_role("radio", name=LANG_NAMES["en"]).focus()
+    page.keyboard.press("ArrowRight")
+    page.wait_for_function("() => window.location.search.includes('lang=ja')")
+    page.wait_for_function("() => document.documentElement.lang === 'ja'")
+    wait_for_idle(page)
+    # a preset: Enter on its button loads Table 4-1's case
+    before = search(page)
+    page.get_by_role("button", name=tr("ja", "preset_name", fig="4-6")).focus()
+    page.keyboard.press("Enter")
+    after = parse_query(wait_for_search_change(page, before))[0]
+    assert {k: after[k] for k in ("ba", "f_in")} == {k: PRESETS["Fig. 4-6"][k]
+                                                    for k in ("ba", "f_in")}
+    wait_for_idle(page)
+    assert_console_clean(page)
