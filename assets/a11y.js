@@ -7,7 +7,8 @@
 // - the tabs of dcc.Tabs are divs no key can reach: role=tab, focusable, Enter or Space
 //   selects, the arrow keys (Home, End) move between them;
 // - the Plotly modebar's names are Plotly's English: marked lang="en".
-// Applied on every change of the page (a MutationObserver), each fix only when missing.
+// Applied on every change of the page (a MutationObserver), each fix only when missing:
+// ~0.1 ms a batch, a few batches per slider step.
 (function () {
   function set(el, name, value) {
     if (el.getAttribute(name) !== value) el.setAttribute(name, value);
@@ -84,7 +85,8 @@
     fix();
     new MutationObserver(fix).observe(document.body, {
       childList: true, subtree: true, attributes: true,
-      attributeFilter: ["aria-valuenow", "aria-selected", "role", "class"]
+      // no "class": Plotly changes classes all the time; a tab selected swaps the content
+      attributeFilter: ["aria-valuenow", "aria-selected", "role"]
     });
   }
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);

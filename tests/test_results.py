@@ -154,3 +154,12 @@ def test_params_are_checked_by_the_cores_rules():
                 {"zeta": -0.1}):
         with pytest.raises(sd.ParameterError):
             Params.of({**defaults(), **bad})
+
+
+def test_the_design_callback_and_its_text_alternatives_share_one_bundle(calls):
+    """The Design tab's figures, readouts and text alternatives: one design part."""
+    out = callbacks.design_outputs({"params": defaults(), "lang": "en"}, None, None, None,
+                                   None, None, "?form=stroke&sigma=2")
+    assert set(out["alt"]) == set(out["figures"])
+    assert len(calls["lq_regulate"]) == 2                               # sweep, current b/a
+    _no_repeats(calls)
