@@ -39,15 +39,18 @@ ALLOWED_WORDS = {"suspdash", "English", "CSV", "JSON", "HTML", "zip", "docs", "e
                  "ISO", "VDV", "MTVV", "min",
                  "rad", "Hz", "kg", "sin", "cos", "exp"}
 
-# Every text node that is rendered (HTML and SVG), in document order.
+# Every text node that is rendered (HTML and SVG), in document order, but the axes' tick
+# labels: Plotly picks them for the plot's size, which depends on how the title and the
+# legend wrap in each language (the plotted values are compared instead).
 _VISIBLE_TEXT_JS = """
 () => {
   const out = [];
   const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  const skip = 'script, style, mjx-container, .modebar, .xaxislayer-above, .yaxislayer-above';
   for (let n = walker.nextNode(); n; n = walker.nextNode()) {
     const t = n.textContent.trim();
     const el = n.parentElement;
-    if (!t || !el || el.closest('script, style, mjx-container, .modebar')) continue;
+    if (!t || !el || el.closest(skip)) continue;
     const st = getComputedStyle(el);
     if (st.visibility === 'hidden' || st.display === 'none' || el.getClientRects().length === 0)
       continue;

@@ -75,7 +75,7 @@ def test_one_figure_per_paper_figure_in_order(figs):
                           "4-2", "4-3", "4-4", "4-5", "4-6", "4-7")
     for key, f in figs.items():
         assert f.graph_id == f"graph-paper-{key}"
-        assert f.figure["layout"]["title"]["text"] == f.title
+        assert f.figure["layout"]["title"]["text"] == figures.wrap(f.title)
         assert f.title.startswith(f"Fig. {key}  ")
         assert f.caption and f.equations
         for number in f.equations:   # the caption cites every equation it draws

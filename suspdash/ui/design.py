@@ -157,9 +157,7 @@ def _locus(d: DesignResults, show_paper: bool, lang: str) -> dict:
     return {"data": data, "layout": pk.layout(
         tr(lang, "d_locus_title"), shapes=shapes, annotations=notes,
         xaxis=pk.axis("Re λ [rad/s]", range=[left, 0.1 * -left]),
-        yaxis=pk.axis("Im λ [rad/s]", range=[-top, top], scaleanchor="x", scaleratio=1),
-        legend={"orientation": "h", "y": -0.18, "yanchor": "top", "x": 0},
-        margin={"l": 64, "r": 24, "t": 44, "b": 96})}
+        yaxis=pk.axis("Im λ [rad/s]", range=[-top, top], scaleanchor="x", scaleratio=1))}
 
 
 def _waves(t, rows, title_key, y_title, lang, weighted=False) -> dict:
@@ -196,7 +194,6 @@ def _frequency(d: DesignResults, show_paper: bool, lang: str) -> dict:
                          "xanchor": "left", "yanchor": "top", "xshift": 4,
                          "font": {"color": VERMILLION, "size": 12},
                          "bgcolor": "rgba(255,255,255,0.85)"}],
-        "margin": {"l": 72, "r": 72, "t": 78, "b": 56},
     }
     if show_wk:
         data.append(_line("|Wk| (ISO 2631-1)", f, d.wk, GREEN, 2.5, None,

@@ -55,22 +55,22 @@ MARK_EVERY = 10
 MARKED = np.arange(0, SWEEP_BA.size, MARK_EVERY)
 #: Viridis (perceptually uniform, colour-blind safe) by log₁₀ b/a, fixed colours per marker.
 COLORSCALE = "Viridis"
-MARK_COLORS = sample_colorscale(COLORSCALE, list(np.tile(LOG_SWEEP[MARKED], 2) / 10.0))
+TOP = 1.0
+MARK_COLORS = sample_colorscale(COLORSCALE, list(np.tile(LOG_SWEEP[MARKED], 2) / 10.0 * TOP))
 #: b/a of each sweep point for the hover, as 10^x.xx.
 BA_TEXT = [f"10^{x:.2f}" for x in LOG_SWEEP]
 
 
 def _color_key(lang: str = "en") -> dict:
-    """The marker colour key as one annotation under the plot (a Plotly colour bar costs
-    ~6 ms on every redraw): a coloured square per even decade of b/a."""
+    """The marker colour key, a coloured square per even decade of b/a, as the title's
+    subtitle: it reserves its own room above the plot at any width (a Plotly colour bar
+    costs ~6 ms on every redraw; an annotation under the plot ran off a phone's screen)."""
     decades = range(0, 11, 2)
-    colors = sample_colorscale(COLORSCALE, [k / 10.0 for k in decades])
+    colors = sample_colorscale(COLORSCALE, [k / 10.0 * TOP for k in decades])
     sup = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
     chips = " ".join(f"<span style='color:{c}'>■</span>10{str(k).translate(sup)}"
                      for k, c in zip(decades, colors, strict=True))
-    return {"x": 0.0, "xref": "paper", "xanchor": "left", "y": -0.45, "yref": "paper",
-            "yanchor": "top", "showarrow": False, "align": "left",
-            "text": tr(lang, "markers", chips=chips), "font": {"size": 12}}
+    return {"text": tr(lang, "markers", chips=chips), "font": {"size": 12, "color": "#333"}}
 
 
 COLOR_KEYS = {lang: _color_key(lang) for lang in ("en", "ja")}
@@ -79,7 +79,7 @@ COLOR_KEYS = {lang: _color_key(lang) for lang in ("en", "ja")}
 def locus_base(lang: str = "en") -> dict:
     branch = {"type": "scatter", "mode": "lines", "hovertemplate": LOCUS_HOVER, "text": BA_TEXT,
               "line": {"color": "#9a9a9a", "width": 2.5}, "showlegend": False}
-    return {
+    fig = {
         "data": [
             {**branch, "name": tr(lang, "locus_branch", lam="λ₁")},
             {**branch, "name": tr(lang, "locus_branch", lam="λ₂")},
@@ -106,12 +106,11 @@ def locus_base(lang: str = "en") -> dict:
             tr(lang, "locus_title"),
             xaxis=axis("Re λ [rad/s]"),
             yaxis=axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1),
-            legend={"orientation": "h", "y": -0.2, "yanchor": "top", "x": 0,
-                    "font": {"size": 13}},
-            margin={"l": 64, "r": 24, "t": 44, "b": 116},
-            annotations=[COLOR_KEYS[lang]],
+            annotations=[],
         ),
     }
+    fig["layout"]["title"]["subtitle"] = COLOR_KEYS[lang]
+    return fig
 
 
 def _locus_view(res: LiveResults):
@@ -158,7 +157,7 @@ def locus_updates(res: LiveResults, curves: bool, lang: str = "en"):
         key = [p.m, p.f_n, p.zeta]
         out += [(("layout", "xaxis", "range"), xr), (("layout", "yaxis", "range"), yr),
                 (("layout", "uirevision"), str(key))]
-    notes = [COLOR_KEYS[lang]]
+    notes = []
     if res.params.ba > 0:
         cp = res.reg.poles
         out += [(("data", 3, "x"), cp.real.tolist()), (("data", 3, "y"), cp.imag.tolist()),
@@ -251,7 +250,7 @@ def accel_base(lang: str = "en") -> dict:
             tr(lang, "accel_title"),
             xaxis=axis("t [s]", anchor="y2"),
             yaxis=axis("ẋ₂ [m/s²]", domain=[0.3, 1.0]),
-            yaxis2=axis("f [N]", domain=[0.0, 0.2]),
+            yaxis2=axis("f [N]", domain=[0.0, 0.2], nticks=3),   # a short panel
             hovermode="x unified",
         ),
     }

@@ -117,7 +117,6 @@ def _title(T: dict, key: str, what_key: str, **fields) -> str:
 
 
 def _entry(key, title, caption, equations, data, layout, columns) -> PaperFigure:
-    layout.setdefault("margin", {"l": 72, "r": 24, "t": 78, "b": 56})
     figure = {"data": data, "layout": pk.layout(title, **layout)}
     return PaperFigure(key=key, graph_id=paper_graph_id(key), title=title, caption=caption,
                        equations=equations, figure=figure,
@@ -150,9 +149,9 @@ def _fig_2_1(core: PaperResults, T: dict) -> PaperFigure:
         now = T["c_off"]
     layout = {"xaxis": pk.axis(T["ax_ba"], anchor="y2", **LOG_BA),
               "yaxis": pk.axis(T["ax_v"], type="log", exponentformat="power",
-                             domain=TWO_PANELS[0]),
+                             domain=TWO_PANELS[0], nticks=4),     # labels apart
               "yaxis2": pk.axis(T["ax_w"], type="log", exponentformat="power",
-                              domain=TWO_PANELS[1]),
+                              domain=TWO_PANELS[1], nticks=4),
               "shapes": shapes, "annotations": notes}
     return _entry("2-1", _title(T, "2-1", "t_2-1"),
                   T["c_2-1"].format(eq=EQUATIONS["2-1"], now=now), ("2·7", "2·8", "2·10"),

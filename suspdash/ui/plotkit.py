@@ -10,13 +10,15 @@ from __future__ import annotations
 
 import base64
 import math
+import re
+import unicodedata
 
 import numpy as np
 from dash import Patch
 
 __all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "ORANGE", "PURPLE", "SKY", "VERMILLION",
            "apply_updates", "axis", "finite", "hline", "hover", "layout", "line", "locus_view",
-           "note", "pack", "pack2", "points", "vlabel", "vline"]
+           "note", "pack", "pack2", "points", "text_em", "vlabel", "vline", "wrap"]
 
 # Okabe–Ito: distinguishable with every common colour-vision deficiency.
 BLUE, ORANGE, VERMILLION, GREEN, GREY, SKY, PURPLE, BLACK = (
@@ -65,14 +67,82 @@ def axis(title: str, **extra) -> dict:
             "zeroline": False, "automargin": True, **extra}
 
 
+#: A title line's width budget in em of the title font: a 390-px phone leaves ~340 px
+#: of a graph's SVG for it (the title starts at the SVG's left edge, not the plot's).
+TITLE_EM = 20.0
+TITLE_SIZE = 16
+
+
+def text_em(text: str) -> float:
+    """Rough rendered width of ``text`` in em: wide (CJK) characters 1, others 0.55
+    (measured in Chromium: 0.46–0.53 for these titles)."""
+    return sum(1.0 if _wide(c) else 0.55 for c in text)
+
+
+def _wide(c: str) -> bool:
+    return unicodedata.east_asian_width(c) in "WF"
+
+
+def _may_break(before: str, after: str) -> bool:
+    """Whether a line may end between the words ``before`` and ``after``: never around
+    "=", between a number and its unit ("10⁵ kg²", "2 Hz"), nor between a symbol and
+    the Japanese that follows it ("ζ に対する")."""
+    if before in ("=", "±", "≤", "≥") or after in ("=", "±", "≤", "≥"):
+        return False
+    if _wide(after[0]) and not _wide(before[-1]):
+        return False
+    if before.endswith("),") and after.startswith("("):    # "(2·7), (2·8)": one group
+        return False
+    number = bool(re.search(r"[0-9⁰¹²³⁴⁵⁶⁷⁸⁹]$", before))
+    return not (number and re.match(r"(kg|Hz|s|N|m|rad)\b", after))
+
+
+def _good_break(before: str, space: str, after: str) -> bool:
+    return (before.endswith((":", ",")) or after.startswith("(") or len(space) > 1
+            or after in ("and", "over", "under", "against"))
+
+
+def wrap(text: str, em: float = TITLE_EM) -> str:
+    """``text`` with ``<br>`` for spaces so that each line is at most ``em`` wide
+    (:func:`text_em`) where it can be: at the last space that fits, or at an earlier one
+    after ":" or "," or before "(" if that keeps at least half a line. Plotly never wraps
+    a title by itself; a title wider than its SVG is cut off."""
+    parts = re.split(r"( +)", text)           # words at even, spaces at odd indices
+    lines, start = [], 0
+    while text_em("".join(parts[start:])) > em:
+        fit = good = None
+        for j in range(start + 1, len(parts), 2):
+            if text_em("".join(parts[start:j])) > em:
+                break
+            if _may_break(parts[j - 1], parts[j + 1]):
+                fit = j
+                if _good_break(parts[j - 1], parts[j], parts[j + 1]):
+                    good = j
+        if good is not None and text_em("".join(parts[start:good])) >= em / 2:
+            fit = good
+        if fit is None:                       # no break that fits: let it overflow
+            break
+        lines.append("".join(parts[start:fit]))
+        start = fit + 1
+    lines.append("".join(parts[start:]))
+    return "<br>".join(lines)
+
+
 def layout(title: str, **extra) -> dict:
-    """The common layout: font, white background, a left-aligned title, the legend above."""
+    """The common layout: font, white background, the title (wrapped to a phone's width)
+    at the top left of the SVG and the legend at its bottom, each reserving its own
+    margin (``automargin``; the legend by ``yref: "container"``), so that neither covers
+    the other, a plot or an axis title at any width."""
     return {"font": FONT, "paper_bgcolor": "white", "plot_bgcolor": "white",
-            "margin": {"l": 64, "r": 24, "t": 78, "b": 56}, "hovermode": "closest",
-            "title": {"text": title, "x": 0, "xref": "paper", "y": 0.985, "yref": "container",
-                      "yanchor": "top", "font": {"size": 16}},
-            "legend": {"orientation": "h", "y": 1.0, "yanchor": "bottom", "x": 0,
-                       "bgcolor": "rgba(255,255,255,0.8)", "font": {"size": 13}},
+            "margin": {"l": 64, "r": 24, "t": 12, "b": 8}, "hovermode": "closest",
+            "title": {"text": wrap(title), "x": 0, "xref": "container", "xanchor": "left",
+                      "y": 1, "yref": "paper", "yanchor": "bottom",
+                      "pad": {"l": 10, "t": 8, "b": 6}, "automargin": True,
+                      "font": {"size": TITLE_SIZE}},
+            "legend": {"orientation": "h", "x": 0, "xanchor": "left", "y": 0,
+                       "yref": "container", "yanchor": "bottom", "itemwidth": 30,
+                       "tracegroupgap": 0, "bgcolor": "rgba(255,255,255,0.8)",
+                       "font": {"size": 12}},
             **extra}
 
 
