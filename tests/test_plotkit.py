@@ -1,10 +1,12 @@
-"""The plot kit's layout pieces: titles wrapped to a phone's width."""
+"""The plot kit's layout pieces: titles wrapped to a phone's width, the decade axes."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from suspdash.ui import plotkit as pk
+from suspdash.ui.design import SPECTRUM_DECADES, spectrum_range
 from suspdash.ui.paper import paper_figures
 from suspdash.ui.results import Bundle
 from suspdash.ui.urlstate import defaults
@@ -44,3 +46,10 @@ def test_every_paper_title_fits_a_phone_in_both_languages():
         for f in paper_figures(bundle, lang):
             text = f.figure["layout"]["title"]["text"]
             assert all(pk.text_em(line) <= pk.TITLE_EM for line in lines(text)), text
+
+
+def test_the_spectrum_axis_shows_decades_below_its_peak_whatever_its_zeros():
+    spectrum = np.array([0.0, 3e-17, 2.0, 1.0, 0.0, 1e-3])
+    lo, hi = spectrum_range(spectrum)
+    assert hi - lo == pytest.approx(SPECTRUM_DECADES + 0.2)
+    assert lo < np.log10(1e-3) and hi > np.log10(2.0)

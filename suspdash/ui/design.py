@@ -23,8 +23,8 @@ from .plotkit import BLACK, BLUE, GREEN, GREY, ORANGE, VERMILLION
 from .results import FREQS, SWEEP_BA, Bundle, DesignResults
 from .urlstate import DESIGN_DEFAULTS
 
-__all__ = ["BAND_KEYS", "DESIGN_DEFAULTS", "FORMS", "FORM_NAMES", "FREQS", "DesignView",
-           "design_view", "settle_line"]
+__all__ = ["BAND_KEYS", "DESIGN_DEFAULTS", "FORMS", "FORM_NAMES", "FREQS", "SPECTRUM_DECADES",
+           "DesignView", "design_view", "settle_line", "spectrum_range"]
 
 #: Cost formulations: (a) the paper's, (b) the true acceleration, (c) (b) plus stroke.
 FORMS = ("paper", "true", "stroke")
@@ -181,11 +181,14 @@ def _frequency(d: DesignResults, show_paper: bool, lang: str) -> dict:
     data.append(_line(tr(lang, FORM_NAMES[form]), f, h_chosen, BLUE, 3, None, hover))
     data.append(_line(tr(lang, "d_spectrum"), f, spectrum, ORANGE, 2, "dash",
                       "f = %{x:.4g} Hz<br>|F| = %{y:.4g} N·s", yaxis="y2"))
+    # decades only, labelled, with unlabelled minor ticks: "10⁻¹ 2" read as "10⁻¹²"
+    decades = {"type": "log", "exponentformat": "power", "dtick": 1,
+               "minor": {"ticks": "outside", "ticklen": 4, "showgrid": False}}
     layout = {
-        "xaxis": pk.axis("f [Hz]", type="log", exponentformat="power", anchor="y3"),
-        "yaxis": pk.axis("|ẍ₂/f| [1/kg]", type="log", exponentformat="power",
-                       domain=[0.3, 1.0] if show_wk else [0.0, 1.0]),
-        "yaxis2": {**pk.axis("|F| [N·s]", type="log", exponentformat="power"),
+        "xaxis": pk.axis("f [Hz]", anchor="y3", **decades),
+        "yaxis": pk.axis("|ẍ₂/f| [1/kg]", domain=[0.3, 1.0] if show_wk else [0.0, 1.0],
+                         **decades),
+        "yaxis2": {**pk.axis("|F| [N·s]", range=spectrum_range(spectrum), **decades),
                    "overlaying": "y", "side": "right", "showgrid": False, "mirror": False},
         "shapes": [{"type": "line", "xref": "x", "yref": "paper", "x0": f_in, "x1": f_in,
                     "y0": 0, "y1": 1, "line": {"color": VERMILLION, "width": 2}}],
@@ -203,6 +206,20 @@ def _frequency(d: DesignResults, show_paper: bool, lang: str) -> dict:
         layout["yaxis3"] = {"visible": False, "domain": [0.0, 0.0]}
         layout["xaxis"]["anchor"] = "y"
     return {"data": data, "layout": pk.layout(tr(lang, "d_freq_title"), **layout)}
+
+
+#: Decades of the pulse spectrum shown below its peak: its zeros (at multiples of the pulse
+#: frequency past the main lobe) would otherwise stretch the axis over 17 decades.
+SPECTRUM_DECADES = 5
+
+
+def spectrum_range(spectrum: np.ndarray) -> list[float]:
+    """log₁₀ range of the pulse-spectrum axis: from SPECTRUM_DECADES below the peak of
+    |F| to a little above it (a fixed range: autorange follows the zeros). [log₁₀ N·s]"""
+    finite = np.asarray(spectrum, float)
+    finite = finite[np.isfinite(finite) & (finite > 0)]
+    top = math.log10(float(np.max(finite))) if finite.size else 0.0
+    return [top - SPECTRUM_DECADES, top + 0.2]
 
 
 # -- readouts ---------------------------------------------------------------------------
