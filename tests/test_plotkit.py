@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import itertools
+import re
+
 import numpy as np
 import pytest
 
@@ -53,3 +56,45 @@ def test_the_spectrum_axis_shows_decades_below_its_peak_whatever_its_zeros():
     lo, hi = spectrum_range(spectrum)
     assert hi - lo == pytest.approx(SPECTRUM_DECADES + 0.2)
     assert lo < np.log10(1e-3) and hi > np.log10(2.0)
+
+
+# Machado, Oliveira & Fernandes (2009), severity 1: linear-RGB simulation matrices.
+CVD = {
+    "protanopia": [[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216],
+                   [-0.003882, -0.048116, 1.051998]],
+    "deuteranopia": [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413],
+                     [-0.011820, 0.042940, 0.968881]],
+    "tritanopia": [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602],
+                   [0.004733, 0.691367, 0.303900]],
+    "none": np.eye(3).tolist(),
+}
+
+
+def _lab(linear_rgb):
+    """CIELAB (D65) of a linear-RGB colour."""
+    xyz = np.array([[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722],
+                    [0.0193, 0.1192, 0.9505]]) @ np.clip(linear_rgb, 0, 1)
+    t = xyz / np.array([0.9505, 1.0, 1.089])
+    f = np.where(t > 0.008856, np.cbrt(t), 7.787 * t + 16 / 116)
+    return np.array([116 * f[1] - 16, 500 * (f[0] - f[1]), 200 * (f[1] - f[2])])
+
+
+def _linear(color: str):
+    from plotly.colors import hex_to_rgb, unlabel_rgb
+
+    c = np.asarray(unlabel_rgb(color) if color.startswith("rgb") else hex_to_rgb(color)) / 255
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+@pytest.mark.parametrize("deficiency", list(CVD))
+def test_the_locus_decade_colours_are_never_the_critical_green(deficiency):
+    from suspdash.ui import figures
+
+    sim = np.asarray(CVD[deficiency])
+    green = _lab(sim @ _linear(figures.GREEN))
+    marks = [_lab(sim @ _linear(c)) for c in figures.MARK_COLORS]
+    assert min(float(np.linalg.norm(green - m)) for m in marks) > 30
+    # the key's decades stay in order of lightness, so they read as a scale
+    chips = re.findall(r"color:([^']+)'", figures.COLOR_KEYS["en"]["text"])
+    key = [_lab(sim @ _linear(c)) for c in chips]
+    assert len(key) == 6 and all(b[0] > a[0] for a, b in itertools.pairwise(key))

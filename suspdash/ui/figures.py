@@ -53,9 +53,13 @@ LOCUS_HOVER = ("b/a = %{text} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s"
 #: SVG markers cost Plotly ~30 ms per redraw, 80 cost ~5 ms; the lines carry every point.
 MARK_EVERY = 10
 MARKED = np.arange(0, SWEEP_BA.size, MARK_EVERY)
-#: Viridis (perceptually uniform, colour-blind safe) by log₁₀ b/a, fixed colours per marker.
-COLORSCALE = "Viridis"
-TOP = 1.0
+#: Marker colour by log₁₀ b/a: Plotly3 (blue, violet, pink) up to 0.9 of the scale, its
+#: lightness rising 23 → 83 (CIELAB L*) with and without a colour-vision deficiency, and
+#: far (ΔE ≥ 40 simulated for protan-, deutan- and tritanopia) from the critical point's
+#: Okabe–Ito green, which viridis' teal matched within ΔE 2–6 (tests/test_plotkit.py).
+#: Fixed colours per marker, a dark outline so the palest stands out on white.
+COLORSCALE = "Plotly3"
+TOP = 0.9
 MARK_COLORS = sample_colorscale(COLORSCALE, list(np.tile(LOG_SWEEP[MARKED], 2) / 10.0 * TOP))
 #: b/a of each sweep point for the hover, as 10^x.xx.
 BA_TEXT = [f"10^{x:.2f}" for x in LOG_SWEEP]
@@ -93,14 +97,14 @@ def locus_base(lang: str = "en") -> dict:
              "hovertemplate": tr(lang, "current_ba")
              + "<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
             {"type": "scatter", "mode": "markers", "name": tr(lang, "critical_ba"),
-             "marker": {"symbol": "diamond", "size": 13, "color": GREEN,
-                        "line": {"width": 1, "color": BLACK}},
+             "marker": {"symbol": "diamond-wide", "size": 17, "color": GREEN,
+                        "line": {"width": 2.5, "color": BLACK}},
              "hovertemplate": "%{text}<extra></extra>"},
             {"type": "scatter", "mode": "markers", "name": tr(lang, "marker_trace"),
              "showlegend": False, "hovertemplate": LOCUS_HOVER,
              "text": [BA_TEXT[i] for i in MARKED] * 2,
              "marker": {"size": 8, "color": MARK_COLORS,
-                        "line": {"width": 0.5, "color": "white"}}},
+                        "line": {"width": 0.75, "color": "#333"}}},
         ],
         "layout": layout(
             tr(lang, "locus_title"),
