@@ -1,0 +1,117 @@
+"""Every figure is readable on a 1280×720 screen and on a 390×844 phone, in both languages:
+measured in headless Chromium on each tab (live, paper, Design).
+
+For every graph: its title, subtitle, legend, axis titles and annotations lie inside the
+graph's own SVG; the title is drawn whole (the figure's title, less its ``<br>``); the
+legend meets neither the title nor an axis title; tick labels on a log axis stay apart; and
+the Design tab's pulse-spectrum axis spans a handful of decades, not its zeros' seventeen.
+One page load per tab × size × language checks all graphs of that tab.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from suspdash.testing.chromium import GRAPHS
+from suspdash.ui import ids
+from tests.browser import (
+    assert_console_clean,
+    recorded_page,
+    wait_for_drawn,
+    wait_for_first_render,
+    wait_for_idle,
+)
+
+pytestmark = [pytest.mark.browser]
+
+TABS = {
+    "live": ("", GRAPHS),
+    "paper": ("view=paper", tuple(ids.paper_graph(k) for k in ids.PAPER_KEYS)),
+    "design": ("view=design", ("graph-design-locus", "graph-design-accel",
+                               "graph-design-weighted", "graph-design-frequency")),
+}
+SIZES = {"1280x720": (1280, 720), "390x844": (390, 844)}
+MAX_SPECTRUM_DECADES = 8
+
+# For each graph: its SVG box and the boxes of the parts that must fit in it; what is wrong.
+_GEOMETRY_JS = """
+(ids) => ids.map((id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  const svgEl = gd.querySelector('.main-svg');
+  const svg = svgEl.getBoundingClientRect();
+  const box = (el) => { const r = el.getBoundingClientRect();
+    return {l: r.left, t: r.top, r: r.right, b: r.bottom, w: r.width, h: r.height}; };
+  const shown = (el) => el.getBoundingClientRect().width > 0 && el.textContent.trim() !== '';
+  const inside = (r) => r.l >= svg.left - 0.5 && r.r <= svg.right + 0.5
+    && r.t >= svg.top - 0.5 && r.b <= svg.bottom + 0.5;
+  // apart: overlapping by more than a pixel either way counts as meeting
+  const meet = (a, b) => a.l < b.r - 1 && b.l < a.r - 1 && a.t < b.b - 1 && b.t < a.b - 1;
+  const fmt = (r) => '[' + [r.l, r.t, r.r, r.b].map((v) => v.toFixed(0)).join(', ') + ']';
+  const problems = [];
+  const parts = {};
+  gd.querySelectorAll('.infolayer text.gtitle, .infolayer text.gtitle-subtitle').forEach((el) => {
+    if (shown(el)) parts[el.getAttribute('class')] = box(el); });
+  const legend = gd.querySelector('.infolayer .legend');
+  if (legend && legend.getBoundingClientRect().width > 0) parts.legend = box(legend);
+  const axisTitles = [];
+  gd.querySelectorAll('.infolayer text[class$="title"]').forEach((el) => {
+    const c = el.getAttribute('class');
+    if (/^[xy]\\d*title$/.test(c) && shown(el)) { parts[c] = box(el); axisTitles.push(c); } });
+  gd.querySelectorAll('.annotation').forEach((el, i) => {
+    if (shown(el)) parts[`annotation ${i} "${el.textContent.slice(0, 40)}"`] = box(el); });
+  for (const [k, r] of Object.entries(parts))
+    if (!inside(r)) problems.push(`${k} ${fmt(r)} outside the SVG ${fmt(box(svgEl))}`);
+  const want = ((gd.layout.title || {}).text || '').replace(/<br>/g, '');
+  const title = gd.querySelector('.infolayer text.gtitle');
+  const drawn = title ? title.textContent : '';
+  if (drawn !== want) problems.push(`title drawn as "${drawn}", not "${want}"`);
+  for (const t of ['gtitle', 'gtitle-subtitle'])
+    if (parts[t] && parts.legend && meet(parts[t], parts.legend))
+      problems.push(`the legend meets the ${t}`);
+  for (const a of axisTitles)
+    if (parts.legend && meet(parts[a], parts.legend)) problems.push(`the legend meets the ${a}`);
+  const fl = gd._fullLayout;
+  const logRanges = {};
+  for (const name of Object.keys(fl)) {
+    const m = /^([xy])axis(\\d*)$/.exec(name);
+    if (!m || fl[name].type !== 'log' || !fl[name].visible) continue;
+    logRanges[name] = fl[name].range;
+    const labels = Array.from(gd.querySelectorAll(`.${m[1]}${m[2]}tick text`))
+      .filter(shown).map((el) => ({text: el.textContent, r: box(el)}));
+    for (let i = 0; i < labels.length; i++)
+      for (let j = i + 1; j < labels.length; j++)
+        if (meet(labels[i].r, labels[j].r))
+          problems.push(`${name} tick labels "${labels[i].text}" and "${labels[j].text}" overlap`);
+  }
+  return {id, problems, logRanges};
+})
+"""
+
+
+def open_tab(pg, base: str, tab: str, lang: str) -> tuple[str, ...]:
+    query, graphs = TABS[tab]
+    qs = "&".join(q for q in (query, "lang=ja" if lang == "ja" else "") if q)
+    pg.goto(base + "/" + (f"?{qs}" if qs else ""))
+    if tab == "live":
+        wait_for_first_render(pg)
+    wait_for_drawn(pg, graphs, min_x=10)
+    wait_for_idle(pg)
+    return graphs
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+@pytest.mark.parametrize("size", list(SIZES))
+@pytest.mark.parametrize("tab", list(TABS))
+def test_every_figure_fits_its_box(browser_context, live_server, tab, size, lang):
+    width, height = SIZES[size]
+    with recorded_page(browser_context) as pg:
+        pg.set_viewport_size({"width": width, "height": height})
+        graphs = open_tab(pg, live_server, tab, lang)
+        found = pg.evaluate(_GEOMETRY_JS, list(graphs))
+        problems = [f"{g['id']}: {p}" for g in found for p in g["problems"]]
+        assert not problems, f"{tab} tab at {size} ({lang}):\n" + "\n".join(problems)
+        if tab == "design":
+            lo, hi = next(g for g in found if g["id"] == "graph-design-frequency"
+                          )["logRanges"]["yaxis2"]
+            assert 3 <= hi - lo <= MAX_SPECTRUM_DECADES, (lo, hi)
+        assert_console_clean(pg)
