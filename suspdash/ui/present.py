@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import copy
 
+from .plotkit import wrap
+
 __all__ = ["ANNOTATION", "AXIS_TITLE", "BASE", "LEGEND", "LINE_SCALE", "MARKER_SCALE",
            "TICKS", "TITLE", "figure", "updates"]
 
@@ -23,7 +25,7 @@ ANNOTATION = 16    #: labels on the plot [px]
 LINE_SCALE = 1.6   #: line widths ×
 MARKER_SCALE = 1.3  #: marker sizes ×
 GRID = "#c8c8c8"   #: darker grid lines for a washed-out projector image
-WRAP = 24          #: a title longer than this many characters breaks before its tag
+WRAP_EM = 13.5     #: a title line's width: a third of a 1024-px projector at TITLE px [em]
 SHORT_AXIS = 0.3   #: an axis shorter than this share of the plot gets 3 ticks (no overlap)
 
 
@@ -33,12 +35,8 @@ def _font(node: dict, size: int) -> None:
 
 
 def _wrap(title: str) -> str:
-    """A long title in two lines: the words, then the equation tag "(3·6)" (a third of the
-    projector's width holds ~25 characters at the title's size)."""
-    head, sep, tag = title.rpartition(" (")
-    if len(title) <= WRAP or not sep or "<br>" in title:
-        return title
-    return f"{head}<br>({tag}"
+    """The title wrapped again for the projector's larger type (:func:`.plotkit.wrap`)."""
+    return wrap(title.replace("<br>", " "), em=WRAP_EM)
 
 
 def _annotations(notes: list) -> list:
