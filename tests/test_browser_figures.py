@@ -1,5 +1,6 @@
-"""Every figure is readable on a 1280×720 screen and on a 390×844 phone, in both languages:
-measured in headless Chromium on each tab (live, paper, Design).
+"""Every figure is readable on 1280×720 and 1024×768 screens and on a 390×844 phone, in
+both languages: measured in headless Chromium on each tab (live, paper, Design) and in
+presentation mode.
 
 For every graph: its title, subtitle, legend, axis titles and annotations lie inside the
 graph's own SVG; the title is drawn whole (the figure's title, less its ``<br>``); the
@@ -26,11 +27,12 @@ pytestmark = [pytest.mark.browser]
 
 TABS = {
     "live": ("", GRAPHS),
+    "present": ("present=1", GRAPHS),          # presentation mode: the live plots, large
     "paper": ("view=paper", tuple(ids.paper_graph(k) for k in ids.PAPER_KEYS)),
     "design": ("view=design", ("graph-design-locus", "graph-design-accel",
                                "graph-design-weighted", "graph-design-frequency")),
 }
-SIZES = {"1280x720": (1280, 720), "390x844": (390, 844)}
+SIZES = {"1280x720": (1280, 720), "1024x768": (1024, 768), "390x844": (390, 844)}
 MAX_SPECTRUM_DECADES = 8
 
 # For each graph: its SVG box and the boxes of the parts that must fit in it; what is wrong.
@@ -92,7 +94,7 @@ def open_tab(pg, base: str, tab: str, lang: str) -> tuple[str, ...]:
     query, graphs = TABS[tab]
     qs = "&".join(q for q in (query, "lang=ja" if lang == "ja" else "") if q)
     pg.goto(base + "/" + (f"?{qs}" if qs else ""))
-    if tab == "live":
+    if tab in ("live", "present"):
         wait_for_first_render(pg)
     wait_for_drawn(pg, graphs, min_x=10)
     wait_for_idle(pg)

@@ -19,13 +19,14 @@ __all__ = ["ANNOTATION", "AXIS_TITLE", "BASE", "LEGEND", "LINE_SCALE", "MARKER_S
 BASE = 16          #: the figure's font (and so the tick labels) [px]
 TICKS = 16         #: tick labels [px]
 AXIS_TITLE = 18    #: axis titles [px]
-TITLE = 22         #: the figure's title [px]
+TITLE = 20         #: the figure's title [px]
 LEGEND = 16        #: legend entries [px]
 ANNOTATION = 16    #: labels on the plot [px]
 LINE_SCALE = 1.6   #: line widths ×
 MARKER_SCALE = 1.3  #: marker sizes ×
 GRID = "#c8c8c8"   #: darker grid lines for a washed-out projector image
-WRAP_EM = 13.5     #: a title line's width: a third of a 1024-px projector at TITLE px [em]
+WRAP_EM = 15.0     #: a title line's width: a third of a 1024-px projector at TITLE px [em]
+SUBTITLE = 11      #: the locus' colour key under its title: one line in a third of 1024 px
 SHORT_AXIS = 0.3   #: an axis shorter than this share of the plot gets 3 ticks (no overlap)
 
 
@@ -76,8 +77,12 @@ def figure(fig: dict) -> dict:
     layout = fig["layout"]
     _font(layout, BASE)
     if isinstance(layout.get("title"), dict):
-        layout["title"] = {**layout["title"], "text": _wrap(layout["title"].get("text", "")),
-                           "font": {**layout["title"].get("font", {}), "size": TITLE}}
+        title = layout["title"] = {**layout["title"],
+                                   "text": _wrap(layout["title"].get("text", "")),
+                                   "font": {**layout["title"].get("font", {}), "size": TITLE}}
+        if isinstance(title.get("subtitle"), dict):
+            title["subtitle"] = {**title["subtitle"],
+                                 "font": {**title["subtitle"].get("font", {}), "size": SUBTITLE}}
     if isinstance(layout.get("legend"), dict):
         _font(layout["legend"], LEGEND)
     for key, value in layout.items():
