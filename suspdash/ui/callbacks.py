@@ -344,8 +344,9 @@ def produce(step: Step) -> dict:
         "lang": lang if from_link else no_update,
         "view": step.view if from_link else no_update,
         "tab_stores": _tab_stores(step.view, store_out),
-        "page_class": "page present" if step.present else "page",
-        "present_pressed": "true" if step.present else "false",
+        # only a first render or a change of style restyles the page (no resend per step)
+        "page_class": ("page present" if step.present else "page") if first else no_update,
+        "present_pressed": ("true" if step.present else "false") if first else no_update,
         "alt": live_alts(res, lang),
     }
 
