@@ -130,12 +130,13 @@ def test_the_button_turns_presentation_mode_on_and_off_and_the_link_keeps_it(
 
 
 @pytest.mark.parametrize("lang", ["en", "ja"])
-def test_on_a_phone_nothing_is_wider_than_the_screen(browser, live_server, lang):
-    with screen(browser, 390, 844, touch=True) as pg:
+@pytest.mark.parametrize(("width", "height"), [(390, 844), (1024, 768), (1280, 720)])
+def test_nothing_is_wider_than_the_screen(browser, live_server, width, height, lang):
+    with screen(browser, width, height, touch=width < 500) as pg:
         for view in VIEWS:
             open_view(pg, f"{live_server}/{LINK}&lang={lang}&view={view}", view)
-            width = pg.evaluate("document.documentElement.scrollWidth")
-            assert width <= 390, (view, width)
+            extent = pg.evaluate("document.documentElement.scrollWidth")
+            assert extent <= width, (view, extent)
         assert_console_clean(pg)
 
 

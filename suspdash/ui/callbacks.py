@@ -57,6 +57,7 @@ from .urlstate import (
     CHOICES,
     PARAMS,
     PRESETS,
+    Search,
     check_design,
     defaults,
     encode_query,
@@ -224,7 +225,7 @@ def resolve(trigger, search, values, drags, Z, toggle, store, lang_value="en",
     # what comes back from the browser is checked for shape first (a forged request may
     # send anything): a search that is no string reads as none, a store that is no dict
     # as a first render
-    search = search if isinstance(search, str) else ""
+    search = Search(search if isinstance(search, str) else "")    # parsed once, read thrice
     store = store if isinstance(store, dict) else None
     trigger = _sync_trigger(trigger, values, drags, store)
     step = Step(trigger, search, store, "en", "live")
@@ -442,7 +443,7 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
     if not isinstance(data, dict):
         raise PreventUpdate
     params, lang = params_from_store(data)
-    search = search if isinstance(search, str) else ""
+    search = Search(search if isinstance(search, str) else "")
     from_link = trigger in (None, ids.DESIGN_STORE + ".data")
     if from_link:
         design, messages = parse_design(search, lang)

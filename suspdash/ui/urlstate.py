@@ -16,9 +16,25 @@ import numpy as np
 
 from .i18n import tr
 
-__all__ = ["CHOICES", "DESIGN_DEFAULTS", "DESIGN_FORMS", "DESIGN_PARAMS", "PARAMS", "PRESETS",
-           "Param", "check_design", "defaults", "design_fields", "encode_query", "format_number",
-           "parse_choices", "parse_design", "parse_query", "validate"]
+__all__ = [
+    "CHOICES",
+    "DESIGN_DEFAULTS",
+    "DESIGN_FORMS",
+    "DESIGN_PARAMS",
+    "PARAMS",
+    "PRESETS",
+    "Param",
+    "Search",
+    "check_design",
+    "defaults",
+    "design_fields",
+    "encode_query",
+    "format_number",
+    "parse_choices",
+    "parse_design",
+    "parse_query",
+    "validate",
+]
 
 #: Longest query value looked at; anything longer is rejected unread.
 MAX_VALUE_CHARS = 64
@@ -105,6 +121,26 @@ def validate(name: str, value, lang: str = "en") -> tuple[float | None, str | No
     return x, None
 
 
+class Search(str):
+    """A query string with its fields parsed once: :func:`parse_query`,
+    :func:`parse_design` and :func:`parse_choices` reuse them (a callback reads all three)."""
+
+    def __new__(cls, search: str | None):
+        obj = super().__new__(cls, search or "")
+        obj.fields = parse_qs(obj.lstrip("?")[:MAX_QUERY_CHARS], keep_blank_values=True)
+        return obj
+
+
+#: Longest query string read; a longer one gives the defaults and a message.
+MAX_QUERY_CHARS = 4096
+
+
+def _fields(search: str | None) -> dict[str, list[str]]:
+    if isinstance(search, Search):
+        return search.fields
+    return parse_qs((search or "").lstrip("?")[:MAX_QUERY_CHARS], keep_blank_values=True)
+
+
 def parse_query(search: str | None, lang: str = "en") -> tuple[dict[str, float], list[str]]:
     """Parameters from a query string, and a message (in ``lang``) for each rejected one.
 
@@ -113,9 +149,9 @@ def parse_query(search: str | None, lang: str = "en") -> tuple[dict[str, float],
     """
     values, messages = defaults(), []
     query = (search or "").lstrip("?")
-    if len(query) > 4096:
+    if len(query) > MAX_QUERY_CHARS:
         return values, [tr(lang, "msg_too_long", n=len(query))]
-    fields = parse_qs(query, keep_blank_values=True)
+    fields = _fields(search)
     if not any(p.key in fields for p in PARAMS):   # e.g. only ?lang=ja: the defaults
         return values, messages
     for p in PARAMS:
@@ -222,7 +258,7 @@ def _checked(p: Param, value, lang: str):
 
 def parse_design(search: str | None, lang: str = "en") -> tuple[dict, list[str]]:
     """The Design settings in a query string (defaults for absent keys), and messages."""
-    fields = parse_qs((search or "").lstrip("?")[:4096], keep_blank_values=True)
+    fields = _fields(search)
     raw = {}
     if "cost" in fields:
         raw["form"] = fields["cost"][-1]
@@ -248,7 +284,7 @@ def parse_choices(search: str | None, lang: str | None = None) -> tuple[dict[str
     """``lang`` and ``view`` from a query string (defaults when absent), and a message
     for each value that is not allowed. Messages are in ``lang`` or, if None, in the
     link's own (valid) language."""
-    fields = parse_qs((search or "").lstrip("?")[:4096], keep_blank_values=True)
+    fields = _fields(search)
     out, bad = {}, []
     for key, (allowed, _) in CHOICES.items():
         given = fields.get(key)
