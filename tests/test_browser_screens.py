@@ -198,3 +198,26 @@ def test_on_a_phone_every_touch_target_is_at_least_24_px(browser, live_server, v
         assert not small, small
         assert search(pg).startswith(LINK)
         assert_console_clean(pg)
+
+
+_TOOLBAR_JS = """(g) => { const gd = document.querySelector('#' + g + ' .js-plotly-plot');
+  const m = gd.querySelector('.modebar'), t = gd.querySelector('.gtitle');
+  const a = m.getBoundingClientRect(), b = t.getBoundingClientRect();
+  return a.width > 0 && a.left < b.right && b.left < a.right && a.top < b.bottom
+    && b.top < a.bottom; }"""
+
+
+@pytest.mark.parametrize(("width", "height"), [(1280, 720), (1024, 768)])
+@pytest.mark.parametrize(("view", "graphs"), [
+    ("live", GRAPHS), ("paper", ("graph-paper-3-3", "graph-paper-4-2")),
+    ("design", ("graph-design-frequency",))])
+def test_the_plot_toolbar_never_covers_a_title(browser, live_server, width, height, view,
+                                               graphs):
+    with screen(browser, width, height) as pg:
+        open_view(pg, f"{live_server}/{LINK}&view={view}", view)
+        for g in graphs:
+            pg.locator(f"#{g} .gtitle").wait_for()
+            pg.locator("#" + g).hover()                    # the toolbar shows on hover
+            pg.locator(f"#{g} .modebar").wait_for()
+            assert not pg.evaluate(_TOOLBAR_JS, g), (view, g)
+        assert_console_clean(pg)
