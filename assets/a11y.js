@@ -7,8 +7,8 @@
 // - the tabs of dcc.Tabs are divs no key can reach: role=tab, focusable, Enter or Space
 //   selects, the arrow keys (Home, End) move between them;
 // - the Plotly modebar's names are Plotly's English: marked lang="en".
-// Applied on every change of the page (a MutationObserver), each fix only when missing:
-// ~0.1 ms a batch, a few batches per slider step.
+// Applied on every change of the page outside the plots and readouts (a MutationObserver),
+// each fix only when missing.
 (function () {
   function set(el, name, value) {
     if (el.getAttribute(name) !== value) el.setAttribute(name, value);
@@ -81,9 +81,21 @@
       next.focus();
     }
   });
+  // Changes inside a plot or the readout tables need no fix (a slider step redraws three
+  // plots and a table: thousands of nodes), but a new plot brings a new modebar.
+  var QUIET = ".js-plotly-plot, .readouts";
+  function onChange(records) {
+    var plotsOnly = true;
+    for (var i = 0; i < records.length; i++) {
+      var t = records[i].target;
+      if (!(t.closest && t.closest(QUIET))) { plotsOnly = false; break; }
+    }
+    if (!plotsOnly) { fix(); return; }
+    if (document.querySelector(".modebar:not([lang])")) modebars();
+  }
   function start() {
     fix();
-    new MutationObserver(fix).observe(document.body, {
+    new MutationObserver(onChange).observe(document.body, {
       childList: true, subtree: true, attributes: true,
       // no "class": Plotly changes classes all the time; a tab selected swaps the content
       attributeFilter: ["aria-valuenow", "aria-selected", "role"]
