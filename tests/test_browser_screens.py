@@ -16,11 +16,10 @@ from playwright.sync_api import expect
 
 from suspdash.ui import ids
 from tests.browser import (
-    _LOGS,
     _PENDING_JS,
     TIMEOUT_MS,
     assert_console_clean,
-    record,
+    recorded_page,
     search,
     wait_for_first_render,
     wait_for_idle,
@@ -42,12 +41,10 @@ def screen(browser, width: int, height: int, touch: bool = False):
                                   has_touch=touch, is_mobile=touch)
     context.set_default_timeout(TIMEOUT_MS)
     context.add_init_script(_PENDING_JS)
-    pg = context.new_page()
-    _LOGS[id(pg)] = record(pg)
     try:
-        yield pg
+        with recorded_page(context) as pg:
+            yield pg
     finally:
-        _LOGS.pop(id(pg), None)
         context.close()
 
 
