@@ -30,6 +30,15 @@ plotly.js), gunicorn, orjson, flask-compress, playwright and Chromium.
     how long each ``Plotly.react`` call took (the page's Plotly.react is wrapped to time it)
     and how many points each trace has.
 
+(c) With ``--baseline REV``: REV is checked out to a temporary directory (``git archive``)
+    and served by a second gunicorn started the same way from there. The browser part (b)
+    then runs against both, interleaved: --rounds rounds, each opening a fresh page of each
+    server in turn (the order alternates from round to round) and taking the same steps.
+    Each round also times a first load (navigation → three plots drawn and readouts
+    filled, polled every 10 ms) and its bytes on the wire. Printed per server: the
+    breakdown of (b), over all rounds; then a table of the medians with the ratio
+    baseline ÷ current (> 1: the current code is faster).
+
 Targets (PASS/MISS printed; missing one does not change the exit status, 0):
 server round trip median ≤ 5 ms (judged with Chromium's Accept-Encoding, and over every
 encoding), response ≤ 60 kB uncompressed (the bytes on the wire are printed beside it),
@@ -45,11 +54,13 @@ Run::
     cd /work/main && .venv/bin/python bench/latency.py              # about 35 s
     cd /work/main && .venv/bin/python bench/latency.py --quick      # fewer requests and steps
     cd /work/main && .venv/bin/python bench/latency.py --requests 1000 --steps 100
+    cd /work/main && .venv/bin/python bench/latency.py --baseline a811830 --rounds 5
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import copy
 import json
 import statistics
@@ -59,7 +70,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # this checkout's suspdash
 
-from suspdash.testing import HarnessError, chromium
+from suspdash.testing import HarnessError, chromium, revision
 from suspdash.testing.chromium import GRAPHS, VIEWPORT, record, wait_for_graphs
 from suspdash.testing.dash_client import (
     CHROMIUM_ENCODING,
@@ -155,6 +166,13 @@ DONE_JS = "() => window.__bench.done"
 SETTLE_JS = """
 () => new Promise((r) => requestAnimationFrame(
   () => requestAnimationFrame(() => setTimeout(r, 20))))
+"""
+
+# Bytes on the wire of the page and everything it fetched (headers included).
+LOAD_BYTES_JS = """
+() => performance.getEntriesByType('navigation').concat(
+        performance.getEntriesByType('resource'))
+      .reduce((n, e) => n + (e.transferSize || 0), 0)
 """
 
 # Points of every trace and SVG elements of every graph, as drawn.
@@ -391,6 +409,57 @@ def browser_steps(page, label: str, slider: str, steps: int, warmup: int) -> Ste
     return out
 
 
+def merge(into: Steps | None, more: Steps) -> Steps:
+    """The samples of both (rounds of the same steps)."""
+    if into is None:
+        return more
+    for name, value in vars(more).items():
+        if isinstance(value, list):
+            getattr(into, name).extend(value)
+        elif isinstance(value, dict):
+            for k, xs in value.items():
+                getattr(into, name).setdefault(k, []).extend(xs)
+    return into
+
+
+@dataclass
+class Variant:
+    """One server measured in (b): the current code or a baseline revision."""
+
+    name: str
+    server: Gunicorn
+    steps: dict = field(default_factory=dict)       # slider label → Steps
+    load_ms: list = field(default_factory=list)     # first load → three plots drawn
+    load_bytes: list = field(default_factory=list)  # first load's bytes on the wire
+    points: list = field(default_factory=list)
+
+
+def first_load(browser, variant: Variant) -> None:
+    page = browser.new_page(viewport=VIEWPORT)
+    page.set_default_timeout(30_000)
+    try:
+        log = record(page, levels=("error",))
+        page.goto(variant.server.base + "/")
+        wait_for_graphs(page, GRAPHS, timeout=30.0, problems=log.problems, poll=0.01)
+        variant.load_ms.append(page.evaluate("() => performance.now()"))
+        page.wait_for_load_state("networkidle")
+        variant.load_bytes.append(page.evaluate(LOAD_BYTES_JS))
+    finally:
+        page.close()
+
+
+def measure_round(browser, variant: Variant, n_steps: int, warm_steps: int) -> None:
+    first_load(browser, variant)
+    for label, sid, _ in SLIDERS:
+        page = open_page(browser, variant.server.base)
+        try:
+            st = browser_steps(page, label, sid, n_steps, warm_steps)
+            variant.steps[label] = merge(variant.steps.get(label), st)
+            variant.points = page.evaluate(POINTS_JS, list(GRAPHS))
+        finally:
+            page.close()
+
+
 # -------------------------------------------------------------------------------- reporting
 
 def print_environment(browser_version: str, plotly_js: str) -> None:
@@ -425,7 +494,15 @@ def main(argv=None) -> int:
                     help="key presses per slider in the browser (default 50)")
     ap.add_argument("--quick", action="store_true",
                     help="50 requests and 10 steps (unless given), shorter warm-ups")
+    ap.add_argument("--baseline", metavar="REV", default=None,
+                    help="also measure the browser steps of REV (a git revision), interleaved")
+    ap.add_argument("--rounds", type=int, default=None,
+                    help="interleaved rounds of the browser steps (default 3 with --baseline, "
+                         "else 1)")
     args = ap.parse_args(argv)
+    rounds = args.rounds if args.rounds is not None else (3 if args.baseline else 1)
+    if rounds < 1:
+        ap.error("--rounds must be at least 1")
     n_req = args.requests if args.requests is not None else (50 if args.quick else 300)
     n_steps = args.steps if args.steps is not None else (10 if args.quick else 50)
     if n_req < 1 or n_steps < 1:
@@ -438,30 +515,44 @@ def main(argv=None) -> int:
         return 1
     exit_on_signals()
 
-    server = Gunicorn(workers=2, threads=4, log_prefix="latency-gunicorn-")
+    servers = [Gunicorn(workers=2, threads=4, log_prefix="latency-gunicorn-")]
     try:
-        server.start()
-        with chromium.launch() as browser:
-            return run(server, browser, n_req, warm_req, n_steps, warm_steps)
+        with contextlib.ExitStack() as stack:
+            variants = [Variant("current", servers[0])]
+            if args.baseline:
+                commit = revision.resolve(args.baseline)
+                root = stack.enter_context(revision.checkout(commit))
+                servers.append(Gunicorn(workers=2, threads=4, root=root,
+                                        log_prefix="latency-baseline-"))
+                variants.append(Variant(f"baseline {commit[:7]}", servers[1]))
+            for server in servers:
+                server.start()
+            browser = stack.enter_context(chromium.launch())
+            return run(variants, browser, n_req, warm_req, n_steps, warm_steps, rounds)
     except HarnessError as err:
-        print(f"\nFAILED: {err}\nlast lines of the gunicorn log:\n{server.tail(15)}",
-              file=sys.stderr)
+        logs = "\n".join(f"last lines of {s.root}'s gunicorn log:\n{s.tail(15)}"
+                         for s in servers)
+        print(f"\nFAILED: {err}\n{logs}", file=sys.stderr)
         return 1
     finally:
-        server.stop()
+        for server in servers:
+            server.stop()
 
 
-def run(server: Gunicorn, browser, n_req: int, warm_req: int, n_steps: int,
-        warm_steps: int) -> int:
+def run(variants: list[Variant], browser, n_req: int, warm_req: int, n_steps: int,
+        warm_steps: int, rounds: int) -> int:
+    server = variants[0].server
     print("suspdash latency benchmark: one slider step (bench/latency.py)")
     page = open_page(browser, server.base)
     plotly_js = page.evaluate("() => window.Plotly ? window.Plotly.version : '?'")
     print_environment(browser.version, plotly_js)
     print(f"  server: {' '.join(['python', *server.cmd[1:]])}, {server.env['SUSPDASH_WORKERS']} "
           f"workers × {server.env['SUSPDASH_THREADS']} threads")
+    for v in variants[1:]:
+        print(f"  {v.name}: served from {v.server.root} the same way")
     print()
 
-    # (a) capture the browser's bodies, then replay them
+    # (a) capture the browser's bodies, then replay them (the current code only)
     caps = [capture(page, label, sid) for label, sid, _ in SLIDERS]
     page.close()
     print(f"(a) server round trip: {n_req} requests per row after {warm_req} warm-up, "
@@ -492,31 +583,44 @@ def run(server: Gunicorn, browser, n_req: int, warm_req: int, n_steps: int,
           f"{verdict(fulls == 0)} ({fulls} full figures)")
     print()
 
-    # (b) key press → every graph redrawn
+    # (b) key press → every graph redrawn, (c) interleaved with the baseline
     print(f"(b) browser: ArrowRight → 3 graphs redrawn (plotly_afterplot) and readouts "
-          f"changed, {n_steps} steps per slider after {warm_steps} warm-up")
-    steps_all = []
-    for label, sid, _ in SLIDERS:
-        page = open_page(browser, server.base)
-        try:
-            steps_all.append((sid, browser_steps(page, label, sid, n_steps, warm_steps)))
-            points = page.evaluate(POINTS_JS, list(GRAPHS))
-        finally:
-            page.close()
-    for _sid, st in steps_all:
+          f"changed, {n_steps} steps per slider after {warm_steps} warm-up, {rounds} round(s)"
+          + (", interleaved: " + " / ".join(v.name for v in variants)
+             if len(variants) > 1 else ""))
+    for r in range(rounds):
+        for v in (variants if r % 2 == 0 else variants[::-1]):
+            measure_round(browser, v, n_steps, warm_steps)
+    for v in variants:
+        if len(variants) > 1:
+            print(f" {v.name}:")
+        print_steps(v, chromium_rep if v is variants[0] else None)
+    if len(variants) > 1:
+        print_ratios(variants)
+    print()
+    print("Missing a target does not change the exit status (0): this is a benchmark, "
+          "not a test.")
+    return 0
+
+
+def print_steps(v: Variant, chromium_rep: dict | None) -> None:
+    """The breakdown of (b) for one server (the server's share only where (a) ran)."""
+    for label, _sid, _ in SLIDERS:
+        st = v.steps[label]
         if not st.total:
             print(f"  {st.label}: no step completed ({len(st.timeouts)} timed out: "
                   f"{st.timeouts[:3]})")
             continue
-        server_ms = median(chromium_rep[st.label].rtt_ms)
         tot = median(st.total)
-        share = 100 * server_ms / tot
         print(f"  {st.label}: key press → all redrawn median {tot:.1f} ms, p95 {p95(st.total):.1f}"
               f" ms  {verdict(tot <= TARGET_REDRAW_MS)} (target ≤ {TARGET_REDRAW_MS:g} ms)"
               + (f", {len(st.timeouts)} steps timed out" if st.timeouts else ""))
-        print(f"      server round trip {server_ms:.2f} ms = {share:.1f} % of it; "
-              f"browser {tot - server_ms:.1f} ms = {100 - share:.1f} %; "
-              f"ratio browser/server {(tot - server_ms) / server_ms:.0f}×")
+        if chromium_rep is not None:
+            server_ms = median(chromium_rep[st.label].rtt_ms)
+            share = 100 * server_ms / tot
+            print(f"      server round trip {server_ms:.2f} ms = {share:.1f} % of it; "
+                  f"browser {tot - server_ms:.1f} ms = {100 - share:.1f} %; "
+                  f"ratio browser/server {(tot - server_ms) / server_ms:.0f}×")
         if st.sent:
             print(f"      medians after keydown: request sent {median(st.sent):.1f} ms, "
                   f"response in {median(st.arrived):.1f} ms "
@@ -531,11 +635,28 @@ def run(server: Gunicorn, browser, n_req: int, warm_req: int, n_steps: int,
                   f"sum {busy:.1f} ms = {100 * busy / tot:.0f} %")
     print("  points per trace (as drawn): " + "; ".join(
         f"{p['id'][6:]} [{', '.join(str(t['n']) for t in p['traces'])}] "
-        f"({p['nodes']} SVG elements, {p['markers']} markers)" for p in points))
+        f"({p['nodes']} SVG elements, {p['markers']} markers)" for p in v.points))
+    print(f"  first load: three plots drawn {median(v.load_ms):.0f} ms after navigation "
+          f"(median of {len(v.load_ms)}), {kb(median(v.load_bytes))} on the wire")
+
+
+def print_ratios(variants: list[Variant]) -> None:
+    """Medians side by side, and baseline ÷ current (> 1: the current code is faster)."""
+    cur, base = variants[0], variants[1]
+    rows = [(f"{label} step: key press → all redrawn [ms]", median(base.steps[label].total),
+             median(cur.steps[label].total)) for label, _, _ in SLIDERS if
+            base.steps[label].total and cur.steps[label].total]
+    rows += [(f"{label} step: response in [ms]", median(base.steps[label].arrived),
+              median(cur.steps[label].arrived)) for label, _, _ in SLIDERS if
+             base.steps[label].arrived and cur.steps[label].arrived]
+    rows += [("first load: three plots drawn [ms]", median(base.load_ms), median(cur.load_ms)),
+             ("first load: bytes on the wire [kB]", median(base.load_bytes) / 1000,
+              median(cur.load_bytes) / 1000)]
     print()
-    print("Missing a target does not change the exit status (0): this is a benchmark, "
-          "not a test.")
-    return 0
+    print(f"(c) side by side (medians over {len(cur.load_ms)} interleaved rounds)")
+    print(f"    {'':<42} {base.name:>18} {cur.name:>10} {'ratio':>7}")
+    for name, b, c in rows:
+        print(f"    {name:<42} {b:>18.1f} {c:>10.1f} {b / c:>6.2f}×")
 
 
 if __name__ == "__main__":

@@ -118,7 +118,31 @@ def test_first_render_of_a_complete_link_writes_no_url():
 def test_store_keys():
     store = first_render()["store"]
     assert store == {"curves": [300.0, 1.0, 0.3], "grid": [300.0, 1.0, 0.3, 2.0, 29.42, 4],
-                     "lang": "en", "params": defaults(), "present": False}
+                     "lang": "en", "params": defaults(), "present": False, "msg": False}
+
+
+def test_a_step_resends_only_what_it_changed():
+    """A ζ step keeps the b/a label, the toggle and the (empty) message as they are; a b/a
+    step changes the label, and the toggle only when it was off."""
+    store = first_render()["store"]
+    zeta = update("slider-zeta.value", DEFAULT_QUERY, [0.5, *LAYOUT_VALUES[1:]], [None] * 5,
+                  29.42, ["on"], store)
+    assert zeta["ba_label"] is no_update and zeta["toggle"] is no_update
+    assert zeta["message"] is no_update
+    values = [*LAYOUT_VALUES[:3], 6.0, LAYOUT_VALUES[4]]
+    ba = update("slider-ba.value", DEFAULT_QUERY, values, [None] * 5, 29.42, ["on"], store)
+    assert ba["ba_label"] == "= 1×10⁶ kg²" and ba["toggle"] is no_update
+    off = update("toggle-control.value", DEFAULT_QUERY, LAYOUT_VALUES, [None] * 5, 29.42, [], store)
+    assert off["store"]["params"]["ba"] == 0.0
+    again = update("slider-ba.value", DEFAULT_QUERY, values, [None] * 5, 29.42, [],
+                   off["store"])
+    assert again["toggle"] == ["on"] and again["ba_label"] == "= 1×10⁶ kg²"
+    # a message shown is cleared by the next good step, and only then
+    bad = update("input-Z.value", DEFAULT_QUERY, LAYOUT_VALUES, [None] * 5, "x", ["on"], store)
+    assert bad["message"] and bad["store"]["msg"] is True
+    good = update("input-Z.value", DEFAULT_QUERY, LAYOUT_VALUES, [None] * 5, 29.42, ["on"],
+                  bad["store"])
+    assert good["message"] == [] and good["store"]["msg"] is False
 
 
 def test_a_sync_before_anything_is_rendered_renders_everything():
@@ -138,7 +162,7 @@ def test_slider_change_patches_and_writes_the_url():
     out = update("slider-ba.value", DEFAULT_QUERY, values, NO_DRAG, 29.42, ["on"], store)
     assert out["url"] == encode_query({**defaults(), "ba": 1e6})
     assert all(v is no_update for v in out["sliders"].values()) and out["Z"] is no_update
-    assert out["toggle"] == ["on"]
+    assert out["toggle"] is no_update      # on already (b/a was 10⁵)
     assert all(isinstance(fig, Patch) for fig in out["figures"].values())
     locus = operations(out["figures"]["locus"])
     assert ("data", 0, "x") not in locus      # b/a alone moves the marker, not the branches
@@ -193,7 +217,7 @@ def test_url_trigger_sets_the_controls_and_writes_no_url():
     step = out["store"]["grid"][-1]
     assert out["store"] == {"curves": [1200.0, 2.5, 0.7],
                             "grid": [1200.0, 2.5, 0.7, 4.0, -5.0, step],
-                          "lang": "en", "params": p, "present": False}
+                          "lang": "en", "params": p, "present": False, "msg": False}
 
 
 def test_url_trigger_with_regulator_off_unticks_the_toggle():
@@ -222,7 +246,8 @@ def test_invalid_Z_is_named_and_the_url_keeps_its_Z(Z):
 def test_valid_Z_is_written_to_the_url():
     store = first_render()["store"]
     out = update("input-Z.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, -100, ["on"], store)
-    assert out["url"] == encode_query({**defaults(), "Z": -100.0}) and out["message"] == []
+    assert out["url"] == encode_query({**defaults(), "Z": -100.0})
+    assert out["message"] is no_update     # none shown before, none now
 
 
 # ---------------------------------------------------------------------------------- presets

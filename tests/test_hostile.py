@@ -34,6 +34,7 @@ from urllib.parse import parse_qs, quote
 
 import numpy as np
 import pytest
+from dash import no_update
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from plotly.io.json import to_json_plotly
@@ -568,4 +569,6 @@ def test_every_slider_end_and_midpoint_is_finite_on_the_page(default_store, zeta
         text = " ".join(strings(as_json(out["readouts"])))
         assert not re.search(r"\b(nan|inf|infinity)\b", text, re.I), text
         assert "∞" not in text or zeta == 0, text    # κ₂ is unbounded only at ζ = 0
-        assert out["message"] == [], strings(as_json(out["message"]))
+        # no message: none sent, or none kept from the last step (the store says so)
+        assert out["message"] == [] or (out["message"] is no_update
+                                        and not store["msg"]), strings(as_json(out["message"]))

@@ -136,11 +136,12 @@ _STATE_JS = """
 
 
 def wait_for_graphs(page, graphs=GRAPHS, timeout: float = 30.0, min_points: int = 1,
-                    problems: list[str] = ()) -> None:
+                    problems: list[str] = (), poll: float = 0.05) -> None:
     """Until every one of ``graphs`` plots a trace of ``min_points`` points and the readouts
     are filled, polled from here (a CSP without 'unsafe-eval' blocks string functions in
     ``page.wait_for_function``). :class:`RenderTimeout` after ``timeout`` seconds, naming
-    what is drawn and the first ``problems`` (what the page logged)."""
+    what is drawn and the first ``problems`` (what the page logged); polled every ``poll``
+    seconds."""
     deadline = time.monotonic() + timeout
     while not page.evaluate(_READY_JS, [list(graphs), min_points]):
         if time.monotonic() > deadline:
@@ -148,4 +149,4 @@ def wait_for_graphs(page, graphs=GRAPHS, timeout: float = 30.0, min_points: int 
             raise RenderTimeout(f"the page never rendered its graphs and readouts within "
                                 f"{timeout:g} s: {', '.join(state)}; "
                                 + ("; ".join(problems[:10]) or "no console error"))
-        time.sleep(0.05)
+        time.sleep(poll)

@@ -44,11 +44,11 @@ class ServerError(HarnessError):
     """The server did not start, or exited when it should not have."""
 
 
-def command() -> list[str]:
-    """DOCKER_CMD for this checkout: this Python's gunicorn, /app → the repository."""
+def command(root: Path = ROOT) -> list[str]:
+    """DOCKER_CMD for a checkout (this one by default): this Python's gunicorn, /app → root."""
     cmd = [sys.executable, "-m", "gunicorn"]
     for word in DOCKER_CMD[1:]:
-        cmd.append(str(ROOT / word[len("/app/"):]) if word.startswith("/app/") else word)
+        cmd.append(str(root / word[len("/app/"):]) if word.startswith("/app/") else word)
     return cmd
 
 
@@ -112,7 +112,8 @@ class Gunicorn:
 
     ``env`` is added to the inherited environment, from which SUSPDASH_*, DASH_DEBUG
     and GUNICORN_CMD_ARGS are removed first; ``workers``/``threads`` set
-    SUSPDASH_WORKERS/SUSPDASH_THREADS (else gunicorn.conf.py's defaults, 2 × 4).
+    SUSPDASH_WORKERS/SUSPDASH_THREADS (else gunicorn.conf.py's defaults, 2 × 4); ``root``
+    is the checkout served (another revision's, for a benchmark's baseline).
     :meth:`start` returns once ``GET <prefix>health`` answers 200 and every worker is up;
     :meth:`stop` stops it (SIGTERM, then SIGKILL), also a master that died, and keeps the
     whole log in :attr:`final_log` and the exit status in :attr:`returncode`. As a context
@@ -120,9 +121,11 @@ class Gunicorn:
     """
 
     def __init__(self, env: dict | None = None, *, workers: int | None = None,
-                 threads: int | None = None, log_prefix: str = "gunicorn-") -> None:
+                 threads: int | None = None, log_prefix: str = "gunicorn-",
+                 root: Path = ROOT) -> None:
         self.port = free_port()
-        self.cmd = command()
+        self.root = Path(root)
+        self.cmd = command(self.root)
         self.env = {k: v for k, v in os.environ.items()
                     if not k.startswith(UNINHERITED_PREFIX) and k not in UNINHERITED}
         self.env.update(DOCKER_ENV, SUSPDASH_BIND_HOST="127.0.0.1",
@@ -158,7 +161,7 @@ class Gunicorn:
         self.stop()
 
     def start(self, timeout: float = 60.0) -> None:
-        self.proc = subprocess.Popen(self.cmd, cwd=ROOT, env=self.env, stdout=self.log,
+        self.proc = subprocess.Popen(self.cmd, cwd=self.root, env=self.env, stdout=self.log,
                                      stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                      start_new_session=True, preexec_fn=_die_with_parent)
         deadline = time.monotonic() + timeout

@@ -306,18 +306,26 @@ def _figures(step: Step, res, first: bool) -> tuple[dict, list, list]:
     return figs, curves_key, grid_key
 
 
-def _controls(step: Step) -> dict:
+def _controls(step: Step, before: dict) -> dict:
     """The sliders, Z and the regulator toggle: set from a link or a preset, else kept
-    (the toggle turns on when b/a moves)."""
+    (the toggle turns on when b/a moves, unless it is on: the last b/a was not 0)."""
     p = step.params
     on = ["on"] if p["ba"] > 0 else []
     if step.set_controls:
         values = [p["zeta"], p["m"], p["f_n"], ba_to_exponent(p["ba"]), p["f_in"]]
         return {"sliders": dict(zip(SLIDER_ORDER, values, strict=True)), "Z": p["Z"],
                 "toggle": on}
+    # any other control leaves the toggle as the user set it (b/a is 0 when it is off)
     moved_ba = bool(step.trigger and step.trigger.startswith(ids.SLIDER_BA))
+    was_on = before.get("ba", 0) != 0
     return {"sliders": dict.fromkeys(SLIDER_ORDER, no_update), "Z": no_update,
-            "toggle": ["on"] if moved_ba else (on or no_update)}
+            "toggle": ["on"] if moved_ba and not was_on else no_update}
+
+
+def _before(store: dict | None) -> dict:
+    """The parameters of the last step, from the store (a dict, or {} on a first render)."""
+    params = store.get("params") if store else None
+    return params if isinstance(params, dict) else {}
 
 
 def produce(step: Step) -> dict:
@@ -331,16 +339,20 @@ def produce(step: Step) -> dict:
     figs, curves_key, grid_key = _figures(step, res, first)
     query = _query(step, step.params)
     store_out = {"curves": curves_key, "grid": grid_key, "lang": lang, "params": step.params,
-                 "present": step.present}
+                 "present": step.present, "msg": bool(step.messages)}
     from_link = step.trigger in (None, ids.URL + ".search") or store is None
+    before = {} if first else _before(store)
+    # what this step did not change is not resent (each output costs the browser a render)
     return {
         "url": query if (step.write_url and query != step.search) else no_update,
-        **_controls(step),
+        **_controls(step, before),
         "figures": figs,
         "readouts": readouts(res, lang) if first
         else apply_updates(Patch(), readout_updates(res, lang)),
-        "message": _message(step.messages, lang),
-        "ba_label": ba_label(step.params["ba"], lang),
+        "message": _message(step.messages, lang)
+        if step.messages or first or store.get("msg", True) else no_update,
+        "ba_label": ba_label(step.params["ba"], lang)
+        if step.set_controls or before.get("ba") != step.params["ba"] else no_update,
         "store": store_out,
         "lang": lang if from_link else no_update,
         "view": step.view if from_link else no_update,
