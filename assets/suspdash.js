@@ -1,6 +1,41 @@
 // Clientside callbacks: they need no server round trip (see suspdash/ui/callbacks.py).
+(function () {
+  // The link in the address bar. A change within SETTLE_MS of the last one (a key held
+  // down, a sweep, a drag) replaces the history entry it made; a change after a pause
+  // makes a new one: Back goes to the state before a run of steps, not through each.
+  var SETTLE_MS = 1000;
+  var last = 0;          // when the link was last changed (0: the next change is an entry)
+  var written = false;   // the first render's link: it completes the opened one
+  var n = 0;
+  window.addEventListener("popstate", function () {
+    last = 0;
+    written = true;
+    // Back/Forward is a link change: the main callback takes it from the history store
+    if (window.dash_clientside && window.dash_clientside.set_props) {
+      window.dash_clientside.set_props("history-store",
+                                       {data: {search: window.location.search, n: ++n}});
+    }
+  });
+  window.suspdashLink = function (query) {
+    if (typeof query !== "string") return;
+    if (!written) {          // the first render completes the link it was opened with
+      written = true;
+      if (query !== window.location.search) window.history.replaceState(null, "", query);
+      return;
+    }
+    if (query === window.location.search) return;
+    var now = Date.now();
+    if (now - last > SETTLE_MS) {
+      window.history.pushState(null, "", query);
+    } else {
+      window.history.replaceState(null, "", query);
+    }
+    last = now;
+  };
+})();
 window.dash_clientside = Object.assign({}, window.dash_clientside, {
   suspdash: {
+    writeLink: function (query) { window.suspdashLink(query); },
     // Play/pause: the interval runs while playing.
     sweepToggle: function (nClicks, disabled) {
       var play = disabled !== false;

@@ -288,8 +288,8 @@ class User:
         page = Page.from_responses(html.decode(), json.loads(layout), json.loads(deps))
         search = self.page_link.partition("?")[2]
         values = page.initial("?" + search if search else "")
-        # the first render: the link changed; no view store yet
-        self.post("page", page, values, [f"{ids.URL}.search"])
+        # the first render: no input changed, no view store yet
+        self.post("page", page, values, [])
         # the sliders copy value into drag_value when they mount: PreventUpdate, 204
         sync = []
         for sid in ids.SLIDERS.values():

@@ -123,8 +123,29 @@ _FINGERPRINT_JS = """
       return a.length + ':' + s + ':' + w;
     };
     return tr.name + '|' + sig(tr.x) + '|' + sig(tr.y);
-  }).join(';');
+  }).join(';') + '#' + JSON.stringify((gd._fullLayout.shapes || []).map(
+    (s) => [s.xanchor, s.yanchor, s.x0, s.x1]));
 })
+"""
+
+# The current-b/a markers (layout shapes named "current-ba"): where Plotly holds them and
+# where it drew them, in pixels of the graph, beside where the axes put their anchor.
+_MARKS_JS = """
+(id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  const fl = gd._fullLayout, box = gd.getBoundingClientRect();
+  const out = [];
+  fl.shapes.forEach((s, i) => {
+    if (s.name !== 'current-ba') return;
+    const el = gd.querySelector('.shapelayer path[data-index="' + i + '"]');
+    const bb = el.getBoundingClientRect();
+    out.push({x: s.xanchor, y: s.yanchor,
+              px: bb.x + bb.width / 2 - box.x, py: bb.y + bb.height / 2 - box.y,
+              ex: fl.xaxis._offset + fl.xaxis.c2p(s.xanchor),
+              ey: fl.yaxis._offset + fl.yaxis.c2p(s.yanchor), width: bb.width});
+  });
+  return out;
+}
 """
 
 _TRACES_JS = """
@@ -203,6 +224,19 @@ def traces(pg, graph: str) -> list[Trace]:
     """The decoded data of each trace of a graph (``gd._fullData``, float32 → float64)."""
     return [Trace(t["name"], np.asarray(t["x"], dtype=float), np.asarray(t["y"], dtype=float))
             for t in pg.evaluate(_TRACES_JS, graph)]
+
+
+def current_marks(pg, graph: str) -> tuple[np.ndarray, np.ndarray]:
+    """x and y (data units) of a graph's current-b/a markers; each must be drawn where its
+    axes put it (within 1 px) and be a circle of at least 10 px."""
+    marks = pg.evaluate(_MARKS_JS, graph)
+    for m in marks:
+        assert abs(m["px"] - m["ex"]) <= 1 and abs(m["py"] - m["ey"]) <= 1, \
+            f"{graph}: a current-b/a marker drawn at {m['px']:.1f}, {m['py']:.1f} px, " \
+            f"its axes put it at {m['ex']:.1f}, {m['ey']:.1f} px"
+        assert m["width"] >= 10, f"{graph}: a current-b/a marker {m['width']:.1f} px wide"
+    return (np.array([m["x"] for m in marks], dtype=float),
+            np.array([m["y"] for m in marks], dtype=float))
 
 
 def fingerprint(pg, graphs=GRAPHS) -> list:

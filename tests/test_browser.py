@@ -12,6 +12,7 @@ import gc
 import math
 import time
 import warnings
+from pathlib import Path
 from urllib.parse import parse_qs
 
 import numpy as np
@@ -26,6 +27,7 @@ from tests.browser import (
     assert_close,
     assert_close_at_x,
     assert_console_clean,
+    current_marks,
     fingerprint,
     open_app,
     readout_cells,
@@ -74,13 +76,14 @@ def check_locus(pg, p: dict) -> None:
     passive = tr[2].x + 1j * tr[2].y
     assert_close(np.sort_complex(passive).view(float), np.sort_complex(eig).view(float),
                  "passive poles (eigenvalues of A)")
+    x, y = current_marks(pg, "graph-locus")
     if p["ba"] > 0:
         poles = sd.regulate(s, p["ba"]).poles
-        current = tr[3].x + 1j * tr[3].y
+        current = x + 1j * y
         assert_close(np.sort_complex(current).view(float), np.sort_complex(poles).view(float),
                      "current-b/a poles")
     else:
-        assert tr[3].x.size == 0, "regulator off, yet a current-b/a pole is drawn"
+        assert x.size == 0, "regulator off, yet a current-b/a pole is drawn"
 
 
 def check_kappa(pg, p: dict) -> None:
@@ -92,12 +95,13 @@ def check_kappa(pg, p: dict) -> None:
     if p["zeta"] > 0:
         assert_close(tr[1].x, SWEEP_BA, "κ₂ b/a axis")
         assert_close(tr[1].y, sweep.kappa2, "κ₂ over b/a")
+    x, y = current_marks(pg, "graph-kappa")
     if p["ba"] > 0:
         reg = sd.regulate(s, p["ba"])
-        assert_close(tr[2].x, [p["ba"], p["ba"]], "κ markers, b/a")
-        assert_close(tr[2].y, [reg.kappa1, reg.kappa2], "κ markers, κ₁ and κ₂")
+        assert_close(x, [p["ba"], p["ba"]], "κ markers, b/a")
+        assert_close(y, [reg.kappa1, reg.kappa2], "κ markers, κ₁ and κ₂")
     else:
-        assert tr[2].x.size == 0, "regulator off, yet κ markers are drawn"
+        assert x.size == 0, "regulator off, yet κ markers are drawn"
 
 
 def assert_drawn_from(x, grid, tau: float, what: str) -> None:
@@ -157,6 +161,10 @@ def check_all(pg, p: dict) -> None:
     check_kappa(pg, p)
     check_accel(pg, p)
     check_readouts(pg, p)
+
+
+#: assets/suspdash.js: a change this long after the last one makes a new history entry [ms].
+SETTLE_MS = 1000
 
 
 def press(pg, slider_id: str, key: str = "ArrowRight") -> str:
@@ -333,6 +341,7 @@ def test_back_button_restores_the_previous_state(page, live_server, slider_id):
     wait_for_idle(page)
     state1 = (slider_thumb(page, slider_id).get_attribute("aria-valuenow"),
               {g: traces(page, g) for g in GRAPHS}, text(page, "#readouts"))
+    page.wait_for_timeout(SETTLE_MS + 200)    # a pause: the next press makes a new entry
     second = press(page, slider_id)
     assert second != first
     wait_for_idle(page)
@@ -350,6 +359,39 @@ def test_back_button_restores_the_previous_state(page, live_server, slider_id):
             np.testing.assert_array_equal(now.y, then.y, f"{g} {now.name}: y after Back")
     assert text(page, "#readouts") == state1[2]
     assert search(page) == first
+    assert_console_clean(page)
+
+
+def test_back_after_a_run_of_key_presses_and_a_release_skips_them(page, live_server):
+    """Five b/a key presses and a drag release in a row are one history entry, holding the
+    last value; the address bar follows every press at once."""
+    js = (Path(__file__).resolve().parents[1] / "assets" / "suspdash.js").read_text()
+    assert f"var SETTLE_MS = {SETTLE_MS};" in js
+    open_defaults(page, live_server)
+    query0, history0 = search(page), page.evaluate("history.length")
+    seen = [press(page, "slider-ba") for _ in range(5)]          # each: the URL follows
+    assert len(set(seen)) == 5 and query0 not in seen
+    box = slider_thumb(page, "slider-ba").bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 30, y)
+    page.mouse.up()
+    last = wait_for_search_change(page, seen[-1])
+    wait_for_idle(page)
+    assert page.evaluate("history.length") == history0 + 1
+    before_back = fingerprint(page)
+    page.go_back()
+    wait_for_search(page, query0)
+    wait_for_plots_change(page, before_back, ("graph-kappa",))
+    wait_for_idle(page)
+    assert url_params(last)["ba"] > url_params(seen[-1])["ba"]
+    assert slider_value(page, "slider-ba") == pytest.approx(5.0)
+    check_all(page, defaults())
+    page.go_forward()
+    wait_for_search(page, last)
+    wait_for_idle(page)
+    check_all(page, url_params(last))
     assert_console_clean(page)
 
 

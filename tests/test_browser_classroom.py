@@ -19,6 +19,7 @@ from suspdash.ui.urlstate import defaults, encode_query, parse_query
 from tests.browser import (
     GRAPHS,
     assert_console_clean,
+    current_marks,
     fingerprint,
     open_app,
     readout_cells,
@@ -130,7 +131,10 @@ def show_tab(pg, tab_id: str, label: str) -> None:
 
 
 def all_graph_data(pg) -> list:
-    return [[(t.name, t.x.tolist(), t.y.tolist()) for t in traces(pg, g)] for g in GRAPHS]
+    """Each graph's traces (name, finite x, finite y) and its current-b/a markers."""
+    fin = lambda a: a[np.isfinite(a)].tolist()  # noqa: E731  (a legend-only trace is [nan])
+    return [[(t.name, fin(t.x), fin(t.y)) for t in traces(pg, g)]
+            + [("marks", *(m.tolist() for m in current_marks(pg, g)))] for g in GRAPHS]
 
 
 # --------------------------------------------------------------------------------- language
@@ -273,7 +277,9 @@ def test_csv_and_json_exports_hold_the_plotted_values(page, live_server, tmp_pat
     np.testing.assert_array_equal(f32(locus["Im λ₁ [rad/s]"]), plotted[0].y)
     np.testing.assert_array_equal(f32(locus["Re λ₂ [rad/s]"]), plotted[1].x)
     np.testing.assert_array_equal(f32(locus["Im λ₂ [rad/s]"]), plotted[1].y)
-    np.testing.assert_allclose(locus["current b/a: Re λ [rad/s]"], plotted[3].x, rtol=1e-15)
+    marks = current_marks(page, "graph-locus")
+    np.testing.assert_allclose(locus["current b/a: Re λ [rad/s]"], marks[0], rtol=1e-15)
+    np.testing.assert_allclose(locus["current b/a: Im λ [rad/s]"], marks[1], rtol=1e-15)
     _, kappa = read_csv(files["live-kappa.csv"])
     plotted = traces(page, "graph-kappa")
     np.testing.assert_array_equal(f32(kappa["b/a [kg²]"]), plotted[0].x)

@@ -23,8 +23,8 @@ from plotly.io.json import to_json_plotly
 
 import suspdash as sd
 from suspdash.ui import ids
-from suspdash.ui.callbacks import _trigger, read_controls, update
-from suspdash.ui.figures import SWEEP_BA, display_index, display_step
+from suspdash.ui.callbacks import _trigger, current_link, read_controls, update
+from suspdash.ui.figures import SWEEP_BA, current_points, display_index, display_step
 from suspdash.ui.format import fmt
 from suspdash.ui.results import Bundle
 from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_query
@@ -109,9 +109,11 @@ def test_first_render_returns_full_figures(trigger):
     assert out["ba_label"] == "= 1×10⁵ kg²"
 
 
-def test_first_render_of_a_complete_link_writes_no_url():
+def test_first_render_of_a_complete_link_keeps_it():
+    """The link store gets the link as it was opened (the address bar is left as it is:
+    assets/suspdash.js writes it only when it differs)."""
     out = first_render("?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10")
-    assert out["url"] is no_update
+    assert out["url"] == "?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10"
     assert list(out["sliders"].values()) == [0.5, 400.0, 1.5, 6.0, 3.0] and out["Z"] == 10.0
 
 
@@ -145,6 +147,15 @@ def test_a_step_resends_only_what_it_changed():
     assert good["message"] == [] and good["store"]["msg"] is False
 
 
+def test_the_link_read_is_the_link_stores_after_the_first_render():
+    assert current_link("slider-m.value", None, "?m=500", "?m=600", {"lang": "en"}) == \
+        ("slider-m.value", "?m=600")
+    assert current_link(None, None, "?m=500", None, None) == (None, "?m=500")
+    # a forged history value reads as no link
+    assert current_link("history-store.data", ["?m=3"], "?m=500", "?m=600", {}) == \
+        ("url.search", "")
+
+
 def test_a_sync_before_anything_is_rendered_renders_everything():
     """The sliders copy value into drag_value when they mount. If that call supersedes the
     first render in the browser (store still None), it must render, not PreventUpdate."""
@@ -167,7 +178,10 @@ def test_slider_change_patches_and_writes_the_url():
     locus = operations(out["figures"]["locus"])
     assert ("data", 0, "x") not in locus      # b/a alone moves the marker, not the branches
     poles = sd.regulate(sd.Suspension(300.0, 1.0, 0.3), 1e6).poles
-    assert locus[("data", 3, "x")] == pytest.approx(poles.real.tolist(), rel=1e-12)
+    assert ("data", 3, "x") not in locus      # the markers are shapes: a layout change
+    marks = current_points(locus[("layout", "shapes")])
+    assert [x for x, _ in marks] == pytest.approx(poles.real.tolist(), rel=1e-12)
+    assert [y for _, y in marks] == pytest.approx(poles.imag.tolist(), rel=1e-12)
     accel = operations(out["figures"]["accel"])
     assert ("data", 0, "y") not in accel      # the passive response stays
     assert out["ba_label"] == "= 1×10⁶ kg²"
@@ -206,11 +220,16 @@ def test_read_controls_takes_the_dragged_slider_and_the_toggle():
 
 # ---------------------------------------------------------------------------- Back / Forward
 
-def test_url_trigger_sets_the_controls_and_writes_no_url():
+def test_back_sets_the_controls_and_the_link_store():
+    """Back/Forward (the history store, read as a link change): the controls follow the
+    link, and the link store holds it again (the address bar has it already)."""
     store = first_render()["store"]
     p = {"zeta": 0.7, "m": 1200.0, "f_n": 2.5, "ba": 1e8, "f_in": 4.0, "Z": -5.0}
-    out = update("url.search", encode_query(p), LAYOUT_VALUES, NO_DRAG, 29.42, ["on"], store)
-    assert out["url"] is no_update
+    trigger, search = current_link("history-store.data", {"search": encode_query(p), "n": 1},
+                                   "?m=5", DEFAULT_QUERY, store)
+    assert (trigger, search) == ("url.search", encode_query(p))
+    out = update(trigger, search, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"], store)
+    assert out["url"] == encode_query(p)
     assert list(out["sliders"].values()) == pytest.approx(slider_values(p), rel=1e-12)
     assert out["Z"] == -5.0 and out["toggle"] == ["on"]
     assert all(isinstance(fig, Patch) for fig in out["figures"].values())
@@ -304,7 +323,7 @@ def test_fig_4_5_plots_the_passive_response_twice():
     passive = sd.half_sine_response(sd.Suspension(300.0, 1.0, 0.3), 0.0, 2.0, 29.42, t)
     np.testing.assert_allclose(decode(accel[("data", 1, "y")]), passive.acceleration,
                                rtol=1e-6, atol=1e-6 * np.max(np.abs(passive.acceleration)))
-    assert locus[("data", 3, "x")] == []           # no current-b/a marker
+    assert current_points(locus[("layout", "shapes")]) == []   # no current-b/a marker
 
 
 # ------------------------------------------------------------------------- no NaN, no inf
@@ -474,9 +493,24 @@ def to_json_plotly_tree(components):
 def test_slider_moves_keep_the_design_settings_in_the_link():
     query = DEFAULT_QUERY + "&view=design&cost=stroke&sigma=2&wk=0"
     out = first_render(query)
-    assert out["url"] is no_update                       # a complete link is left alone
+    assert out["url"] == query                           # a complete link is kept
     moved = update("slider-ba.value", query, [0.3, 300, 1, 6.0, 2], NO_DRAG, 29.42, ["on"],
                    out["store"], "en", "design")
     assert moved["url"] == ("?zeta=0.3&m=300&fn=1&ba=1e6&fin=2&Z=29.42&view=design"
                           "&cost=stroke&sigma=2&wk=0")
     assert moved["tab_stores"]["design"] == moved["store"]     # the design tab gets the state
+
+
+@pytest.mark.parametrize("x, text", [(5e-324, "4.941×10⁻³²⁴"), (-2.5e-7, "−2.5×10⁻⁷"),
+                                     (99995.0, "99995"), (123456.0, "1.235×10⁵"),
+                                     (9.9996e9, "1×10¹⁰"), (1e300, "1×10³⁰⁰")])
+def test_fmt_writes_every_float_in_powers_of_ten(x, text):
+    """Denormals included: 10**−324 is 0 in floats, so the mantissa is read off the
+    decimal text, not divided out."""
+    assert fmt(x) == text
+
+
+def test_a_denormal_Z_is_drawn_not_a_crash():
+    store = first_render()["store"]
+    out = update("input-Z.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 5e-324, ["on"], store)
+    assert out["store"]["params"]["Z"] == 5e-324 and "4.941×10⁻³²⁴" in out["alt"]["accel"]

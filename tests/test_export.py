@@ -17,6 +17,7 @@ from suspdash.ui.figures import (
     accel_base,
     accel_updates,
     apply_updates,
+    current_points,
     kappa_base,
     kappa_updates,
     locus_base,
@@ -80,14 +81,18 @@ def test_the_live_tables_are_what_the_live_plots_draw(params):
     np.testing.assert_array_equal(decode(locus["data"][1]["y"]), f32(c["Im λ₂ [rad/s]"]))
     np.testing.assert_array_equal(decode(locus["data"][2]["x"]),
                                   c["passive poles: Re λ [rad/s]"])
-    np.testing.assert_array_equal(decode(locus["data"][3]["x"]), c["current b/a: Re λ [rad/s]"])
+    marks = current_points(locus["layout"]["shapes"])
+    np.testing.assert_array_equal([x for x, _ in marks], c["current b/a: Re λ [rad/s]"])
+    np.testing.assert_array_equal([y for _, y in marks], c["current b/a: Im λ [rad/s]"])
     np.testing.assert_array_equal(decode(locus["data"][4]["x"]),
                                   c["critical b/a (3·7): Re λ [rad/s]"])
     c = t_kappa.columns
     np.testing.assert_array_equal(decode(kappa["data"][0]["x"]), f32(c["b/a [kg²]"]))
     np.testing.assert_array_equal(decode(kappa["data"][0]["y"]), f32(c["κ₁ [–]"]))
     np.testing.assert_array_equal(decode(kappa["data"][1]["y"]), f32(c["κ₂ [–]"]))
-    np.testing.assert_array_equal(decode(kappa["data"][2]["y"]), c["current b/a: κ [–]"])
+    marks = current_points(kappa["layout"]["shapes"])
+    np.testing.assert_array_equal([y for _, y in marks], c["current b/a: κ [–]"])
+    np.testing.assert_array_equal([x for x, _ in marks], c["current b/a: b/a [kg²]"])
     c = t_accel.columns
     np.testing.assert_array_equal(decode(accel["data"][0]["x"]), f32(c["t [s]"]))
     np.testing.assert_array_equal(decode(accel["data"][0]["y"]),

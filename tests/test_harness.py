@@ -84,7 +84,7 @@ def test_page_bodies_pass_the_apps_request_guard(app_page):
     values = page.initial("?m=400")
     assert values[f"{ids.URL}.search"] == "?m=400"
     assert values[f"{ids.SLIDER_M}.drag_value"] is UNSET   # the browser has none yet
-    first = page.body(values, [f"{ids.URL}.search"])
+    first = page.body(values, [])       # a first render names no changed input
     assert callback_body_problem(first, callback_map) is None
     item = next(i for i in first["inputs"] if isinstance(i, dict)
                 and i["id"] == ids.SLIDER_M and i["property"] == "drag_value")

@@ -68,7 +68,7 @@ class Live:
         _, _, deps = self.send("GET", "/_dash-dependencies")
         self.page = Page.from_responses(html.decode(), json.loads(layout), json.loads(deps))
         self.values = self.page.initial("")
-        status, _, raw = self.post(self.page.body(self.values, [f"{ids.URL}.search"]))
+        status, _, raw = self.post(self.page.body(self.values, []))   # the first render
         assert status == 200, raw[:300]
         self.store = outputs(raw)[f"{ids.VIEW_STORE}.data"]
 
@@ -194,7 +194,7 @@ def test_a_mangled_link_opens_and_names_every_rejected_parameter(live, search):
     assert status == 200 and b"_dash-config" in html, (status, html[:200])
 
     values = live.page.initial(search)
-    status, _, raw = live.post(live.page.body(values, [f"{ids.URL}.search"]))
+    status, _, raw = live.post(live.page.body(values, []))      # its first render
     assert status == 200, raw[:300]
     got = outputs(raw)
 
@@ -427,11 +427,16 @@ LABELS = {**{ids.SLIDERS[p.name]: p.label for p in PARAMS if p.name in ids.SLIDE
     ("toggle-control.value", {}, "slider-m.value"),
     ("view-store.data", {}, "slider-m.value"),
     ("view-store.data", {"curves": "x", "grid": [[[]]]}, "slider-m.value"),
-    ("url.search", None, "url.search"),
-    ("url.search", "x" * 10_000, "url.search"),
-    ("url.search", 5, "url.search"),
-    ("url.search", ["?m=3"], "url.search"),
-    ("url.search", {"m": 3}, "url.search"),
+    ("url.search", None, "slider-m.value"),
+    ("url.search", "x" * 10_000, "slider-m.value"),
+    ("link-store.data", 5, "slider-m.value"),
+    ("link-store.data", ["?m=3"], "slider-m.value"),
+    ("link-store.data", "x" * 10_000, "slider-m.value"),
+    ("history-store.data", None, "history-store.data"),
+    ("history-store.data", {"search": 5}, "history-store.data"),
+    ("history-store.data", {"search": "x" * 10_000}, "history-store.data"),
+    ("history-store.data", ["?m=3"], "history-store.data"),
+    ("history-store.data", {"m": 3}, "history-store.data"),
     ("toggle-control.value", 5, "slider-m.value"),
     ("toggle-control.value", True, "slider-m.value"),
     ("view-store.data", [1], "slider-m.value"),
@@ -461,8 +466,9 @@ def test_any_value_in_a_well_formed_body_gets_200_or_204(live, data):
     names = list(live.values)
     prop = data.draw(st.sampled_from(names), label="input")
     value = data.draw(json_values | st.floats(-1e300, 1e300), label="value")
-    trigger = data.draw(st.sampled_from([n for n in names if n != f"{ids.VIEW_STORE}.data"]),
-                        label="trigger")
+    inputs = [f"{i['id']}.{i['property']}" for i in live.page.spec["inputs"]
+               if not i["id"].startswith("{")]     # a browser names only inputs as changed
+    trigger = data.draw(st.sampled_from(inputs), label="trigger")
     values = dict(live.values, **{f"{ids.VIEW_STORE}.data": live.store, prop: value})
     status, _, raw = live.post(live.page.body(values, [trigger]))
     assert status in (200, 204), (prop, value, trigger, raw[:200])

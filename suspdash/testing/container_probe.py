@@ -183,7 +183,7 @@ def check_container(p: Probe) -> None:
 
     m0, fn0, zeta0 = defaults["slider-m"], defaults["slider-fn"], defaults["slider-zeta"]
     ba0 = 10.0 ** defaults["slider-ba"]
-    s, first = call(["url.search"], {})
+    s, first = call([], {})      # the first render: no input changed
     if p.ok(s == 200, f"initial callback (page load): {s}"):
         compare(p, first["response"], m0, fn0, zeta0, ba0, "defaults")
         base = first["response"]["readouts"]["children"]

@@ -3,6 +3,11 @@
 State lives in the browser (the URL and a small dcc.Store), never in this
 process, so any number of gunicorn workers can answer any request. Inputs and
 outputs are named (Dash's dictionary signatures): :data:`INPUTS`, :data:`OUTPUTS`.
+
+The link: the page is opened with dcc.Location's (read once); each step writes the link
+of its state to the link store, and assets/suspdash.js puts it in the address bar at once
+(``history.replaceState``, one history entry per settled value) and sets the history
+store on Back/Forward, which is a link change here.
 """
 
 from __future__ import annotations
@@ -75,7 +80,7 @@ TAB_VIEWS = ("paper", "equations", "design")
 
 #: The main callback's outputs, by name (the order is the request's output order).
 OUTPUTS = {
-    "url": Output(ids.URL, "search"),
+    "url": Output(ids.LINK, "data"),
     "sliders": {name: Output(sid, "value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
                                                                  strict=True)},
     "Z": Output(ids.INPUT_Z, "value"),
@@ -100,7 +105,7 @@ OUTPUTS = {
 }
 #: The main callback's inputs, by name.
 INPUTS = {
-    "search": Input(ids.URL, "search"),
+    "history": Input(ids.HISTORY, "data"),
     "values": {name: Input(sid, "value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
                                                                strict=True)},
     "drags": {name: Input(sid, "drag_value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
@@ -237,8 +242,6 @@ def resolve(trigger, search, values, drags, Z, toggle, store, lang_value="en",
         step.params, step.messages = parse_query(search, step.lang)
         step.messages += parse_choices(search, step.lang)[1]
         step.set_controls = True
-        # on the first load complete the link; on Back/Forward the URL already is the state
-        step.write_url = store is None
     elif trigger.startswith("{"):
         step.params = dict(PRESETS.get(_preset_name(trigger), defaults()))
         step.set_controls = True
@@ -344,7 +347,9 @@ def produce(step: Step) -> dict:
     before = {} if first else _before(store)
     # what this step did not change is not resent (each output costs the browser a render)
     return {
-        "url": query if (step.write_url and query != step.search) else no_update,
+        # the link store always holds the link shown: set on a first render and on Back
+        # (the address bar has it already), then on each change (a drag: on release)
+        "url": query if from_link or (step.write_url and query != step.search) else no_update,
         **_controls(step, before),
         "figures": figs,
         "readouts": readouts(res, lang) if first
@@ -490,10 +495,26 @@ def export_download(kind: str, data) -> dict:
             "type": mime, "base64": True}
 
 
+#: The main callback's states, by name.
+STATES = {"store": State(ids.VIEW_STORE, "data"), "opened": State(ids.URL, "search"),
+          "link": State(ids.LINK, "data")}
+
+
+def current_link(trigger, history, opened, link, store) -> tuple[str | None, object]:
+    """The trigger and the link a call reads: Back/Forward's (a link change), else the
+    link store's, else the link the page was opened with (the first render)."""
+    if trigger == ids.HISTORY + ".data":
+        return ids.URL + ".search", history.get("search") if isinstance(history, dict) else ""
+    return trigger, link if isinstance(link, str) and store is not None else opened
+
+
 def _register_main(app) -> None:
-    @app.callback(output=OUTPUTS, inputs=INPUTS, state={"store": State(ids.VIEW_STORE, "data")})
-    def on_change(search, values, drags, Z, toggle, presets, lang, view, present, store):
-        return update(_trigger(callback_context), search,
+    @app.callback(output=OUTPUTS, inputs=INPUTS, state=STATES)
+    def on_change(history, values, drags, Z, toggle, presets, lang, view, present, store,
+                  opened, link):
+        trigger, search = current_link(_trigger(callback_context), history, opened, link,
+                                       store)
+        return update(trigger, search,
                       [values[n] for n in SLIDER_ORDER], [drags[n] for n in SLIDER_ORDER],
                       Z, toggle, store, lang, view)
 
@@ -538,13 +559,13 @@ def _register_tabs(app) -> None:
         "readouts": Output(ids.DESIGN_READOUTS, "children"),
         "message": Output(ids.DESIGN_MESSAGE, "children"),
         "stroke_disabled": Output(ids.SLIDER_STROKE, "disabled"),
-        "url": Output(ids.URL, "search", allow_duplicate=True),
+        "url": Output(ids.LINK, "data", allow_duplicate=True),
         "controls": {k: Output(cid, prop) for k, (cid, prop) in DESIGN_CONTROLS.items()},
     }
     inputs = {"data": Input(ids.DESIGN_STORE, "data"),
               **{k: Input(cid, prop) for k, (cid, prop) in DESIGN_CONTROLS.items()}}
 
-    @app.callback(output=output, inputs=inputs, state={"search": State(ids.URL, "search")},
+    @app.callback(output=output, inputs=inputs, state={"search": State(ids.LINK, "data")},
                   prevent_initial_call=True)
     def on_design(data, form, sigma, zeta_min, t_s, wk, search):
         return design_outputs(data, form, sigma, zeta_min, t_s, wk, search,
@@ -574,6 +595,10 @@ def _register_clientside(app) -> None:
         Input(ids.SWEEP_INTERVAL, "n_intervals"), State(ids.SLIDER_BA, "value"),
         State(ids.SWEEP_STORE, "data"), State(ids.SWEEP_SPEED, "value"),
         prevent_initial_call=True)
+    # the link into the address bar: at once, one history entry per settled value
+    app.clientside_callback(
+        ClientsideFunction("suspdash", "writeLink"),
+        Input(ids.LINK, "data"), prevent_initial_call=True)
     app.clientside_callback(
         ClientsideFunction("suspdash", "setTitle"),
         Input(ids.LANG_SWITCH, "value"), prevent_initial_call=True)
@@ -615,5 +640,5 @@ def _trigger(ctx) -> str | None:
     return fired[0]
 
 
-__all__ = ["INPUTS", "OUTPUTS", "Step", "params_from_store", "produce", "read_controls",
-           "register", "resolve", "translate", "update"]
+__all__ = ["INPUTS", "OUTPUTS", "STATES", "Step", "current_link", "params_from_store",
+           "produce", "read_controls", "register", "resolve", "translate", "update"]

@@ -25,6 +25,7 @@ from .plotkit import (
     VERMILLION,
     apply_updates,
     axis,
+    circle_path,
     layout,
     locus_view,
     pack,
@@ -35,7 +36,8 @@ from .plotkit import (
 from .results import SWEEP_BA, LiveResults
 
 __all__ = ["LOG_SWEEP", "SWEEP_BA", "accel_base", "accel_updates", "apply_updates",
-           "critical_point", "display_index", "display_step", "force_samples", "kappa_base",
+           "critical_point", "current_hover", "current_mark", "current_points",
+           "display_index", "display_step", "force_samples", "kappa_base", "kappa_range",
            "kappa_updates", "locus_base", "locus_updates"]
 
 LOG_SWEEP = np.log10(SWEEP_BA)
@@ -91,11 +93,11 @@ def locus_base(lang: str = "en") -> dict:
              "marker": {"symbol": "x-thin", "size": 14, "line": {"width": 3, "color": BLACK}},
              "hovertemplate": tr(lang, "passive_pole_hover")
              + "<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
+            # the legend's entry only: the current poles are layout shapes (current_marks)
             {"type": "scatter", "mode": "markers", "name": tr(lang, "current_ba"),
+             "x": [None], "y": [None], "hoverinfo": "skip",
              "marker": {"symbol": "circle-open", "size": 16,
-                        "line": {"width": 3, "color": VERMILLION}},
-             "hovertemplate": tr(lang, "current_ba")
-             + "<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
+                        "line": {"width": 3, "color": VERMILLION}}},
             {"type": "scatter", "mode": "markers", "name": tr(lang, "critical_ba"),
              "marker": {"symbol": "diamond-wide", "size": 17, "color": GREEN,
                         "line": {"width": 2.5, "color": BLACK}},
@@ -108,9 +110,11 @@ def locus_base(lang: str = "en") -> dict:
         ],
         "layout": layout(
             tr(lang, "locus_title"),
-            xaxis=axis("Re λ [rad/s]"),
-            yaxis=axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1),
-            annotations=[],
+            # "domain": the aspect is kept by the plot's size, not by rewriting the
+            # ranges (which made Plotly redraw the axes on every step)
+            xaxis=axis("Re λ [rad/s]", constrain="domain"),
+            yaxis=axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1, constrain="domain"),
+            shapes=[], annotations=[],
         ),
     }
     fig["layout"]["title"]["subtitle"] = COLOR_KEYS[lang]
@@ -161,11 +165,15 @@ def locus_updates(res: LiveResults, curves: bool, lang: str = "en"):
         key = [p.m, p.f_n, p.zeta]
         out += [(("layout", "xaxis", "range"), xr), (("layout", "yaxis", "range"), yr),
                 (("layout", "uirevision"), str(key))]
-    notes = []
+    notes, shapes = [], []
     if res.params.ba > 0:
         cp = res.reg.poles
-        out += [(("data", 3, "x"), cp.real.tolist()), (("data", 3, "y"), cp.imag.tolist()),
-                (("data", 3, "name"), tr(lang, "current_ba"))]
+        head = tr(lang, "current_ba") + f" = {fmt(res.params.ba)} kg²"
+        for lam in cp:
+            shapes.append(current_mark(lam.real, lam.imag, open_=True))
+            notes.append(current_hover(lam.real, lam.imag,
+                                       f"{head}<br>λ = {lam.real:.4g} {lam.imag:+.4g}i rad/s"))
+        out.append((("data", 3, "name"), tr(lang, "current_ba")))
         left = xr[0]
         for lam in cp:
             if lam.real < left:   # the fast real pole beyond the view: say where it is
@@ -175,10 +183,40 @@ def locus_updates(res: LiveResults, curves: bool, lang: str = "en"):
                               "text": f"λ = {fmt(lam.real)} rad/s", "font": {"color": VERMILLION},
                               "bgcolor": "rgba(255,255,255,0.85)", "standoff": 4})
     else:
-        out += [(("data", 3, "x"), []), (("data", 3, "y"), []),
-                (("data", 3, "name"), tr(lang, "regulator_off"))]
-    out.append((("layout", "annotations"), notes))
+        out.append((("data", 3, "name"), tr(lang, "regulator_off")))
+    out += [(("layout", "shapes"), shapes), (("layout", "annotations"), notes)]
     return out
+
+
+#: Radius of a current-b/a marker [px].
+MARK_RADIUS = 8
+
+
+def current_mark(x: float, y: float, open_: bool, r: float = MARK_RADIUS) -> dict:
+    """A current-b/a marker as a layout shape (a circle of ``r`` px at x, y in data units):
+    a step that moves only markers is a layout change, which Plotly draws without
+    redrawing the traces. ``open_``: a ring (the locus), else a dot with an outline (κ)."""
+    # a path, not a "circle": on a log axis Plotly reads a circle's pixel x0 = −r as an
+    # invalid position and draws it from the anchor to +r
+    return {"type": "path", "name": "current-ba", "xref": "x", "yref": "y",
+            "xsizemode": "pixel", "ysizemode": "pixel", "xanchor": x, "yanchor": y,
+            "path": circle_path(r), "layer": "above",
+            "line": {"color": VERMILLION if open_ else BLACK, "width": 3 if open_ else 1},
+            "fillcolor": "rgba(0,0,0,0)" if open_ else VERMILLION}
+
+
+def current_points(shapes: list) -> list[tuple[float, float]]:
+    """(x, y) of the current-b/a markers among a figure's shapes, in data units."""
+    return [(s["xanchor"], s["yanchor"]) for s in shapes if s.get("name") == "current-ba"]
+
+
+def current_hover(x: float, y: float, text: str) -> dict:
+    """An invisible box over a current-b/a marker that shows ``text`` on hover (a shape
+    has no hover); on a log axis x and y are log₁₀ of the value (Plotly's convention)."""
+    d = 2 * MARK_RADIUS + 4
+    return {"x": x, "y": y, "xref": "x", "yref": "y", "text": " ", "showarrow": False,
+            "width": d, "height": d, "hovertext": text, "captureevents": True,
+            "hoverlabel": {"bgcolor": "white", "bordercolor": VERMILLION}}
 
 
 # -- 2. κ₁, κ₂ against b/a -----------------------------------------------------------------
@@ -192,11 +230,6 @@ def kappa_base(lang: str = "en") -> dict:
             {**line, "name": "κ₂ = k₂/(2ζmω)",
              "line": {"color": ORANGE, "width": 3, "dash": "dash"},
              "hovertemplate": "b/a = %{x:.3e} kg²<br>κ₂ = %{y:.4g}<extra></extra>"},
-            {"type": "scatter", "mode": "markers", "name": tr(lang, "current_ba"),
-             "showlegend": False,
-             "marker": {"size": 12, "color": VERMILLION, "line": {"width": 1, "color": BLACK}},
-             "hovertemplate": tr(lang, "current_ba")
-             + " = %{x:.3e} kg²<br>κ = %{y:.4g}<extra></extra>"},
         ],
         "layout": layout(
             tr(lang, "kappa_title"),
@@ -215,14 +248,17 @@ def kappa_updates(res: LiveResults, curves: bool, lang: str = "en"):
         out.append((("data", 0, "y"), pack(res.sweep.kappa1)))
         k2 = res.sweep.kappa2
         out.append((("data", 1, "y"), pack(k2) if np.all(np.isfinite(k2)) else []))
+        out.append((("layout", "yaxis", "range"), kappa_range(res)))
     shapes, notes = [], []
-    marks_x, marks_y = [], []
     if ba > 0:
         shapes.append(vline(ba, VERMILLION, "solid"))
         notes.append(vlabel(ba, tr(lang, "current"), VERMILLION, 0.04))
-        marks_x += [ba, ba] if math.isfinite(float(res.reg.kappa2)) else [ba]
-        marks_y += [float(res.reg.kappa1)] + (
-            [float(res.reg.kappa2)] if math.isfinite(float(res.reg.kappa2)) else [])
+        for name, k in (("κ₁", float(res.reg.kappa1)), ("κ₂", float(res.reg.kappa2))):
+            if math.isfinite(k) and k > 0:
+                shapes.append(current_mark(ba, k, open_=False, r=6))
+                notes.append(current_hover(math.log10(ba), math.log10(k),
+                                           f"{tr(lang, 'current_ba')} = {fmt(ba)} kg²"
+                                           f"<br>{name} = {k:.4g}"))
     if math.isfinite(crit) and SWEEP_BA[0] <= crit <= SWEEP_BA[-1]:
         shapes.append(vline(crit, GREEN, "dot"))
         notes.append(vlabel(crit, tr(lang, "critical", ba=fmt(crit)), GREEN, 0.95))
@@ -230,9 +266,20 @@ def kappa_updates(res: LiveResults, curves: bool, lang: str = "en"):
         notes.append({"x": 0.02, "y": 0.5, "xref": "paper", "yref": "paper", "showarrow": False,
                       "xanchor": "left", "text": tr(lang, "kappa2_unbounded"),
                       "font": {"color": ORANGE, "size": 13}})
-    out += [(("data", 2, "x"), marks_x), (("data", 2, "y"), marks_y),
-            (("layout", "shapes"), shapes), (("layout", "annotations"), notes)]
+    out += [(("layout", "shapes"), shapes), (("layout", "annotations"), notes)]
     return out
+
+
+def kappa_range(res: LiveResults) -> list[float]:
+    """The κ axis' range, log₁₀ [–]: the curves' finite positive values with Plotly's
+    autorange margin (5 % a side); fixed per curve family, so a b/a step leaves it."""
+    k = np.concatenate([res.sweep.kappa1, res.sweep.kappa2])
+    k = k[np.isfinite(k) & (k > 0)]
+    if not k.size:
+        return [-1.0, 1.0]
+    lo, hi = float(np.log10(k.min())), float(np.log10(k.max()))
+    pad = 0.05 * max(hi - lo, 0.1)
+    return [lo - pad, hi + pad]
 
 
 # -- 3. acceleration against time -------------------------------------------------------

@@ -18,11 +18,10 @@ def fmt(x: float, digits: int = 4) -> str:
     exp = math.floor(math.log10(abs(x)))
     if -3 <= exp < 5:
         return f"{x:.{max(digits, exp + 1)}g}".replace("-", "−")
-    mant = x / 10**exp
-    if round(abs(mant), digits - 1) >= 10:
-        mant, exp = mant / 10, exp + 1
-    text = f"{mant:.{digits - 1}f}".rstrip("0").rstrip(".")
-    return f"{text}×10{str(exp).translate(_SUP)}".replace("-", "−")
+    # from the decimal text, not x / 10**exp (10**−324 is 0: a denormal divided by zero)
+    mant, _, e = f"{x:.{digits - 1}e}".partition("e")
+    text = mant.rstrip("0").rstrip(".") if "." in mant else mant
+    return f"{text}×10{str(int(e)).translate(_SUP)}".replace("-", "−")
 
 
 def fmt_pole(z: complex) -> str:

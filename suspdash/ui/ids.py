@@ -1,6 +1,8 @@
 """Component ids, in one place (a contract for external checks)."""
 
-URL = "url"
+URL = "url"                    # dcc.Location: the link the page was opened with
+LINK = "link-store"            # the link of the state shown (assets/suspdash.js writes it)
+HISTORY = "history-store"      # {search, n}: set on Back/Forward (assets/suspdash.js)
 GRAPH_LOCUS = "graph-locus"
 GRAPH_KAPPA = "graph-kappa"
 GRAPH_ACCEL = "graph-accel"

@@ -254,6 +254,8 @@ def build_layout() -> html.Div:
     ])
     return html.Div(id=ids.PAGE, className="page", children=[
         dcc.Location(id=ids.URL, refresh=False),
+        dcc.Store(id=ids.LINK, storage_type="memory"),
+        dcc.Store(id=ids.HISTORY, storage_type="memory"),
         dcc.Store(id=ids.VIEW_STORE, storage_type="memory"),
         dcc.Store(id=ids.PAPER_STORE, storage_type="memory"),
         dcc.Store(id=ids.EQUATIONS_STORE, storage_type="memory"),

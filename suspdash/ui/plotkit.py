@@ -17,7 +17,8 @@ import numpy as np
 from dash import Patch
 
 __all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "ORANGE", "PURPLE", "SKY", "VERMILLION",
-           "apply_updates", "axis", "finite", "hline", "hover", "layout", "line", "locus_view",
+           "apply_updates", "axis", "circle_path", "circle_radius", "finite", "hline", "hover",
+           "layout", "line", "locus_view",
            "note", "pack", "pack2", "points", "text_em", "vlabel", "vline", "wrap"]
 
 # Okabe–Ito: distinguishable with every common colour-vision deficiency.
@@ -221,6 +222,28 @@ def vlabel(x: float, text: str, color: str, y: float) -> dict:
             "showarrow": False, "xanchor": "right" if right else "left",
             "xshift": -4 if right else 4, "font": {"color": color, "size": 13},
             "bgcolor": LABEL_BG}
+
+
+#: Control-point distance of a quarter circle drawn as a cubic Bézier curve, × the radius.
+KAPPA = 0.5522847498
+
+
+def circle_path(r: float) -> str:
+    """An SVG path of a circle of radius ``r`` [px] about (0, 0), for a pixel-sized shape:
+    four cubic Bézier quarters (Plotly's shape paths have no arcs)."""
+    c = KAPPA * r
+    pts = [(r, 0), (r, c, c, r, 0, r), (-c, r, -r, c, -r, 0), (-r, -c, -c, -r, 0, -r),
+           (c, -r, r, -c, r, 0)]
+    num = lambda v: f"{v:.3f}".rstrip("0").rstrip(".")   # noqa: E731
+    head = f"M{num(pts[0][0])},{num(pts[0][1])}"
+    return head + "".join("C" + " ".join(f"{num(q[i])},{num(q[i + 1])}" for i in (0, 2, 4))
+                          for q in pts[1:]) + "Z"
+
+
+def circle_radius(path: str) -> float | None:
+    """The radius of a :func:`circle_path`, else None."""
+    m = re.fullmatch(r"M([0-9.]+),0C.*", path)
+    return float(m[1]) if m and path == circle_path(float(m[1])) else None
 
 
 # -- the pole locus -------------------------------------------------------------------------

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import copy
 
-from .plotkit import wrap
+from .plotkit import circle_path, circle_radius, wrap
 
 __all__ = ["ANNOTATION", "AXIS_TITLE", "BASE", "LEGEND", "LINE_SCALE", "MARKER_SCALE",
            "TICKS", "TITLE", "figure", "updates"]
@@ -71,6 +71,17 @@ def _trace(trace: dict) -> None:
         trace["marker"] = {**marker, "size": marker["size"] * MARKER_SCALE}
 
 
+def _shape(shape: dict) -> dict:
+    """Thicker lines; a marker drawn as a pixel-sized shape grows as markers do."""
+    shape = dict(shape)
+    if isinstance(shape.get("line"), dict) and "width" in shape["line"]:
+        shape["line"] = {**shape["line"], "width": shape["line"]["width"] * LINE_SCALE}
+    r = circle_radius(shape["path"]) if isinstance(shape.get("path"), str) else None
+    if r is not None:
+        shape["path"] = circle_path(r * MARKER_SCALE)
+    return shape
+
+
 def figure(fig: dict) -> dict:
     """A copy of ``fig`` in presentation style: larger fonts, thicker lines, darker grid."""
     fig = copy.deepcopy(fig)
@@ -90,9 +101,8 @@ def figure(fig: dict) -> dict:
             _axis(value)
     if "annotations" in layout:
         layout["annotations"] = _annotations(layout["annotations"])
-    for shape in layout.get("shapes", []):
-        if isinstance(shape.get("line"), dict) and "width" in shape["line"]:
-            shape["line"] = {**shape["line"], "width": shape["line"]["width"] * LINE_SCALE}
+    if "shapes" in layout:
+        layout["shapes"] = [_shape(s) for s in layout["shapes"]]
     for trace in fig["data"]:
         _trace(trace)
     return fig
@@ -106,8 +116,6 @@ def updates(items: list) -> list:
         if path == ("layout", "annotations"):
             value = _annotations(value)
         elif path == ("layout", "shapes"):
-            value = [({**s, "line": {**s["line"], "width": s["line"]["width"] * LINE_SCALE}}
-                      if isinstance(s.get("line"), dict) and "width" in s["line"] else s)
-                     for s in value]
+            value = [_shape(s) for s in value]
         out.append((path, value))
     return out
