@@ -219,7 +219,7 @@ class ComfortMetrics:
     """ISO 2631-1 comfort values of one record (all from the W_k-weighted acceleration)."""
 
     a_w: float                 #: weighted RMS over the record (6.1) [m/s²]
-    vdv: float                 #: vibration dose value (∫a_w⁴dt)^¼ (6.3.2) [m/s^1.75]
+    vdv: float                 #: vibration dose value (∫a_w⁴dt)^¼ (6.3.2) [m/s¹·⁷⁵]
     mtvv: float                #: max of the 1 s running RMS (6.3.1) [m/s²]
     crest_factor: float        #: max|a_w(t)| / a_w (6.2.1) [-]; 0 for a zero record
     duration: float            #: t[-1] − t[0] [s]

@@ -10,6 +10,7 @@ from playwright.sync_api import expect
 import suspdash as sd
 from suspdash.ui.figures import SWEEP_BA
 from suspdash.ui.format import fmt
+from suspdash.ui.i18n import tr
 from suspdash.ui.results import DESIGN_SAMPLES as SAMPLES
 from suspdash.ui.results import FREQS
 from suspdash.ui.urlstate import parse_query
@@ -65,9 +66,9 @@ def test_the_cost_selector_moves_locus_waveform_and_comfort(page, live_server):
         chosen = sd.lq_regulate(S, SWEEP_BA, form=form, stroke=sigma)
         branches = blue(page, "graph-design-locus")
         assert len(branches) == 2, form
-        for i, tr in enumerate(branches):
-            assert_close(tr.x, chosen.poles[:, i].real, f"{form}: Re λ", RTOL)
-            assert_close(tr.y, chosen.poles[:, i].imag, f"{form}: Im λ", RTOL)
+        for i, branch in enumerate(branches):
+            assert_close(branch.x, chosen.poles[:, i].real, f"{form}: Re λ", RTOL)
+            assert_close(branch.y, chosen.poles[:, i].imag, f"{form}: Im λ", RTOL)
         # the stroke weight is in use only for (c)
         disabled = page.locator("#slider-stroke .dash-slider-root").get_attribute("aria-disabled")
         assert (disabled == "true") == (form != "stroke"), (form, disabled)
@@ -83,8 +84,11 @@ def test_the_cost_selector_moves_locus_waveform_and_comfort(page, live_server):
         cm = sd.comfort_metrics(grid, resp.acceleration)
         assert_close(blue(page, "graph-design-weighted")[0].y, cm.weighted, f"{form}: a_w(t)",
                      RTOL)
-        assert readout(page, "a_w (ISO 2631-1)")[0] == fmt(cm.a_w)
-        assert readout(page, "VDV")[0] == fmt(cm.vdv)
+        assert readout(page, tr("en", "d_aw"))[0] == fmt(cm.a_w)
+        assert readout(page, tr("en", "d_vdv"))[0] == fmt(cm.vdv)
+        # ... over the duration the caption states: the plotted window
+        caption = page.locator("#design-readouts caption").inner_text()
+        assert f"T = {fmt(cm.duration)} s" in caption and cm.duration == acc.x[-1]
         assert readout(page, "MTVV (1 s)")[0] == fmt(cm.mtvv)
         assert readout(page, "k₁")[0] == fmt(float(now.k1))
         # the frequency response of the chosen gains

@@ -22,7 +22,7 @@ def lines(text):
 @pytest.mark.parametrize("title", [
     "Fig. 4-2  Acceleration ẋ₂: b/a = 1×10⁵ kg², f_in = 0.5 Hz (4·3)",
     "図4-6  ばね上加速度 ẋ₂: b/a = 10000 kg², f_in = 2 Hz (4·3)",
-    "Frequency response |ẍ₂/f| and the pulse's spectrum",
+    "Frequency response |ẋ₂/f| and the pulse's spectrum",
     "図3-7  b/a = 1×10⁵ kg² での ζ に対する κ₂, ζ_q (3·3), (3·9)",
 ])
 def test_a_long_title_breaks_into_lines_that_fit_at_sensible_places(title):

@@ -2,7 +2,7 @@
 
 Beyond the paper (issue 7): the regulator that prices the true sprung-mass acceleration
 (with and without a stroke weight) next to the paper's, its pole locus with the design
-requirements shaded, its waveform and Wk-weighted waveform, and |ẍ₂/f| against frequency.
+requirements shaded, its waveform and Wk-weighted waveform, and |ẋ₂/f| against frequency.
 Plain-dict figures from :mod:`.plotkit`, pure functions of
 :class:`.results.DesignResults` (:func:`suspdash.lq_regulate`, :func:`suspdash.gain_response`,
 :func:`suspdash.comfort_metrics` and :func:`suspdash.acceleration_response`).
@@ -24,7 +24,7 @@ from .results import FREQS, SWEEP_BA, Bundle, DesignResults
 from .urlstate import DESIGN_DEFAULTS
 
 __all__ = ["BAND_KEYS", "DESIGN_DEFAULTS", "FORMS", "FORM_NAMES", "FREQS", "SPECTRUM_DECADES",
-           "DesignView", "design_view", "settle_line", "spectrum_range"]
+           "VDV_UNIT", "DesignView", "design_view", "settle_line", "spectrum_range"]
 
 #: Cost formulations: (a) the paper's, (b) the true acceleration, (c) (b) plus stroke.
 FORMS = ("paper", "true", "stroke")
@@ -37,6 +37,8 @@ BAND_KEYS = {"not_uncomfortable": "band_not_uncomfortable",
              "uncomfortable": "band_uncomfortable",
              "very_uncomfortable": "band_very_uncomfortable",
              "extremely_uncomfortable": "band_extremely_uncomfortable"}
+#: The unit of the vibration dose value (∫a_w⁴dt)^¼, ISO 2631-1 6.3.2.
+VDV_UNIT = "m/s¹·⁷⁵"
 FAINT = "rgba(140,140,140,0.75)"
 SHADE = "rgba(213,94,0,0.10)"
 
@@ -85,7 +87,7 @@ def design_view(bundle: Bundle, lang: str = "en") -> DesignView:
 # -- figures ----------------------------------------------------------------------------
 
 def _line(name, x, y, color, width=3, dash=None, hover="", yaxis="y", customdata=None):
-    """A curve without the points an axis cannot show (|ẍ₂/f| of an undamped passive system
+    """A curve without the points an axis cannot show (|ẋ₂/f| of an undamped passive system
     is infinite at resonance; nothing is drawn there)."""
     return pk.line(name, x, y, color, pk.hover(hover), dash=dash, width=width, yaxis=yaxis,
                    customdata=customdata, mask=pk.finite(x, y))
@@ -174,7 +176,7 @@ def _waves(t, rows, title_key, y_title, lang, weighted=False) -> dict:
 def _frequency(d: DesignResults, show_paper: bool, lang: str) -> dict:
     f, form, f_in, show_wk = FREQS, d.settings.form, d.params.f_in, d.settings.wk
     h_passive, h_chosen, spectrum = d.h_passive, d.h_chosen, d.spectrum
-    hover = "f = %{x:.4g} Hz<br>|ẍ₂/f| = %{y:.4g} 1/kg"
+    hover = "f = %{x:.4g} Hz<br>|ẋ₂/f| = %{y:.4g} 1/kg"
     data = [_line(tr(lang, "d_passive"), f, h_passive, GREY, 2.5, None, hover)]
     if show_paper:
         data.append(_line(tr(lang, "d_paper"), f, d.h_paper, FAINT, 2.5, "dot", hover))
@@ -186,7 +188,7 @@ def _frequency(d: DesignResults, show_paper: bool, lang: str) -> dict:
                "minor": {"ticks": "outside", "ticklen": 4, "showgrid": False}}
     layout = {
         "xaxis": pk.axis("f [Hz]", anchor="y3", **decades),
-        "yaxis": pk.axis("|ẍ₂/f| [1/kg]", domain=[0.3, 1.0] if show_wk else [0.0, 1.0],
+        "yaxis": pk.axis("|ẋ₂/f| [1/kg]", domain=[0.3, 1.0] if show_wk else [0.0, 1.0],
                          **decades),
         "yaxis2": {**pk.axis("|F| [N·s]", range=spectrum_range(spectrum), **decades),
                    "overlaying": "y", "side": "right", "showgrid": False, "mirror": False},
@@ -236,7 +238,8 @@ def _readouts(d: DesignResults, lang: str) -> list:
     poles = [", ".join(fmt_pole(complex(p)) for p in x) for x in
              (now.poles, paper.poles, d.passive.poles)]
     return [html.Table(className="readout-table", id="design-readout", children=[
-        html.Caption(tr(lang, "d_ro_caption", ba=fmt(ba))),
+        # one grid for the three loops: one duration T for every comfort value
+        html.Caption(tr(lang, "d_ro_caption", ba=fmt(ba), T=fmt(c_c.duration))),
         html.Thead(html.Tr([html.Th(""), html.Th(tr(lang, FORM_NAMES[form])),
                             html.Th(tr(lang, "d_paper")), html.Th(tr(lang, "d_passive")),
                             html.Th("")])),
@@ -250,10 +253,11 @@ def _readouts(d: DesignResults, lang: str) -> list:
                                                    for m in (m_c, m_p, m_0))),
             row(tr(lang, "ro_stroke"), "mm", *(fmt(1e3 * m.peak_stroke)
                                                 for m in (m_c, m_p, m_0))),
-            row("a_w (ISO 2631-1)", "m/s²", *(fmt(c.a_w) for c in (c_c, c_p, c_0))),
-            row("VDV", "m/s^1.75", *(fmt(c.vdv) for c in (c_c, c_p, c_0))),
+            row(tr(lang, "d_aw"), "m/s²", *(fmt(c.a_w) for c in (c_c, c_p, c_0))),
+            row(tr(lang, "d_vdv"), VDV_UNIT, *(fmt(c.vdv) for c in (c_c, c_p, c_0))),
             row("MTVV (1 s)", "m/s²", *(fmt(c.mtvv) for c in (c_c, c_p, c_0))),
             row(tr(lang, "d_crest"), "–", *(fmt(c.crest_factor) for c in (c_c, c_p, c_0))),
             row(tr(lang, "d_band"), "", *(" / ".join(tr(lang, BAND_KEYS[b]) for b in c.bands)
                                           for c in (c_c, c_p, c_0))),
-        ])])]
+        ])]),
+        html.P(tr(lang, "d_ro_note"), className="caption")]

@@ -212,13 +212,24 @@ _LIVE: dict[str, tuple[str, str]] = {
     "d_accel_title": ("Acceleration ẋ₂ under the pulse", "正弦半波入力時の加速度 ẋ₂"),
     "d_weighted_title": ("Wk-weighted acceleration (ISO 2631-1)",
                          "Wk 重み付き加速度 (ISO 2631-1)"),
-    "d_freq_title": ("Frequency response |ẍ₂/f| and the pulse's spectrum",
-                     "周波数応答 |ẍ₂/f| と入力パルスのスペクトル"),
+    "d_freq_title": ("Frequency response |ẋ₂/f| and the pulse's spectrum",
+                     "周波数応答 |ẋ₂/f| と入力パルスのスペクトル"),
     "d_spectrum": ("half-sine spectrum |F| (right axis)", "正弦半波のスペクトル |F| (右軸)"),
     "d_settle_note": ("T_s = {ts} s: Re λ = {re} 1/s", "T_s = {ts} s: Re λ = {re} 1/s"),
     "d_zeta_note": ("shaded: ζ < {z} or too slow", "網掛け: ζ < {z} または遅すぎる"),
-    "d_ro_caption": ("Regulators at b/a = {ba} kg², and comfort over the plotted window",
-                     "b/a = {ba} kg² のレギュレータと表示区間の乗り心地"),
+    "d_ro_caption": ("Regulators at b/a = {ba} kg², and comfort over T = {T} s from the "
+                     "pulse's onset (the plotted window)",
+                     "b/a = {ba} kg² のレギュレータと、パルス開始から T = {T} s (表示区間) "
+                     "の乗り心地"),
+    "d_aw": ("a_w over T (ISO 2631-1)", "T での a_w (ISO 2631-1)"),
+    "d_vdv": ("VDV over T (for shocks)", "T での VDV (衝撃の評価)"),
+    "d_ro_note": ("a_w is an RMS over T: for a pulse it falls as 1/√T when the window grows. "
+                  "VDV = (∫a_w⁴dt)^¼ stops growing once the motion has died out, so it does "
+                  "not depend on the window: the standard's measure for shocks (ISO 2631-1, "
+                  "6.3.2).",
+                  "a_w は T での実効値であり、パルスに対しては区間を長くすると 1/√T で小さく"
+                  "なる。VDV = (∫a_w⁴dt)^¼ は振動が収まると増えなくなるため区間によらない。"
+                  "衝撃に対する規格の評価量である (ISO 2631-1, 6.3.2)。"),
     "d_crest": ("crest factor", "波高率"),
     "d_band": ("ISO 2631-1 comfort reaction", "ISO 2631-1 の快適性の目安"),
     # the Design tab's text alternatives (describe.py)
@@ -234,10 +245,10 @@ _LIVE: dict[str, tuple[str, str]] = {
                        "with the paper's regulator, {passive} m/s² passive.",
                        "{title}: 重み付き実効値 a_w は {form} で {chosen} m/s²、論文の"
                        "レギュレータで {paper} m/s²、制御なしで {passive} m/s²。"),
-    "d_alt_frequency": ("{title}: the largest |ẍ₂/f| is {chosen} 1/kg at {f_chosen} Hz with "
+    "d_alt_frequency": ("{title}: the largest |ẋ₂/f| is {chosen} 1/kg at {f_chosen} Hz with "
                         "{form}, {paper} 1/kg at {f_paper} Hz with the paper's regulator, "
                         "{passive} 1/kg at {f_passive} Hz passive.",
-                        "{title}: |ẍ₂/f| の最大値は {form} で {chosen} 1/kg ({f_chosen} Hz)、"
+                        "{title}: |ẋ₂/f| の最大値は {form} で {chosen} 1/kg ({f_chosen} Hz)、"
                         "論文のレギュレータで {paper} 1/kg ({f_paper} Hz)、制御なしで "
                         "{passive} 1/kg ({f_passive} Hz)。"),
     # ISO 2631-1:1997 Annex C comfort reactions (suspdash.comfort.COMFORT_BANDS' names);
