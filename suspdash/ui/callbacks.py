@@ -43,6 +43,7 @@ from .figures import (
 )
 from .i18n import LANGS, tr
 from .layout import (
+    errata_items,
     form_options,
     preset_label,
     preset_title,
@@ -388,14 +389,14 @@ def _preset_name(trigger: str) -> str:
 def translate(lang: str, keys: list[str], presets: list[str]) -> dict:
     """The language callback's outputs, by name: every translatable span, the preset
     buttons' labels and tooltips, the tab labels, and the option labels of the toggle,
-    the sweep speed, the cost formulation and the Wk check box."""
+    the sweep speed, the cost formulation and the Wk check box, and the errata list."""
     return {"texts": [tr(lang, k) for k in keys],
             "preset_labels": [preset_label(n, lang) for n in presets],
             "preset_titles": [preset_title(n, lang) for n in presets],
             "tabs": {v: tr(lang, "tab_" + v) for v in ("live", *TAB_VIEWS)},
             "toggle": toggle_options(lang), "speed": speed_options(lang),
             "form": form_options(lang), "wk": wk_options(lang),
-            "present_title": tr(lang, "present_title")}
+            "present_title": tr(lang, "present_title"), "errata": errata_items(lang)}
 
 
 def params_from_store(data) -> tuple[dict, str]:
@@ -498,6 +499,7 @@ def _register_language(app) -> None:
         "speed": Output(ids.SWEEP_SPEED, "options"),
         "form": Output(ids.DESIGN_FORM, "options"), "wk": Output(ids.CHECK_WK, "options"),
         "present_title": Output(ids.PRESENT_BUTTON, "title"),
+        "errata": Output(ids.ERRATA_LIST, "children"),
     }
 
     @app.callback(output=output, inputs={"lang": Input(ids.LANG_SWITCH, "value")},

@@ -28,7 +28,7 @@ from .format import fmt
 from .i18n import tr
 from .results import Bundle, EquationResults
 
-__all__ = ["ERRATA", "equations_markdown", "equations_text"]
+__all__ = ["ERRATA", "equations_markdown", "equations_text", "errata_lines"]
 
 
 # ------------------------------------------------------------------------------ errata
@@ -633,6 +633,12 @@ def _erratum_text(key: str, lang: str) -> str:
     e = ERRATA[key]
     return tr(lang, "eq_erratum_text").format(label=tr(lang, e.label), printed=e.printed_text,
                                               correct=e.correct_text, why=tr(lang, e.why))
+
+
+def errata_lines(lang: str = "en") -> list[str]:
+    """Every erratum of :data:`ERRATA` as one line of plain Unicode, in the table's order:
+    where, the printed form, the correct form and why (the page's and the report's list)."""
+    return [_erratum_text(key, lang) for key in ERRATA]
 
 
 def equations_markdown(bundle: Bundle, lang: str = "en") -> str:

@@ -39,10 +39,15 @@ _LIVE: dict[str, tuple[str, str]] = {
               "正弦半波の車軸力を受ける 1 自由度ばね上質量と、J = ∫(yᵀWy + uᵀRu)dt "
               "(R = a, W = b·I) を最小にする最適レギュレータ。スライダを動かすと全ての"
               "グラフが追従します。"),
-    "footer": ("Equations (2·1)–(4·4) as derived, with the paper's misprints corrected "
-               "(see the Equations tab and docs/errata.md).",
-               "式 (2·1)–(4·4) は導出どおりに計算し、論文の誤植は訂正しています"
-               "(「数式」タブと docs/errata.md を参照)。"),
+    "footer": ("Equations (2·1)–(4·4) as derived, with the paper's misprints corrected: each "
+               "next to its equation on the Equations tab, and all in the errata below.",
+               "式 (2·1)–(4·4) は導出どおりに計算し、論文の誤植は訂正しています。"
+               "各誤植は「数式」タブの該当する式の横に、全ては下の正誤表にあります。"),
+    "errata_title": ("Errata: the paper's misprints", "正誤表: 論文の誤植"),
+    "errata_intro": ("Each printed equation that disagrees with its derivation, and why; "
+                     "every number here comes from the derivation.",
+                     "導出と一致しない印刷された式とその理由。ここでの数値はすべて導出した式に"
+                     "よります。"),
     "language": ("Language", "言語"),
     "present": ("Presentation mode", "プレゼンテーション表示"),
     "present_title": ("Large type, the b/a slider and the three plots on one screen, in full "
@@ -333,10 +338,11 @@ _PAPER: dict[str, tuple[str, str]] = {
     "p_off_view": ("λ₂ = {lam} rad/s (off view)", "λ₂ = {lam} rad/s (表示範囲外)"),
     # captions
     "p_c_2-1": ("{eq} Values for a = 1 N⁻²s⁻¹ (P scales with a, the gains do not); the printed "
-                "(2·8) and (2·10) misplace R₂'s radical, R₂ is as derived (docs/errata.md). {now}",
+                "(2·8) and (2·10) misplace R₂'s radical, R₂ is as derived (errata at the foot "
+                "of the page). {now}",
                 "{eq} a = 1 N⁻²s⁻¹ の場合の値 (P は a に比例し、ゲインは a によらない)。"
                 "印刷された (2·8)、(2·10) は R₂ の根号の範囲が誤っており、導出どおりの R₂ "
-                "を用いる (正誤表 docs/errata.md)。{now}"),
+                "を用いる (ページ末尾の正誤表)。{now}"),
     "p_c_2-1_now": ("At the current b/a = {ba} kg²: v = {v} s/m², w = {w} s²/m².",
                     "現在の b/a = {ba} kg² では v = {v} s/m²、w = {w} s²/m²。"),
     "p_c_3-1": ("{eq} As b/a grows the poles leave the passive pair; Im λ₁ rises while R₁ < "
@@ -354,10 +360,10 @@ _PAPER: dict[str, tuple[str, str]] = {
                      "ζ ≥ 1 では b/a = 0 から特性根は実数。"),
     "p_c_3-2": ("{eq} κ₁ over the b/a range 1…10¹⁰ kg² for m = {m} kg; f_q does not depend on ζ. "
                 "The printed last form of (3·9) has 1 − 1/κ₁ for 1 − 1/(1 + κ₁) "
-                "(docs/errata.md). {now}",
+                "(errata at the foot of the page). {now}",
                 "{eq} κ₁ の範囲は m = {m} kg で b/a = 1…10¹⁰ kg² に対応する。f_q は ζ "
                 "によらない。印刷された (3·9) の最後の形は 1 − 1/(1 + κ₁) が 1 − 1/κ₁ "
-                "となっている (正誤表 docs/errata.md)。{now}"),
+                "となっている (ページ末尾の正誤表)。{now}"),
     "p_c_3-2_now": ("At the current b/a: κ₁ = {k1}, f_q = {fq} Hz, ζ_q = {zq}.",
                     "現在の b/a では κ₁ = {k1}、f_q = {fq} Hz、ζ_q = {zq}。"),
     "p_c_3-3": ("{eq} f_dq is 0 from the critical b/a on (ζ_q ≥ 1). {now}",
@@ -387,18 +393,18 @@ _PAPER: dict[str, tuple[str, str]] = {
                 "with ζ. At the current ζ = {zeta}: κ₂ = {k2}, ζ_q = {zq}.",
                 "{eq} κ₁ = {k1} と f_q = {fq} Hz は ζ によらない。ζ と共に κ₂ は減少し、ζ_q "
                 "は増加する。現在の ζ = {zeta} では κ₂ = {k2}、ζ_q = {zq}。"),
-    "p_c_4": ("{eq} The third term's factor is (π/τ)², not π/τ (docs/errata.md). Table 4-1: b/a "
-              "= {ba} kg², f_in = {f_in} Hz (τ = {tau} s), with the current m = {m} kg, f_n = "
-              "{f_n} Hz, ζ = {zeta}, Z = {Z} N. Peak |ẋ₂|: {pc} m/s² with the regulator, {pu} "
-              "m/s² uncontrolled.",
-              "{eq} 第三項の係数は π/τ ではなく (π/τ)² (正誤表 docs/errata.md)。表4-1 の b/a = "
+    "p_c_4": ("{eq} The third term's factor is (π/τ)², not π/τ (errata at the foot of the "
+              "page). Table 4-1: b/a = {ba} kg², f_in = {f_in} Hz (τ = {tau} s), with the "
+              "current m = {m} kg, f_n = {f_n} Hz, ζ = {zeta}, Z = {Z} N. Peak |ẋ₂|: {pc} "
+              "m/s² with the regulator, {pu} m/s² uncontrolled.",
+              "{eq} 第三項の係数は π/τ ではなく (π/τ)² (ページ末尾の正誤表)。表4-1 の b/a = "
               "{ba} kg²、f_in = {f_in} Hz (τ = {tau} s) に、現在の m = {m} kg、f_n = {f_n} Hz、ζ "
               "= {zeta}、Z = {Z} N を用いる。|ẋ₂| の最大値はレギュレータ付きで {pc} m/s²、"
               "制御なしで {pu} m/s²。"),
-    "p_c_4_off": (" Table 4-1 prints b/a = 0 for Fig. 4-5, so both curves coincide "
-                  "(docs/errata.md).",
+    "p_c_4_off": (" Table 4-1 prints b/a = 0 for Fig. 4-5, so both curves coincide (left as "
+                  "printed).",
                   "表4-1 では図4-5 の b/a が 0 と印刷されているため、二本の曲線は一致する "
-                  "(正誤表 docs/errata.md)。"),
+                  "(印刷どおり)。"),
     "p_c_off": ("The regulator is off (b/a = 0).", "レギュレータはオフ (b/a = 0)。"),
     # columns
     "p_col_regulated": ("ẋ₂ with regulator [m/s²]", "ẋ₂ レギュレータ付き [m/s²]"),

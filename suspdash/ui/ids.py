@@ -67,3 +67,7 @@ PRESENT_BUTTON = "present-button"
 MORE_CONTROLS = "more-controls"      # presentation mode: the other sliders, one tap away
 CONTROLS = "controls"
 BA_CONTROL = "control-ba"
+
+# the errata, at the foot of every view
+ERRATA = "errata"                    # the <details> element (also the link's #errata)
+ERRATA_LIST = "errata-list"          # its list, rewritten in the language shown

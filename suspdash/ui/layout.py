@@ -6,6 +6,7 @@ from dash import dcc, html
 
 from . import ids
 from .design import DESIGN_DEFAULTS, FORMS
+from .equations import errata_lines
 from .figures import accel_base, kappa_base, locus_base
 from .i18n import LANG_NAMES, tr
 from .urlstate import BY_NAME, PRESETS, defaults, format_number
@@ -239,6 +240,20 @@ def wk_options(lang: str) -> list[dict]:
     return [{"label": tr(lang, "d_wk"), "value": "on"}]
 
 
+def errata_items(lang: str) -> list[html.Li]:
+    """The errata list's items in ``lang`` (the language callback rewrites them)."""
+    return [html.Li(line) for line in errata_lines(lang)]
+
+
+def _errata() -> html.Details:
+    """Every misprint of the paper, closed until asked for: what the captions cite."""
+    return html.Details(id=ids.ERRATA, className="errata", children=[
+        html.Summary(text("errata_title")),
+        html.P(text("errata_intro")),
+        html.Ul(id=ids.ERRATA_LIST, className="errata-list", children=errata_items("en")),
+    ])
+
+
 def build_layout() -> html.Div:
     """The page: controls on the left; live plots, paper figures and equations in tabs."""
     # mobile_breakpoint=0: the tabs stay in one row on a phone (stacked they fill a screen)
@@ -275,5 +290,5 @@ def build_layout() -> html.Div:
         html.Div(id=ids.MESSAGE, className="message", role="alert", **{"aria-live": "polite"}),
         html.Main(className="layout", children=[_controls(), html.Div(className="views",
                                                                       children=[tabs])]),
-        html.Footer(className="footer", children=[text("footer")]),
+        html.Footer(className="footer", children=[text("footer"), _errata()]),
     ])
