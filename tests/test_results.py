@@ -34,6 +34,13 @@ LIVE = {"regulate": 2, "response_grid": 1, "half_sine_response": 2, "response_me
 PAPER = {"regulate": 6 + 4, "critical_ba": 1, "regulate_zeta": 1, "response_grid": 6,
          "half_sine_response": 9, "response_metrics": 9}
 EQUATIONS = {"regulate": 3, "critical_ba": 1}
+#: The Design tab at b/a > 0: the chosen cost over the sweep and at b/a, the paper's
+#: regulator (sweep, b/a) and the passive one, the chosen loop's decay window, three
+#: responses with their comfort and metrics, three frequency responses, the pulse's
+#: spectrum and Wk.
+DESIGN = {"lq_regulate": 2, "regulate": 3, "closed_loop": 1, "gain_response": 1,
+          "half_sine_response": 2, "comfort_metrics": 3, "response_metrics": 3,
+          "acceleration_response": 3, "half_sine_spectrum": 1, "wk_response": 1}
 
 
 def _key(value):
@@ -101,8 +108,9 @@ def test_each_tab_runs_its_part_once(calls):
     _no_repeats(calls)
 
 
-@pytest.mark.parametrize(("kind", "parts"), [("csv", (LIVE, PAPER)), ("json", (LIVE, PAPER)),
-                                             ("html", (LIVE, PAPER, EQUATIONS))])
+@pytest.mark.parametrize(("kind", "parts"), [("csv", (LIVE, DESIGN, PAPER)),
+                                             ("json", (LIVE, DESIGN, PAPER)),
+                                             ("html", (LIVE, DESIGN, PAPER, EQUATIONS))])
 def test_one_export_runs_the_core_once_per_result_it_needs(calls, kind, parts):
     name, content, _ = export_file(kind, Bundle.of(defaults()))
     assert content and name.endswith({"csv": ".zip", "json": ".json", "html": ".html"}[kind])

@@ -11,6 +11,7 @@ import base64
 import json
 import math
 from dataclasses import dataclass, field
+from urllib.parse import urlsplit
 
 from dash import (
     ALL,
@@ -471,10 +472,15 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
             "controls": controls}
 
 
-def export_download(kind: str, data) -> dict:
-    """The file of one export button, as dcc.Download data."""
+def export_download(kind: str, data, href=None) -> dict:
+    """The file of one export button, as dcc.Download data: the state in the view store,
+    with the Design settings of the page's link ``href`` (which the file's own link
+    reopens)."""
     params, lang = params_from_store(data)
-    name, content, mime = export_file(kind, Bundle.of(params), lang)
+    href = href if isinstance(href, str) else None
+    design, _ = parse_design(Search("?" + urlsplit(href).query if href else ""))
+    name, content, mime = export_file(kind, Bundle.of(params, DesignSettings.of(design)), lang,
+                                      href)
     return {"content": base64.b64encode(content).decode("ascii"), "filename": name,
             "type": mime, "base64": True}
 
@@ -542,12 +548,13 @@ def _register_tabs(app) -> None:
 
     @app.callback(Output(ids.DOWNLOAD, "data"),
                   Input({"type": ids.EXPORT, "index": ALL}, "n_clicks"),
-                  State(ids.VIEW_STORE, "data"), prevent_initial_call=True)
-    def on_export(clicks, data):
+                  State(ids.VIEW_STORE, "data"), State(ids.URL, "href"),
+                  prevent_initial_call=True)
+    def on_export(clicks, data, href):
         fired = callback_context.triggered_id
         if not isinstance(fired, dict) or not any(clicks):
             raise PreventUpdate
-        return export_download(fired.get("index"), data)
+        return export_download(fired.get("index"), data, href)
 
 
 def _register_clientside(app) -> None:

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 _SUP = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
@@ -23,6 +25,22 @@ def fmt(x: float, digits: int = 4) -> str:
         mant, exp = mant / 10, exp + 1
     text = f"{mant:.{digits - 1}f}".rstrip("0").rstrip(".")
     return f"{text}×10{str(exp).translate(_SUP)}".replace("-", "−")
+
+
+def fmt_exact(x: float) -> str:
+    """:func:`fmt`'s notation with every digit kept: the shortest text that reads back as
+    the same float, powers of ten as 1.0232929922807537×10⁵ (an export's header states
+    its parameters this way; its values stay machine-readable)."""
+    x = float(x)
+    if not math.isfinite(x) or x == 0:
+        return fmt(x)
+    exp = math.floor(math.log10(abs(x)))
+    if -3 <= exp < 5:
+        text = np.format_float_positional(x, unique=True, trim="-")
+    else:
+        mant, e = np.format_float_scientific(x, unique=True, trim="-").split("e")
+        text = f"{mant}×10{str(int(e)).translate(_SUP)}"
+    return text.replace("-", "−")
 
 
 def fmt_pole(z: complex) -> str:

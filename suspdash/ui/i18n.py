@@ -235,6 +235,10 @@ _LIVE: dict[str, tuple[str, str]] = {
                   "a_w は T での実効値であり、パルスに対しては区間を長くすると 1/√T で小さく"
                   "なる。VDV = (∫a_w⁴dt)^¼ は振動が収まると増えなくなるため区間によらない。"
                   "衝撃に対する規格の評価量である (ISO 2631-1, 6.3.2)。"),
+    "d_ro_file": ("Regulators and their comfort (ISO 2631-1)",
+                  "レギュレータとその乗り心地 (ISO 2631-1)"),
+    "d_regulator": ("regulator", "レギュレータ"),
+    "report_link": ("This state in the dashboard:", "この状態をダッシュボードで開く:"),
     "d_crest": ("crest factor", "波高率"),
     "d_band": ("ISO 2631-1 comfort reaction", "ISO 2631-1 の快適性の目安"),
     # the Design tab's text alternatives (describe.py)
@@ -280,6 +284,9 @@ _PAPER: dict[str, tuple[str, str]] = {
     "p_t_3-6": ("ζ_q of the undamped system, ζ = 0 (3·12)", "非減衰系 (ζ = 0) の ζ_q (3·12)"),
     "p_t_3-7": ("κ₂, ζ_q against ζ at b/a = {ba} kg² (3·3), (3·9)",
                 "b/a = {ba} kg² での ζ に対する κ₂, ζ_q (3·3), (3·9)"),
+    "p_t_3-6_file": ("ζ_q of the undamped system (3·12)", "非減衰系の ζ_q (3·12)"),
+    "p_t_3-7_file": ("κ₂, ζ_q against ζ (3·3), (3·9)", "ζ に対する κ₂, ζ_q (3·3), (3·9)"),
+    "p_t_4_file": ("Acceleration ẋ₂ (4·3)", "ばね上加速度 ẋ₂ (4·3)"),
     "p_t_4": ("Acceleration ẋ₂: b/a = {ba} kg², f_in = {f_in} Hz (4·3)",
               "ばね上加速度 ẋ₂: b/a = {ba} kg², f_in = {f_in} Hz (4·3)"),
     # axes
