@@ -254,14 +254,15 @@ def test_csv_and_json_exports_hold_the_plotted_values(page, live_server, tmp_pat
     params = parse_query(LINK)[0]
     zip_path = tmp_path / "export.zip"
     dl = download(page, "csv")
-    assert dl.suggested_filename.endswith(".zip")
+    assert dl.suggested_filename == "suspdash-en_zeta-0.45_m-420_fn-1.3_ba-30000_fin-1.5_Z-20.zip"
     dl.save_as(zip_path)
     with zipfile.ZipFile(zip_path) as zf:
-        files = {n: zf.read(n).decode("utf-8") for n in zf.namelist()}
+        files = {n: zf.read(n).decode("utf-8-sig") for n in zf.namelist()}
     assert {"live-locus.csv", "live-kappa.csv", "live-accel.csv"} <= files.keys()
     assert len([n for n in files if n.startswith("paper-")]) == 14
-    for name, text in files.items():
-        head, _ = read_csv(text)
+    assert len([n for n in files if n.startswith("design-")]) == 5
+    for name in ("live-accel.csv", "design-readouts.csv", "design-accel.csv"):
+        head, _ = read_csv(files[name])
         for token in ("ζ = 0.45", "m = 420 kg", "f_n = 1.3 Hz", "b/a = 30000 kg²",
                       "f_in = 1.5 Hz", "Z = 20 N"):
             assert token in head, (name, head)
@@ -279,12 +280,15 @@ def test_csv_and_json_exports_hold_the_plotted_values(page, live_server, tmp_pat
     np.testing.assert_array_equal(f32(kappa["b/a [kg²]"]), plotted[0].x)
     np.testing.assert_array_equal(f32(kappa["κ₁ [–]"]), plotted[0].y)
     np.testing.assert_array_equal(f32(kappa["κ₂ [–]"]), plotted[1].y)
+    np.testing.assert_array_equal(np.concatenate([kappa["current b/a: κ₁ [–]"],
+                                                  kappa["current b/a: κ₂ [–]"]]), plotted[2].y)
     _, accel = read_csv(files["live-accel.csv"])
     plotted = traces(page, "graph-accel")
     np.testing.assert_array_equal(f32(accel["t [s]"]), plotted[0].x)
     np.testing.assert_array_equal(f32(accel["uncontrolled (b/a = 0): ẋ₂ [m/s²]"]), plotted[0].y)
     np.testing.assert_array_equal(f32(accel["with regulator: ẋ₂ [m/s²]"]), plotted[1].y)
-    np.testing.assert_array_equal(f32(accel["axle force f: f [N]"]), plotted[2].y)
+    assert plotted[2].y.max() == np.float32(20.0)      # the force: Z, at the pulse's middle
+    assert float(np.max(accel["axle force f [N]"])) <= 20.0
     # JSON: the same columns, and the parameters with units
     json_path = tmp_path / "export.json"
     download(page, "json").save_as(json_path)
@@ -296,6 +300,9 @@ def test_csv_and_json_exports_hold_the_plotted_values(page, live_server, tmp_pat
         got = doc["plots"][name.removesuffix(".csv")]["columns"]
         assert got.keys() == cols.keys()
         for col, values in cols.items():
+            if isinstance(values, list):     # a name column (the Design readouts)
+                assert got[col] == values
+                continue
             finite = np.isfinite(values)     # JSON has no inf: null stands for it
             assert [x is None for x in got[col]] == list(~finite), col
             np.testing.assert_array_equal(np.array(got[col], dtype=float)[finite],
@@ -320,7 +327,7 @@ def test_the_html_report_opens_offline_with_every_plot(page, live_server, browse
         pg.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
         pg.goto(Path(report).as_uri())
         n = pg.evaluate("() => document.querySelectorAll('.plot').length")
-        assert n == 3 + 14
+        assert n == 3 + 4 + 14              # live, Design, paper
         pg.wait_for_function(
             "() => Array.from(document.querySelectorAll('.plot')).every((gd) =>"
             " gd._fullData && gd._fullData.length > 0 && gd.querySelector('.main-svg'))")

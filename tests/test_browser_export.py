@@ -1,0 +1,183 @@
+"""Exports and notation in headless Chromium: the report's link reopens the same state, the
+downloads carry the Design tab and its settings from the link, the errata open from the
+footer in both languages, and no visible text writes ẍ₂ or m/s^1.75."""
+
+from __future__ import annotations
+
+import json
+import re
+import zipfile
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import pytest
+from playwright.sync_api import expect
+
+from suspdash.ui.equations import ERRATA, errata_lines
+from suspdash.ui.export import read_csv
+from suspdash.ui.i18n import tr
+from suspdash.ui.urlstate import parse_design, parse_query
+from tests.browser import (
+    assert_console_clean,
+    recorded_page,
+    search,
+    slider_value,
+    wait_for_drawn,
+    wait_for_first_render,
+    wait_for_idle,
+)
+from tests.test_browser_classroom import (
+    PAPER_OR_EQUATIONS_SHOWN_JS,
+    download,
+    visible_text,
+)
+
+pytestmark = [pytest.mark.browser]
+
+#: A state with Design settings away from their defaults, a b/a off the slider's grid
+#: and the Design tab shown.
+STATE = ("?zeta=0.45&m=420&fn=1.3&ba=30000&fin=1.5&Z=20&view=design&cost=stroke&sigma=2"
+         "&zmin=0.6&ts=3&wk=0")
+DESIGN_GRAPHS = ("graph-design-locus", "graph-design-accel", "graph-design-weighted",
+                 "graph-design-frequency")
+SLIDERS = {"zeta": "slider-zeta", "m": "slider-m", "f_n": "slider-fn", "f_in": "slider-fin"}
+
+
+def open_state(pg, base: str, query: str) -> None:
+    pg.goto(base + "/" + query)
+    wait_for_drawn(pg, DESIGN_GRAPHS)       # the Design tab: the live plots are not shown
+
+
+def shown_state(pg) -> dict:
+    """What the page shows: the sliders, Z, the Design controls and the link."""
+    return {
+        **{name: slider_value(pg, sid) for name, sid in SLIDERS.items()},
+        "ba_exponent": slider_value(pg, "slider-ba"),
+        "Z": pg.locator("#input-Z").input_value(),
+        "form": pg.locator("#design-form input:checked").get_attribute("value"),
+        "sigma": slider_value(pg, "slider-stroke"),
+        "zeta_min": pg.locator("#input-zeta-min").input_value(),
+        "t_s": pg.locator("#input-ts").input_value(),
+        "wk": pg.locator("#check-wk input").is_checked(),
+        "search": search(pg),
+    }
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_the_reports_link_reopens_the_same_state(page, live_server, browser_context, tmp_path,
+                                                 lang):
+    query = STATE + ("&lang=ja" if lang == "ja" else "")
+    open_state(page, live_server, query)
+    before = shown_state(page)
+    dl = download(page, "html")
+    assert dl.suggested_filename == (f"suspdash-{lang}_zeta-0.45_m-420_fn-1.3_ba-30000_fin-1.5"
+                                     "_Z-20.html")
+    report = tmp_path / "report.html"
+    dl.save_as(report)
+    assert_console_clean(page)
+    with recorded_page(browser_context) as pg:
+        pg.goto(Path(report).as_uri())
+        link = pg.locator("a#state-link")
+        href = link.get_attribute("href")
+        assert link.inner_text() == href
+        assert href.startswith(live_server + "/?")          # the page's own address
+        # the report holds the Design tab with its settings (σ = 2 of the stroke cost)
+        expect(pg.locator("#design-readout")).to_contain_text(tr(lang, "d_vdv"))
+        link.click()
+        pg.wait_for_url(live_server + "/?*")
+        wait_for_drawn(pg, DESIGN_GRAPHS)
+        wait_for_idle(pg)
+        after = shown_state(pg)
+        assert after == before, (before, after)
+        assert urlsplit(pg.url).query == urlsplit(href).query
+        assert parse_query(after["search"])[0] == parse_query(query)[0]
+        assert parse_design(after["search"])[0] == parse_design(query)[0]
+        expect(pg.locator("html")).to_have_attribute("lang", lang)
+        assert_console_clean(pg)     # the report's page, then the app it opened
+
+
+def test_csv_and_json_carry_the_design_tab_with_the_links_settings(page, live_server,
+                                                                   tmp_path):
+    open_state(page, live_server, STATE)
+    zip_path = tmp_path / "export.zip"
+    dl = download(page, "csv")
+    assert dl.suggested_filename.startswith("suspdash-en_")
+    dl.save_as(zip_path)
+    with zipfile.ZipFile(zip_path) as zf:
+        raw = {n: zf.read(n) for n in zf.namelist()}
+    assert all(b.startswith(b"\xef\xbb\xbf") for b in raw.values())
+    files = {n: b.decode("utf-8-sig") for n, b in raw.items()}
+    for name in ("design-locus", "design-accel", "design-weighted", "design-frequency",
+                 "design-readouts"):
+        head, cols = read_csv(files[name + ".csv"])
+        assert "σ = 2" in head and tr("en", "d_form_stroke") in head, (name, head)
+        assert cols, name
+    head, cols = read_csv(files["design-locus.csv"])
+    assert "ζ_min = 0.6" in head and "T_s = 3 s" in head
+    _, freq = read_csv(files["design-frequency.csv"])
+    assert "|Wk| [–]" not in freq                          # wk=0: not drawn, not exported
+    # the readouts, as the page shows them: VDV of the chosen regulator
+    _, ro = read_csv(files["design-readouts.csv"])
+    vdv_row = page.evaluate("""() => Array.from(document.querySelectorAll(
+        '#design-readouts tr')).find((tr) => tr.querySelector('th')
+        && tr.querySelector('th').innerText.startsWith('VDV'))
+        .querySelector('td').innerText""")
+    from suspdash.ui.format import fmt
+    assert fmt(float(ro["VDV over T (for shocks) [m/s¹·⁷⁵]"][0])) == vdv_row
+    json_path = tmp_path / "export.json"
+    download(page, "json").save_as(json_path)
+    doc = json.loads(json_path.read_text(encoding="utf-8"))
+    assert doc["design settings"] == {"form": "stroke", "sigma": 2.0, "zeta_min": 0.6,
+                                      "t_s [s]": 3.0, "wk": False}
+    assert doc["link"] == live_server + "/" + STATE
+    assert list(doc["plots"]["design-readouts"]["columns"]) == list(ro)
+    assert_console_clean(page)
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_the_errata_open_from_the_footer(page, live_server, lang):
+    page.goto(live_server + "/?view=paper" + ("&lang=ja" if lang == "ja" else ""))
+    page.wait_for_function(PAPER_OR_EQUATIONS_SHOWN_JS, arg="tab_paper")
+    wait_for_idle(page)
+    summary = page.locator("#errata summary")
+    expect(summary).to_have_text(tr(lang, "errata_title"))
+    # the captions cite the errata on the page, not a repository path
+    caption = page.locator("#graph-paper-4-2-caption")
+    expect(caption).to_contain_text(
+        "errata at the foot of the page" if lang == "en" else "ページ末尾の正誤表")
+    assert "docs/" not in page.inner_text("body")
+    items = page.locator("#errata-list li")
+    assert not items.first.is_visible()                   # closed until asked for
+    summary.scroll_into_view_if_needed()
+    summary.click()
+    expect(items.first).to_be_visible()
+    expect(items).to_have_count(len(ERRATA))
+    assert items.all_inner_texts() == errata_lines(lang)
+    expect(page.locator("#errata")).to_contain_text(tr(lang, "errata_intro"))
+    assert_console_clean(page)
+
+
+JERK_OR_CARET = re.compile(r"ẍ|s\^1\.75")
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_no_visible_text_writes_jerk_for_acceleration_or_a_caret_in_the_vdv_unit(
+        page, live_server, lang):
+    suffix = "&lang=ja" if lang == "ja" else ""
+    seen = []
+    for view, tab in (("live", None), ("paper", "tab_paper"), ("equations", "tab_equations"),
+                      ("design", "tab_design")):
+        page.goto(live_server + f"/?view={view}{suffix}")
+        if tab:
+            page.wait_for_function(PAPER_OR_EQUATIONS_SHOWN_JS, arg=tab)
+        else:
+            wait_for_first_render(page)
+        wait_for_idle(page)
+        page.locator("#errata summary").click()           # the errata too
+        texts = visible_text(page)
+        bad = [t for t in texts if JERK_OR_CARET.search(t)]
+        assert not bad, (view, bad)
+        seen += texts
+    joined = " ".join(seen)
+    assert "|ẋ₂/f|" in joined and "m/s¹·⁷⁵" in joined     # the Design tab's, as written
+    assert_console_clean(page)
