@@ -123,7 +123,7 @@ def test_csv_and_json_carry_the_design_tab_with_the_links_settings(page, live_se
         && tr.querySelector('th').innerText.startsWith('VDV'))
         .querySelector('td').innerText""")
     from suspdash.ui.format import fmt
-    assert fmt(float(ro["VDV over T (for shocks) [m/s¹·⁷⁵]"][0])) == vdv_row
+    assert fmt(float(ro["VDV over T [m/s¹·⁷⁵]"][0])) == vdv_row
     json_path = tmp_path / "export.json"
     download(page, "json").save_as(json_path)
     doc = json.loads(json_path.read_text(encoding="utf-8"))

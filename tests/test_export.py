@@ -339,8 +339,8 @@ def test_the_design_tables_hold_the_cores_numbers(params, settings):
     assert c["k₁ [N/m]"][1] == float(sd.regulate(s, params["ba"]).k1)
     assert c["k₁ [N/m]"][2] == 0.0
     assert c["T [s]"].tolist() == [float(t[-1] - t[0])] * 3
-    assert c["a_w over T (ISO 2631-1) [m/s²]"][0] == cm.a_w
-    assert c["VDV over T (for shocks) [m/s¹·⁷⁵]"][0] == cm.vdv
+    assert c["a_w over T [m/s²]"][0] == cm.a_w
+    assert c["VDV over T [m/s¹·⁷⁵]"][0] == cm.vdv
     assert c["MTVV (1 s) [m/s²]"][0] == cm.mtvv
     metrics = sd.response_metrics(resp, ba=params["ba"])
     assert c["stroke, peak |x₁| [m]"][0] == metrics.peak_stroke

@@ -413,7 +413,8 @@ REPORT_CSS = """
 body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,sans-serif;color:#1a1a1a;
 max-width:1100px;margin:0 auto;padding:12px}
 h1{font-size:1.4rem}h2{font-size:1.15rem;margin-top:1.6em}
-table{border-collapse:collapse;font-variant-numeric:tabular-nums;margin:6px 0 14px}
+table{border-collapse:collapse;font-variant-numeric:tabular-nums;margin:6px 0 14px;
+display:block;max-width:100%;overflow-x:auto}
 th,td{padding:3px 10px 3px 0;border-bottom:1px solid #eee;text-align:right}
 th[scope=row],caption{text-align:left}caption{font-weight:700}
 .plot{height:420px;border:1px solid #ddd;border-radius:6px;margin:8px 0}

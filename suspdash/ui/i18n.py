@@ -222,12 +222,12 @@ _LIVE: dict[str, tuple[str, str]] = {
     "d_spectrum": ("half-sine spectrum |F| (right axis)", "正弦半波のスペクトル |F| (右軸)"),
     "d_settle_note": ("T_s = {ts} s: Re λ = {re} 1/s", "T_s = {ts} s: Re λ = {re} 1/s"),
     "d_zeta_note": ("shaded: ζ < {z} or too slow", "網掛け: ζ < {z} または遅すぎる"),
-    "d_ro_caption": ("Regulators at b/a = {ba} kg², and comfort over T = {T} s from the "
-                     "pulse's onset (the plotted window)",
+    "d_ro_caption": ("Regulators at b/a = {ba} kg², and comfort (ISO 2631-1) over T = {T} s "
+                     "from the pulse's onset (the plotted window)",
                      "b/a = {ba} kg² のレギュレータと、パルス開始から T = {T} s (表示区間) "
-                     "の乗り心地"),
-    "d_aw": ("a_w over T (ISO 2631-1)", "T での a_w (ISO 2631-1)"),
-    "d_vdv": ("VDV over T (for shocks)", "T での VDV (衝撃の評価)"),
+                     "の乗り心地 (ISO 2631-1)"),
+    "d_aw": ("a_w over T", "T での a_w"),
+    "d_vdv": ("VDV over T", "T での VDV"),
     "d_ro_note": ("a_w is an RMS over T: for a pulse it falls as 1/√T when the window grows. "
                   "VDV = (∫a_w⁴dt)^¼ stops growing once the motion has died out, so it does "
                   "not depend on the window: the standard's measure for shocks (ISO 2631-1, "
