@@ -514,3 +514,10 @@ def test_a_denormal_Z_is_drawn_not_a_crash():
     store = first_render()["store"]
     out = update("input-Z.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 5e-324, ["on"], store)
     assert out["store"]["params"]["Z"] == 5e-324 and "4.941×10⁻³²⁴" in out["alt"]["accel"]
+
+
+def test_the_page_address_is_the_opened_one_with_the_current_link():
+    from suspdash.ui.callbacks import page_href
+    assert page_href("http://h:1/app/?m=500#x", "?m=600&lang=ja") == "http://h:1/app/?m=600&lang=ja"
+    assert page_href("http://h/?m=5", None) == "http://h/?m=5"
+    assert page_href(None, "?m=6") is None

@@ -16,6 +16,7 @@ import base64
 import json
 import math
 from dataclasses import dataclass, field
+from urllib.parse import urlsplit, urlunsplit
 
 from dash import (
     ALL,
@@ -48,6 +49,7 @@ from .figures import (
 )
 from .i18n import LANGS, tr
 from .layout import (
+    errata_items,
     form_options,
     preset_label,
     preset_title,
@@ -405,14 +407,14 @@ def _preset_name(trigger: str) -> str:
 def translate(lang: str, keys: list[str], presets: list[str]) -> dict:
     """The language callback's outputs, by name: every translatable span, the preset
     buttons' labels and tooltips, the tab labels, and the option labels of the toggle,
-    the sweep speed, the cost formulation and the Wk check box."""
+    the sweep speed, the cost formulation and the Wk check box, and the errata list."""
     return {"texts": [tr(lang, k) for k in keys],
             "preset_labels": [preset_label(n, lang) for n in presets],
             "preset_titles": [preset_title(n, lang) for n in presets],
             "tabs": {v: tr(lang, "tab_" + v) for v in ("live", *TAB_VIEWS)},
             "toggle": toggle_options(lang), "speed": speed_options(lang),
             "form": form_options(lang), "wk": wk_options(lang),
-            "present_title": tr(lang, "present_title")}
+            "present_title": tr(lang, "present_title"), "errata": errata_items(lang)}
 
 
 def params_from_store(data) -> tuple[dict, str]:
@@ -487,12 +489,28 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
             "controls": controls}
 
 
-def export_download(kind: str, data) -> dict:
-    """The file of one export button, as dcc.Download data."""
+def export_download(kind: str, data, href=None) -> dict:
+    """The file of one export button, as dcc.Download data: the state in the view store,
+    with the Design settings of the page's link ``href`` (which the file's own link
+    reopens)."""
     params, lang = params_from_store(data)
-    name, content, mime = export_file(kind, Bundle.of(params), lang)
+    href = href if isinstance(href, str) else None
+    design, _ = parse_design(Search("?" + urlsplit(href).query if href else ""))
+    name, content, mime = export_file(kind, Bundle.of(params, DesignSettings.of(design)), lang,
+                                      href)
     return {"content": base64.b64encode(content).decode("ascii"), "filename": name,
             "type": mime, "base64": True}
+
+
+def page_href(opened_href, link) -> str | None:
+    """The page's address now: the one it was opened with (dcc.Location's href, which
+    the steps do not update) with the link store's query."""
+    if not isinstance(opened_href, str):
+        return None
+    if not isinstance(link, str) or not link.startswith("?"):
+        return opened_href
+    parts = urlsplit(opened_href)
+    return urlunsplit((parts.scheme, parts.netloc, parts.path, link[1:], ""))
 
 
 #: The main callback's states, by name.
@@ -531,6 +549,7 @@ def _register_language(app) -> None:
         "speed": Output(ids.SWEEP_SPEED, "options"),
         "form": Output(ids.DESIGN_FORM, "options"), "wk": Output(ids.CHECK_WK, "options"),
         "present_title": Output(ids.PRESENT_BUTTON, "title"),
+        "errata": Output(ids.ERRATA_LIST, "children"),
     }
 
     @app.callback(output=output, inputs={"lang": Input(ids.LANG_SWITCH, "value")},
@@ -573,12 +592,13 @@ def _register_tabs(app) -> None:
 
     @app.callback(Output(ids.DOWNLOAD, "data"),
                   Input({"type": ids.EXPORT, "index": ALL}, "n_clicks"),
-                  State(ids.VIEW_STORE, "data"), prevent_initial_call=True)
-    def on_export(clicks, data):
+                  State(ids.VIEW_STORE, "data"), State(ids.URL, "href"),
+                  State(ids.LINK, "data"), prevent_initial_call=True)
+    def on_export(clicks, data, href, link):
         fired = callback_context.triggered_id
         if not isinstance(fired, dict) or not any(clicks):
             raise PreventUpdate
-        return export_download(fired.get("index"), data)
+        return export_download(fired.get("index"), data, page_href(href, link))
 
 
 def _register_clientside(app) -> None:
