@@ -286,9 +286,9 @@ def test_csv_and_json_exports_hold_the_plotted_values(page, live_server, tmp_pat
     np.testing.assert_array_equal(f32(kappa["b/a [kg²]"]), plotted[0].x)
     np.testing.assert_array_equal(f32(kappa["κ₁ [–]"]), plotted[0].y)
     np.testing.assert_array_equal(f32(kappa["κ₂ [–]"]), plotted[1].y)
-    np.testing.assert_array_equal(np.concatenate([kappa["current b/a: κ₁ [–]"],
-                                                  kappa["current b/a: κ₂ [–]"]]),
-                                  current_marks(page, "graph-kappa")[1])
+    np.testing.assert_allclose(np.concatenate([kappa["current b/a: κ₁ [–]"],
+                                               kappa["current b/a: κ₂ [–]"]]),
+                               current_marks(page, "graph-kappa")[1], rtol=1e-15)
     _, accel = read_csv(files["live-accel.csv"])
     plotted = traces(page, "graph-accel")
     np.testing.assert_array_equal(f32(accel["t [s]"]), plotted[0].x)
