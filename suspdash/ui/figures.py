@@ -42,6 +42,14 @@ __all__ = ["LOG_SWEEP", "SWEEP_BA", "accel_base", "accel_updates", "apply_update
 
 LOG_SWEEP = np.log10(SWEEP_BA)
 
+def live_axis(title: str, **extra) -> dict:
+    """An axis of a live plot, its tick labels drawn as they are: by default Plotly
+    measures every tick label on each redraw to hide those past the graph's edge (the
+    margins hold them here)."""
+    return axis(title, ticklabeloverflow="allow", **extra)
+
+
+
 
 # -- 1. pole locus ---------------------------------------------------------------------------
 
@@ -112,8 +120,8 @@ def locus_base(lang: str = "en") -> dict:
             tr(lang, "locus_title"),
             # "domain": the aspect is kept by the plot's size, not by rewriting the
             # ranges (which made Plotly redraw the axes on every step)
-            xaxis=axis("Re λ [rad/s]", constrain="domain"),
-            yaxis=axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1, constrain="domain"),
+            xaxis=live_axis("Re λ [rad/s]", constrain="domain"),
+            yaxis=live_axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1, constrain="domain"),
             shapes=[], annotations=[],
         ),
     }
@@ -233,9 +241,9 @@ def kappa_base(lang: str = "en") -> dict:
         ],
         "layout": layout(
             tr(lang, "kappa_title"),
-            xaxis=axis("b/a [kg²]", type="log", exponentformat="power", dtick=2,
+            xaxis=live_axis("b/a [kg²]", type="log", exponentformat="power", dtick=2,
                         range=[0, 10]),
-            yaxis=axis("κ [–]", type="log", exponentformat="power"),
+            yaxis=live_axis("κ [–]", type="log", exponentformat="power"),
             shapes=[], annotations=[],
         ),
     }
@@ -299,9 +307,9 @@ def accel_base(lang: str = "en") -> dict:
         ],
         "layout": layout(
             tr(lang, "accel_title"),
-            xaxis=axis("t [s]", anchor="y2"),
-            yaxis=axis("ẋ₂ [m/s²]", domain=[0.3, 1.0]),
-            yaxis2=axis("f [N]", domain=[0.0, 0.2], nticks=3),   # a short panel
+            xaxis=live_axis("t [s]", anchor="y2"),
+            yaxis=live_axis("ẋ₂ [m/s²]", domain=[0.3, 1.0]),
+            yaxis2=live_axis("f [N]", domain=[0.0, 0.2], nticks=3),   # a short panel
             hovermode="x unified",
         ),
     }
