@@ -59,9 +59,10 @@ LOCUS_HOVER = ("b/a = %{text} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s"
                "<br>f_q = %{customdata[0]:.4g} Hz<br>ζ_q = %{customdata[1]:.4g}<extra></extra>")
 
 
-#: Every MARK_EVERY-th sweep point carries a coloured marker: 800 individually coloured
-#: SVG markers cost Plotly ~30 ms per redraw, 80 cost ~5 ms; the lines carry every point.
-MARK_EVERY = 10
+#: Every MARK_EVERY-th sweep point carries a coloured marker, two a decade per branch:
+#: each individually coloured SVG marker costs a redraw ~0.1 ms (800 took ~30 ms, 80
+#: ~10 ms of a ζ step here); the lines carry every point.
+MARK_EVERY = 20
 MARKED = np.arange(0, SWEEP_BA.size, MARK_EVERY)
 #: Marker colour by log₁₀ b/a: Plotly3 (blue, violet, pink) up to 0.9 of the scale, its
 #: lightness rising 23 → 83 (CIELAB L*) with and without a colour-vision deficiency, and
