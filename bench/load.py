@@ -73,50 +73,28 @@ Run::
 from __future__ import annotations
 
 import argparse
-import http.client
-import json
 import os
-import random
 import re
 import signal
 import subprocess
 import sys
 import threading
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # this checkout's suspdash
 
 from suspdash.testing import HarnessError
-from suspdash.testing.dash_client import (
-    CHROMIUM_UA,
-    UNSET,
-    KeepAlive,
-    Page,
-    accept_encoding,
-    apply_response,
-)
+from suspdash.testing.dash_client import accept_encoding
 from suspdash.testing.report import load_average, machine, verdict, version
 from suspdash.testing.server import Gunicorn, exit_on_signals, read_file
-from suspdash.ui import ids  # the component ids are a contract
+from suspdash.testing.students import REQUEST_TIMEOUT, Crowd, Sample, percentile
 
-REQUEST_TIMEOUT = 10.0      # [s] a request that takes longer is an error
 TARGET_USERS = 50
 TARGET_P95_MS = 50.0
 TARGET_REQUESTS = 20_000
 MEMORY_TOLERANCE = (3.0, 0.03)   # [MB], [fraction]: "flat" means within the larger
-
-
-def percentile(xs: list[float], q: float) -> float:
-    """The q-th percentile (0–100) by linear interpolation; nan for no data."""
-    if not xs:
-        return float("nan")
-    xs = sorted(xs)
-    k = (len(xs) - 1) * q / 100.0
-    lo = int(k)
-    hi = min(lo + 1, len(xs) - 1)
-    return xs[lo] + (xs[hi] - xs[lo]) * (k - lo)
 
 
 # ------------------------------------------------------------------------ the server's processes
@@ -185,199 +163,6 @@ def settings(server: Gunicorn) -> str:
     w = server.env.get("SUSPDASH_WORKERS", "2 (gunicorn.conf.py default)")
     t = server.env.get("SUSPDASH_THREADS", "4 (gunicorn.conf.py default)")
     return f"workers {w}, threads {t}"
-
-
-# ---------------------------------------------------------------------------- the users
-
-@dataclass
-class Sample:
-    """One request: what for, when [s, monotonic], the answer or the error."""
-
-    kind: str          # "page" (the four page-open requests), "callback", "sync"
-    t0: float
-    t1: float
-    status: int | None
-    error: str | None = None
-    retried: bool = False
-
-    @property
-    def ok(self) -> bool:
-        return self.error is None
-
-    @property
-    def ms(self) -> float:
-        return (self.t1 - self.t0) * 1000
-
-
-@dataclass
-class User:
-    """One simulated student: a thread, one connection, its own samples."""
-
-    n: int
-    port: int
-    page_link: str
-    interval: float
-    start_at: float
-    stop: threading.Event
-    accept_encoding: str
-    samples: list = field(default_factory=list)
-    ticks: int = 0
-    late: int = 0
-    failure: str | None = None
-    client: KeepAlive | None = None
-
-    def __post_init__(self) -> None:
-        self.client = KeepAlive(self.port, timeout=REQUEST_TIMEOUT)
-
-    def request(self, kind: str, method: str, path: str, body: bytes | None,
-                headers: dict, expect: tuple[int, ...]) -> tuple[Sample, bytes]:
-        """One request (sent once more on a new connection if it got no HTTP answer)."""
-        data = b""
-        t0 = time.monotonic()
-        try:
-            answer = self.client.request(method, path, body, headers)
-        except TimeoutError:
-            sample = Sample(kind, t0, time.monotonic(), None, "timeout", self.client.retried)
-        except (OSError, http.client.HTTPException) as err:   # no (whole) answer
-            sample = Sample(kind, t0, time.monotonic(), None, type(err).__name__,
-                            self.client.retried)
-        else:
-            sample = Sample(kind, t0, time.monotonic(), answer.status,
-                            retried=self.client.retried)
-            data = answer.data
-            if answer.status not in expect:
-                sample.error = f"HTTP {answer.status}"
-            else:
-                try:
-                    data = answer.body()
-                except OSError as err:   # a corrupt compressed body
-                    sample.error = type(err).__name__
-        self.samples.append(sample)
-        return sample, data
-
-    def get(self, path: str, accept: str) -> tuple[Sample, bytes]:
-        return self.request("page", "GET", path, None,
-                            {"Accept": accept, "Accept-Encoding": self.accept_encoding,
-                             "User-Agent": CHROMIUM_UA}, (200,))
-
-    def post(self, kind: str, page: Page, values: dict, changed: list[str],
-             expect: tuple[int, ...] = (200,)) -> dict | None:
-        body = json.dumps(page.body(values, changed), separators=(",", ":")).encode()
-        sample, data = self.request(kind, "POST", page.path, body, {
-            "Content-Type": "application/json", "Accept": "application/json",
-            "Accept-Encoding": self.accept_encoding, "User-Agent": CHROMIUM_UA}, expect)
-        if not sample.ok or sample.status != 200:
-            return None
-        try:
-            reply = json.loads(data)
-        except ValueError:
-            sample.error = "not JSON"
-            return None
-        if not isinstance(reply, dict) or ids.READOUTS not in (reply.get("response") or {}):
-            sample.error = "no readouts in the answer"
-            return None
-        apply_response(values, reply)
-        return reply
-
-    def open_page(self) -> tuple[Page, dict] | None:
-        s1, html = self.get(self.page_link or "/", "text/html,application/xhtml+xml")
-        s2, layout = self.get("/_dash-layout", "application/json")
-        s3, deps = self.get("/_dash-dependencies", "application/json")
-        if not (s1.ok and s2.ok and s3.ok):
-            return None
-        page = Page.from_responses(html.decode(), json.loads(layout), json.loads(deps))
-        search = self.page_link.partition("?")[2]
-        values = page.initial("?" + search if search else "")
-        # the first render: the link changed; no view store yet
-        self.post("page", page, values, [f"{ids.URL}.search"])
-        # the sliders copy value into drag_value when they mount: PreventUpdate, 204
-        sync = []
-        for sid in ids.SLIDERS.values():
-            values[f"{sid}.drag_value"] = values.get(f"{sid}.value")
-            sync.append(f"{sid}.drag_value")
-        self.post("sync", page, values, sync, expect=(204,))
-        return page, values
-
-    def run(self) -> None:
-        rng = random.Random(self.n)
-        try:
-            while time.monotonic() < self.start_at:
-                if self.stop.wait(min(0.05, max(0.0, self.start_at - time.monotonic()))):
-                    return
-            opened = self.open_page()
-            if opened is None:
-                return
-            page, values = opened
-            ranges = page.slider_ranges()
-            sliders = list(ranges)
-            sid, steps, delta = sliders[0], 0, 0.0
-            next_tick = time.monotonic()
-            while not self.stop.is_set():
-                next_tick += self.interval
-                now = time.monotonic()
-                if now > next_tick:
-                    self.late += 1
-                    next_tick = now
-                elif self.stop.wait(next_tick - now):
-                    break
-                self.ticks += 1
-                if steps == 0:   # a new gesture: which slider, how far, which way
-                    sid = rng.choice(sliders)
-                    lo, hi, step = ranges[sid]
-                    steps = rng.randint(3, 8)
-                    delta = rng.choice((-1, 1)) * step * rng.randint(1, 5)
-                lo, hi, step = ranges[sid]
-                current = values.get(f"{sid}.drag_value")
-                current = values.get(f"{sid}.value") if current in (None, UNSET) else current
-                steps -= 1
-                if steps > 0:    # pointer moving: drag_value only
-                    if not lo <= float(current) + delta <= hi:
-                        delta = -delta   # bounce off the end: a move always moves
-                    new = round(round((float(current) + delta) / step) * step, 6)
-                    values[f"{sid}.drag_value"] = min(hi, max(lo, new))
-                    # back on the committed value: the app answers 204 (nothing to redraw)
-                    self.post("callback", page, values, [f"{sid}.drag_value"], (200, 204))
-                else:            # pointer released: the value commits
-                    values[f"{sid}.value"] = values[f"{sid}.drag_value"]
-                    self.post("callback", page, values, [f"{sid}.value"])
-        except (HarnessError, ValueError, KeyError) as err:   # an unusable page: say so
-            self.failure = f"{type(err).__name__}: {err}"
-        finally:
-            self.client.close()
-
-
-class Crowd:
-    """N users on threads, started over ``ramp`` seconds, stopped together."""
-
-    def __init__(self, port: int, n: int, interval: float, ramp: float,
-                 link: str = "/", first_user: int = 0) -> None:
-        self.stop = threading.Event()
-        self.t_start = time.monotonic()
-        self.ramp = ramp
-        encoding = accept_encoding()
-        self.users = [User(first_user + i, port, link, interval,
-                           self.t_start + ramp * i / max(n, 1), self.stop, encoding)
-                      for i in range(n)]
-        self.threads = [threading.Thread(target=u.run, name=f"user-{u.n}", daemon=True)
-                        for u in self.users]
-
-    def start(self) -> None:
-        for t in self.threads:
-            t.start()
-
-    def finish(self) -> None:
-        self.stop.set()
-        for t in self.threads:
-            t.join(timeout=REQUEST_TIMEOUT * 3)
-
-    def requests(self) -> int:
-        return sum(len(u.samples) for u in self.users)
-
-    def samples(self) -> list[Sample]:
-        return [s for u in self.users for s in list(u.samples)]
-
-    def failures(self) -> list[str]:
-        return [f"user {u.n}: {u.failure}" for u in self.users if u.failure]
 
 
 # -------------------------------------------------------------------------------- load runs

@@ -168,7 +168,8 @@ class Answer:
 
 
 class KeepAlive:
-    """One keep-alive HTTP/1.1 connection to 127.0.0.1:``port``, as a browser tab keeps.
+    """One keep-alive HTTP/1.1 connection to 127.0.0.1:``port``, as a browser tab keeps
+    (from the local address ``source``, when given).
 
     A request that gets no (whole) answer because the connection was cut
     (:data:`RETRYABLE`) is sent once more on a new connection (:attr:`retried` says so);
@@ -176,8 +177,9 @@ class KeepAlive:
     after an error, and when the server said it would close it."""
 
     def __init__(self, port: int, timeout: float = 10.0, headers: dict | None = None,
-                 host: str = "127.0.0.1") -> None:
+                 host: str = "127.0.0.1", source: str | None = None) -> None:
         self.host, self.port, self.timeout = host, port, timeout
+        self.source = (source, 0) if source else None
         self.headers = dict(headers or {})
         self.conn: http.client.HTTPConnection | None = None
         self.retried = False   # whether the last request was sent twice
@@ -200,7 +202,8 @@ class KeepAlive:
             try:
                 if self.conn is None:
                     self.conn = http.client.HTTPConnection(self.host, self.port,
-                                                           timeout=self.timeout)
+                                                           timeout=self.timeout,
+                                                           source_address=self.source)
                 t0 = time.perf_counter()
                 self.conn.request(method, path, body=body, headers={**self.headers,
                                                                     **(headers or {})})

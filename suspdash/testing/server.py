@@ -112,16 +112,20 @@ class Gunicorn:
 
     ``env`` is added to the inherited environment, from which SUSPDASH_*, DASH_DEBUG
     and GUNICORN_CMD_ARGS are removed first; ``workers``/``threads`` set
-    SUSPDASH_WORKERS/SUSPDASH_THREADS (else gunicorn.conf.py's defaults, 2 × 4).
-    :meth:`start` returns once ``GET <prefix>health`` answers 200 and every worker is up;
+    SUSPDASH_WORKERS/SUSPDASH_THREADS (else gunicorn.conf.py's defaults, 2 × 4); ``port``
+    (else a free one) is where it listens on 127.0.0.1, e.g. the port of a replica that
+    was killed, restarted.
+    :meth:`start` returns once ``GET <prefix>health`` answers 200 and every worker is up
+    (:meth:`launch` and :meth:`wait_ready` are its two halves, to start several at once);
     :meth:`stop` stops it (SIGTERM, then SIGKILL), also a master that died, and keeps the
     whole log in :attr:`final_log` and the exit status in :attr:`returncode`. As a context
     manager it starts and stops.
     """
 
     def __init__(self, env: dict | None = None, *, workers: int | None = None,
-                 threads: int | None = None, log_prefix: str = "gunicorn-") -> None:
-        self.port = free_port()
+                 threads: int | None = None, log_prefix: str = "gunicorn-",
+                 port: int | None = None) -> None:
+        self.port = port or free_port()
         self.cmd = command()
         self.env = {k: v for k, v in os.environ.items()
                     if not k.startswith(UNINHERITED_PREFIX) and k not in UNINHERITED}
@@ -158,9 +162,18 @@ class Gunicorn:
         self.stop()
 
     def start(self, timeout: float = 60.0) -> None:
+        self.launch()
+        self.wait_ready(timeout)
+
+    def launch(self) -> None:
+        """Start the master (it then forks its workers); returns at once."""
         self.proc = subprocess.Popen(self.cmd, cwd=ROOT, env=self.env, stdout=self.log,
                                      stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                      start_new_session=True, preexec_fn=_die_with_parent)
+
+    def wait_ready(self, timeout: float = 60.0) -> None:
+        """Until ``GET <prefix>health`` answers 200 and every worker is up (ServerError
+        if the master exits or ``timeout`` passes first)."""
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:
