@@ -64,60 +64,6 @@ services:
 #   suspdash-users:
 #     file: ./users.txt      # user:password lines, one a line; keep it out of git
 
-# ---------------------------------------------------------------------------------
-# Several replicas behind a reverse proxy (a second example: use it instead of the
-# above, e.g. saved as docker-compose.scale.yml: `docker compose -f
-# docker-compose.scale.yml up -d`, or `--scale suspdash=4` to change the count).
-#
-# The dashboard keeps its state in the browser (the URL and a dcc.Store), never in a
-# server process: any replica, and any worker in it, can answer any request, so the
-# proxy needs NO sticky sessions; plain round-robin is right. Give every replica the
-# same SUSPDASH_SECRET_KEY and the same users. Only the proxy publishes a port.
-#
-# name: suspdash
-# services:
-#   suspdash:
-#     build: .
-#     image: suspdash:latest
-#     restart: unless-stopped
-#     deploy:
-#       replicas: 3                        # e.g. cores / SUSPDASH_WORKERS
-#     environment:
-#       SUSPDASH_WORKERS: "2"
-#       SUSPDASH_THREADS: "4"
-#       SUSPDASH_URL_PREFIX: /suspdash/    # the proxy passes the path unchanged
-#       SUSPDASH_AUTH_FILE: /run/secrets/suspdash-users
-#       SUSPDASH_SECRET_KEY: ${SUSPDASH_SECRET_KEY:?set one key for all replicas}
-#     secrets: [suspdash-users]
-#     read_only: true
-#     tmpfs: [/tmp]
-#     cap_drop: [ALL]
-#     security_opt: ["no-new-privileges:true"]
-#     stop_grace_period: 15s
-#   proxy:
-#     image: nginx:stable
-#     restart: unless-stopped
-#     ports: ["80:80"]                     # add 443 and certificates for TLS: Basic auth
-#     volumes:                             # sends passwords in clear without it
-#       - ./nginx.conf:/etc/nginx/conf.d/default.conf:ro
-#     depends_on:
-#       suspdash:
-#         condition: service_healthy
-# secrets:
-#   suspdash-users:
-#     file: ./users.txt
-#
-# with nginx.conf (Docker's DNS gives nginx every replica's address; it balances them):
-#
-#   upstream suspdash { server suspdash:8050; keepalive 16; }
-#   server {
-#     listen 80;
-#     location /suspdash/ {
-#       proxy_pass http://suspdash;        # no URI part: /suspdash/... is passed as is
-#       proxy_http_version 1.1;
-#       proxy_set_header Connection "";
-#       proxy_set_header Host $host;
-#       proxy_set_header X-Forwarded-For $proxy_add_x_forwarded_for;
-#       proxy_set_header X-Forwarded-Proto $scheme;
-#     }
-#   }
+# Several replicas behind nginx (no sticky sessions: the state lives in the browser):
+# deploy/compose.yaml with the nginx configuration it mounts, deploy/nginx.conf;
+# Kubernetes manifests in deploy/kubernetes/ (README "Scaling out").
