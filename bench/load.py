@@ -88,7 +88,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # this checkout's
 from suspdash.testing import HarnessError
 from suspdash.testing.dash_client import accept_encoding
 from suspdash.testing.report import load_average, machine, verdict, version
-from suspdash.testing.server import Gunicorn, exit_on_signals, read_file
+from suspdash.testing.server import (
+    Gunicorn,
+    exit_on_signals,
+    machine_busy_seconds,
+    read_file,
+)
 from suspdash.testing.students import REQUEST_TIMEOUT, Crowd, Sample, percentile
 
 TARGET_USERS = 50
@@ -104,26 +109,6 @@ def _rss_pss_kb(pid: int) -> tuple[int, int]:
     rss = re.search(r"^VmRSS:\s+(\d+)", read_file(f"/proc/{pid}/status"), re.M)
     pss = re.search(r"^Pss:\s+(\d+)", read_file(f"/proc/{pid}/smaps_rollup"), re.M)
     return (int(rss.group(1)) if rss else 0, int(pss.group(1)) if pss else 0)
-
-
-def _cpu_seconds(pid: int, reaped: bool = False) -> float:
-    """User + system CPU time of a process [s] (with ``reaped``: and of its reaped
-    children, e.g. a killed worker)."""
-    fields = read_file(f"/proc/{pid}/stat").rpartition(")")[2].split()
-    if len(fields) < 15:
-        return 0.0
-    ticks = int(fields[11]) + int(fields[12])
-    if reaped:
-        ticks += int(fields[13]) + int(fields[14])
-    return ticks / os.sysconf("SC_CLK_TCK")
-
-
-def machine_busy_seconds() -> float:
-    """CPU time the whole machine has been busy since boot, all cores [s] (/proc/stat)."""
-    fields = [int(x) for x in read_file("/proc/stat").split("\n", 1)[0].split()[1:]]
-    idle = fields[3] + (fields[4] if len(fields) > 4 else 0)   # idle + iowait
-    guest = sum(fields[8:10])   # already counted in user and nice
-    return (sum(fields) - idle - guest) / os.sysconf("SC_CLK_TCK")
 
 
 @dataclass
@@ -151,12 +136,6 @@ class Memory:
 def memory(server: Gunicorn, requests: int = 0) -> Memory:
     pids = [server.proc.pid, *server.workers()]
     return Memory(time.monotonic(), requests, {p: _rss_pss_kb(p) for p in pids})
-
-
-def server_cpu_seconds(server: Gunicorn) -> float:
-    """CPU time of the master (and its reaped workers) and of the live workers [s]."""
-    return _cpu_seconds(server.proc.pid, reaped=True) + sum(
-        _cpu_seconds(p) for p in server.workers())
 
 
 def settings(server: Gunicorn) -> str:
@@ -203,7 +182,7 @@ def sample_memory(server: Gunicorn, crowd: Crowd, stop: threading.Event, out: li
 def run_load(server: Gunicorn, n: int, seconds: float, interval: float, ramp: float,
              first_user: int) -> Run:
     load_before = load_average()
-    cpu0, client0 = server_cpu_seconds(server), time.process_time()
+    cpu0, client0 = server.cpu_seconds(), time.process_time()
     machine0 = machine_busy_seconds()
     crowd = Crowd(server.port, n, interval, ramp, first_user=first_user)
     samples = [memory(server, 0)]
@@ -222,7 +201,7 @@ def run_load(server: Gunicorn, n: int, seconds: float, interval: float, ramp: fl
     samples.append(memory(server, crowd.requests()))
     return Run(n, seconds, crowd.samples(), sum(u.ticks for u in crowd.users),
                sum(u.late for u in crowd.users), samples, t_end,
-               server_cpu_seconds(server) - cpu0,
+               server.cpu_seconds() - cpu0,
                time.process_time() - client0, machine_busy_seconds() - machine0, load_before,
                crowd.failures())
 

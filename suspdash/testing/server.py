@@ -107,6 +107,26 @@ def children(pid: int) -> list[int]:
     return sorted(out)
 
 
+def cpu_seconds(pid: int, reaped: bool = False) -> float:
+    """User + system CPU time of a process [s] (with ``reaped``: and of its reaped
+    children, e.g. a killed worker)."""
+    fields = read_file(f"/proc/{pid}/stat").rpartition(")")[2].split()
+    if len(fields) < 15:
+        return 0.0
+    ticks = int(fields[11]) + int(fields[12])
+    if reaped:
+        ticks += int(fields[13]) + int(fields[14])
+    return ticks / os.sysconf("SC_CLK_TCK")
+
+
+def machine_busy_seconds() -> float:
+    """CPU time the whole machine has been busy since boot, all cores [s] (/proc/stat)."""
+    fields = [int(x) for x in read_file("/proc/stat").split("\n", 1)[0].split()[1:]]
+    idle = fields[3] + (fields[4] if len(fields) > 4 else 0)   # idle + iowait
+    guest = sum(fields[8:10])   # already counted in user and nice
+    return (sum(fields) - idle - guest) / os.sysconf("SC_CLK_TCK")
+
+
 class Gunicorn:
     """The production server, in its own process group, its output in a temporary file.
 
@@ -198,6 +218,14 @@ class Gunicorn:
     def workers(self) -> list[int]:
         """The worker processes' ids (the master's children)."""
         return children(self.proc.pid) if self.proc else []
+
+    def cpu_seconds(self) -> float:
+        """CPU time of the master (and its reaped workers) and of the live workers [s];
+        0 once it has stopped."""
+        if self.proc is None or self.returncode is not None:
+            return 0.0
+        return cpu_seconds(self.proc.pid, reaped=True) + sum(
+            cpu_seconds(p) for p in self.workers())
 
     def log_text(self) -> str:
         if self.log.closed:
