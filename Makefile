@@ -1,11 +1,13 @@
 # `make run` and `make test` work from a fresh clone: they create .venv when missing, and
-# `make test` installs the system packages its tests need (Debian's Chromium) when missing.
+# `make test` installs the system packages its tests need (Debian's Chromium and nginx) when
+# missing.
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
-#: Debian packages of the browser tests; installed once, then this stamp says so.
-TEST_PACKAGES := chromium chromium-driver
+#: Debian packages of the browser tests and of the scale test (nginx in front of replicas);
+#: installed once, then this stamp says so (checked again when this list changes).
+TEST_PACKAGES := chromium chromium-driver nginx
 SYSTEM_STAMP  ?= $(VENV)/.system-packages
 
 .PHONY: run serve test test-fast lint bench screenshot image-check system-packages clean
@@ -16,7 +18,7 @@ $(STAMP): requirements.txt requirements-dev.txt
 	$(BIN)/python -m pip install --quiet -r requirements-dev.txt
 	touch $(STAMP)
 
-$(SYSTEM_STAMP): scripts/system-packages.sh
+$(SYSTEM_STAMP): scripts/system-packages.sh Makefile
 	bash scripts/system-packages.sh $(TEST_PACKAGES)
 	mkdir -p $(dir $(SYSTEM_STAMP)) && touch $(SYSTEM_STAMP)
 

@@ -20,7 +20,8 @@ from tests.browser import browser, browser_context, live_server, page  # noqa: E
 # whose fixtures start one must carry the marker that says so (checked at collection).
 TIER_OF_FIXTURE = {"browser": ("browser",), "browser_context": ("browser",),
                    "page": ("browser",), "live_server": ("browser", "server"),
-                   "live": ("server",), "prod_server": ("server",)}
+                   "live": ("server",), "prod_server": ("server",),
+                   "killed_run": ("server",)}
 
 
 @pytest.hookimpl(tryfirst=True)   # before -m deselects anything

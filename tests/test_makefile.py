@@ -57,8 +57,9 @@ def open_dir():
 
 @pytest.fixture
 def hidden(open_dir):
-    """An environment in which Debian's Chromium is not where the tests look."""
-    return {"CHROMIUM": str(open_dir / "no-chromium")}
+    """An environment in which Debian's Chromium is not where the tests look (and nginx
+    is, whether or not this machine has it)."""
+    return {"CHROMIUM": str(open_dir / "no-chromium"), "NGINX": "/bin/sh"}
 
 
 def _one_line_naming_chromium(result) -> str:
@@ -90,6 +91,19 @@ def test_not_debian_names_the_package_and_the_command(open_dir, hidden):
     assert not (open_dir / "stamp").exists()
 
 
+def test_nginx_is_looked_for_where_the_harness_runs_it(open_dir):
+    """The scale test's nginx (suspdash.testing.nginx.NGINX) missing: named like Chromium."""
+    if os.geteuid() == 0 and not shutil.which("setpriv"):
+        pytest.fail("root without setpriv: cannot run the check unprivileged")
+    result = make(open_dir, {"CHROMIUM": "/bin/sh", "NGINX": str(open_dir / "no-nginx")},
+                  as_nobody=True)
+    lines = [x for x in result.stderr.strip().splitlines() if not MAKE_ERROR.match(x)]
+    assert result.returncode != 0 and len(lines) == 1, result
+    assert "missing system packages: nginx;" in lines[0], lines
+    assert "sudo apt-get install -y nginx" in lines[0], lines
+    assert not (open_dir / "stamp").exists()
+
+
 def test_a_derivative_of_debian_may_install(tmp_path):
     """ID_LIKE=debian (Ubuntu) counts as Debian; the packages present: nothing to do."""
     fake = tmp_path / "bin"
@@ -99,7 +113,7 @@ def test_a_derivative_of_debian_may_install(tmp_path):
     driver.chmod(0o755)
     os_release = tmp_path / "os-release"
     os_release.write_text("ID=ubuntu\nID_LIKE=debian\n")
-    env = {"CHROMIUM": "/bin/sh", "OS_RELEASE": str(os_release),
+    env = {"CHROMIUM": "/bin/sh", "NGINX": "/bin/sh", "OS_RELEASE": str(os_release),
            "PATH": f"{fake}:{os.environ['PATH']}"}
     result = make(tmp_path, env)
     assert result.returncode == 0, result
@@ -115,4 +129,4 @@ def test_make_run_needs_no_system_package(tmp_path):
     test_plan = subprocess.run(["make", "-n", "--no-print-directory", "test",
                                 f"SYSTEM_STAMP={tmp_path / 'stamp'}"], cwd=ROOT, env=_env({}),
                                capture_output=True, text=True, timeout=60, check=True).stdout
-    assert "scripts/system-packages.sh chromium chromium-driver" in test_plan, test_plan
+    assert "scripts/system-packages.sh chromium chromium-driver nginx" in test_plan, test_plan
