@@ -32,6 +32,7 @@ class Replicas:
         self.workers, self.threads = workers, threads
         self.instances = [self._server(i) for i in range(n)]
         self.retired: list[Gunicorn] = []   # killed instances, their logs
+        self.killed_cpu = 0.0               # [s] their CPU time, lost with them
         self.nginx: Nginx | None = None
 
     def _server(self, i: int, port: int | None = None) -> Gunicorn:
@@ -76,6 +77,7 @@ class Replicas:
         deadline = time.monotonic() + busy_within
         while not (busy := self.busy(i)) and time.monotonic() < deadline:
             time.sleep(0.001)
+        self.killed_cpu += server.cpu_seconds()
         os.killpg(server.proc.pid, signal.SIGKILL)
         server.stop()                   # reaps it, keeps its log
         self.retired.append(server)
@@ -89,8 +91,8 @@ class Replicas:
         return server
 
     def cpu_seconds(self) -> float:
-        """CPU time of the live instances and nginx [s]."""
-        total = sum(server.cpu_seconds() for server in self.instances)
+        """CPU time of the instances (the killed ones' until their kill) and nginx [s]."""
+        total = self.killed_cpu + sum(server.cpu_seconds() for server in self.instances)
         if self.nginx is not None and self.nginx.proc is not None:
             pid = self.nginx.proc.pid
             total += cpu_seconds(pid, reaped=True) + sum(cpu_seconds(p) for p in children(pid))
@@ -179,6 +181,30 @@ class ScaleRun:
         return min(times) - t_restart if times else None
 
 
+def _kill_and_restart(replicas: Replicas, t0: float, kill_at: float | None,
+                      restart_at: float | None) -> tuple[dict, threading.Thread | None]:
+    """Instance 0 killed at t0 + kill_at and started again at t0 + restart_at: the times
+    [s from t0], and the thread that adds "ready" once the new one's health answers."""
+    events: dict = {}
+    waiter = None
+    if kill_at is not None:
+        _sleep_until(t0 + kill_at)
+        events["busy at the kill"] = replicas.kill(0, busy_within=1.0)
+        events["kill"] = time.monotonic() - t0
+    if restart_at is not None:
+        _sleep_until(t0 + restart_at)
+        server = replicas.restart(0)
+        events["restart"] = time.monotonic() - t0
+
+        def wait() -> None:
+            server.wait_ready()
+            events["ready"] = time.monotonic() - t0
+
+        waiter = threading.Thread(target=wait, daemon=True)
+        waiter.start()
+    return events, waiter
+
+
 def _sleep_until(t: float) -> None:
     while (left := t - time.monotonic()) > 0:
         time.sleep(min(left, 0.5))
@@ -198,33 +224,19 @@ def run_scale(users: int, *, duration: float, interval: float = 0.2, ramp: float
         addresses = replicas.addresses()
         crowd = Crowd(replicas.nginx.port, users, interval, ramp, sources=sources)
         crowd.start()
-        time.sleep(ramp + 1.0)          # every user has opened its page
-        t0, wall0 = time.monotonic(), time.time()
-        cpu0, client0, machine0 = replicas.cpu_seconds(), time.process_time(), \
-            machine_busy_seconds()
-        events, killed_cpu, ready = {}, 0.0, None
-        if kill_at is not None:
-            _sleep_until(t0 + kill_at)
-            killed_cpu = replicas.instances[0].cpu_seconds()   # lost with the process
-            events["busy at the kill"] = replicas.kill(0, busy_within=1.0)
-            events["kill"] = time.monotonic() - t0
-        if restart_at is not None:
-            _sleep_until(t0 + restart_at)
-            server = replicas.restart(0)
-            events["restart"] = time.monotonic() - t0
-
-            def wait() -> None:
-                server.wait_ready()
-                events["ready"] = time.monotonic() - t0
-
-            ready = threading.Thread(target=wait, daemon=True)
-            ready.start()
-        _sleep_until(t0 + duration)
-        t_end = time.monotonic()
-        crowd.finish()
-        if ready is not None:
-            ready.join(timeout=60)
-        cpu = {"servers": replicas.cpu_seconds() + killed_cpu - cpu0,
+        try:
+            time.sleep(ramp + 1.0)          # every user has opened its page
+            t0, wall0 = time.monotonic(), time.time()
+            cpu0, client0 = replicas.cpu_seconds(), time.process_time()
+            machine0 = machine_busy_seconds()
+            events, waiter = _kill_and_restart(replicas, t0, kill_at, restart_at)
+            _sleep_until(t0 + duration)
+            t_end = time.monotonic()
+        finally:
+            crowd.finish()
+        if waiter is not None:
+            waiter.join(timeout=60)
+        cpu = {"servers": replicas.cpu_seconds() - cpu0,
                "client": time.process_time() - client0,
                "machine": machine_busy_seconds() - machine0,
                "seconds": time.monotonic() - t0}
