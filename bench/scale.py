@@ -91,11 +91,13 @@ def print_run(run: ScaleRun, load_before: str) -> dict:
               f"{ready if ready is not None else float('nan'):.1f} s, answering through nginx "
               + (f"{back:.1f} s after its restart" if back is not None else "NOT again"))
     cpu = run.cpu
-    others = max(0.0, cpu["machine"] - cpu["servers"] - cpu["client"])
-    print(f"    CPU [% of one core]: servers + nginx {100 * cpu['servers'] / cpu['seconds']:.0f},"
-          f" load generator {100 * cpu['client'] / cpu['seconds']:.0f}, other processes "
-          f"{100 * others / cpu['seconds']:.0f} (of {100 * (os.cpu_count() or 1)}); servers + "
-          f"nginx per request {1000 * cpu['servers'] / max(len(run.window_log()), 1):.1f} ms")
+    others = max(0.0, cpu["machine"] - cpu["servers"] - cpu["nginx"] - cpu["client"])
+    pct = {k: 100 * v / cpu["seconds"] for k, v in cpu.items()}
+    per = {k: 1000 * cpu[k] / max(len(run.window_log()), 1) for k in ("servers", "nginx")}
+    print(f"    CPU [% of one core]: servers {pct['servers']:.0f}, nginx {pct['nginx']:.0f}, load "
+          f"generator {pct['client']:.0f}, other processes {100 * others / cpu['seconds']:.0f} "
+          f"(of {100 * (os.cpu_count() or 1)}); per request: servers {per['servers']:.1f} ms, "
+          f"nginx {per['nginx']:.2f} ms")
     for f in run.failures[:5]:
         print(f"    user failure: {f}")
     for line in [x for x in run.nginx_errors.splitlines() if "[emerg]" in x or "[alert]" in x][:5]:

@@ -73,7 +73,7 @@ spec:
                   name: suspdash
                   key: secret-key
                   optional: true
-          # A slider callback costs about 5 ms of CPU: one core serves about 25 students
+          # A slider callback costs about 6 ms of CPU: one core serves about 20 students
           # dragging without pause with short queues (docs/operations.md). The limit
           # lets the two workers use two cores in a burst.
           resources:

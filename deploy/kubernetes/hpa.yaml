@@ -12,7 +12,7 @@ spec:
     kind: Deployment
     name: suspdash
   minReplicas: 3
-  maxReplicas: 12
+  maxReplicas: 20                # 20 pods at 0.6 of a core: about 400 students at 6 ms a callback
   metrics:
     - type: Resource
       resource:

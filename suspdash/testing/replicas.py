@@ -90,13 +90,14 @@ class Replicas:
         self.instances[i] = server
         return server
 
-    def cpu_seconds(self) -> float:
-        """CPU time of the instances (the killed ones' until their kill) and nginx [s]."""
-        total = self.killed_cpu + sum(server.cpu_seconds() for server in self.instances)
+    def cpu_seconds(self) -> tuple[float, float]:
+        """CPU time of the instances (the killed ones' until their kill), and of nginx [s]."""
+        servers = self.killed_cpu + sum(server.cpu_seconds() for server in self.instances)
+        proxy = 0.0
         if self.nginx is not None and self.nginx.proc is not None:
             pid = self.nginx.proc.pid
-            total += cpu_seconds(pid, reaped=True) + sum(cpu_seconds(p) for p in children(pid))
-        return total
+            proxy = cpu_seconds(pid, reaped=True) + sum(cpu_seconds(p) for p in children(pid))
+        return servers, proxy
 
     def stop(self) -> None:
         if self.nginx is not None:
@@ -124,7 +125,8 @@ class ScaleRun:
     killed: int | None = None  # the instance killed and restarted
     # "kill", "restart", "ready" → t [s]; "busy at the kill": whether it cut a request
     events: dict = field(default_factory=dict)
-    cpu: dict = field(default_factory=dict)      # "servers", "client", "machine" → [s]
+    # [s] "servers", "nginx", "client" (this process), "machine" (all), "seconds" (wall)
+    cpu: dict = field(default_factory=dict)
     nginx_errors: str = ""
 
     # ------------------------------------------------------------------ the users' side
@@ -236,7 +238,8 @@ def run_scale(users: int, *, duration: float, interval: float = 0.2, ramp: float
             crowd.finish()
         if waiter is not None:
             waiter.join(timeout=60)
-        cpu = {"servers": replicas.cpu_seconds() - cpu0,
+        servers, proxy = replicas.cpu_seconds()
+        cpu = {"servers": servers - cpu0[0], "nginx": proxy - cpu0[1],
                "client": time.process_time() - client0,
                "machine": machine_busy_seconds() - machine0,
                "seconds": time.monotonic() - t0}
