@@ -28,7 +28,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import HarnessError
-from .server import ROOT, _die_with_parent, free_port
+from .server import ROOT, Managed, _die_with_parent, free_port, stop_group
 
 SHIPPED = ROOT / "deploy" / "nginx.conf"
 #: Debian's nginx (scripts/system-packages.sh installs it for make test).
@@ -135,7 +135,7 @@ def access_log(text: str) -> list[LogLine]:
     return out
 
 
-class Nginx:
+class Nginx(Managed):
     """Debian's nginx with the shipped config adapted to 127.0.0.1 ports and a run
     directory of its own; the image's command (``nginx -g 'daemon off;'``) in the
     foreground, in its own process group. A context manager, like ``Gunicorn``."""
@@ -157,17 +157,6 @@ class Nginx:
         self.returncode: int | None = None
         self.final_access_log = ""
         self.final_error_log = ""
-
-    def __enter__(self) -> Nginx:
-        try:
-            self.start()
-        except BaseException:
-            self.stop()
-            raise
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.stop()
 
     def _read(self, name: str) -> str:
         path = self.dir / name
@@ -203,21 +192,8 @@ class Nginx:
         """SIGQUIT (finish what is in flight, then exit), SIGKILL to the group if it
         lingers; the logs are kept (:attr:`final_access_log`, :attr:`final_error_log`)
         and the run directory removed. A second call does nothing more."""
-        proc = self.proc
-        if proc is not None and self.returncode is None:
-            try:
-                if proc.poll() is None:
-                    os.killpg(proc.pid, signal.SIGQUIT)
-                    try:
-                        proc.wait(timeout=timeout)
-                    except subprocess.TimeoutExpired:
-                        os.killpg(proc.pid, signal.SIGKILL)
-                        proc.wait(timeout=5)
-                else:
-                    os.killpg(proc.pid, signal.SIGKILL)   # workers of a master that died
-            except (ProcessLookupError, PermissionError):
-                pass
-            self.returncode = proc.poll()
+        if self.proc is not None and self.returncode is None:
+            self.returncode = stop_group(self.proc, signal.SIGQUIT, timeout)
         if self.dir.exists():
             self.final_access_log = self._read("access.log")
             self.final_error_log = self._read("error.log") + self._read("stderr.log")

@@ -20,11 +20,18 @@ import time
 from dataclasses import dataclass, field
 
 from .nginx import LogLine, Nginx, access_log
-from .server import Gunicorn, children, cpu_seconds, machine_busy_seconds, read_file
+from .server import (
+    Gunicorn,
+    Managed,
+    children,
+    cpu_seconds,
+    machine_busy_seconds,
+    read_file,
+)
 from .students import Crowd, Sample
 
 
-class Replicas:
+class Replicas(Managed):
     """N gunicorn instances and nginx in front of them; a context manager."""
 
     def __init__(self, n: int = 3, *, workers: int | None = None,
@@ -38,17 +45,6 @@ class Replicas:
     def _server(self, i: int, port: int | None = None) -> Gunicorn:
         return Gunicorn(workers=self.workers, threads=self.threads, port=port,
                         log_prefix=f"replica{i}-")
-
-    def __enter__(self) -> Replicas:
-        try:
-            self.start()
-        except BaseException:
-            self.stop()
-            raise
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.stop()
 
     def start(self) -> None:
         for server in self.instances:   # all at once: the start-up is mostly imports

@@ -127,7 +127,42 @@ def machine_busy_seconds() -> float:
     return (sum(fields) - idle - guest) / os.sysconf("SC_CLK_TCK")
 
 
-class Gunicorn:
+def stop_group(proc: subprocess.Popen, sig: int, timeout: float) -> int | None:
+    """``sig`` to the process group of ``proc`` (a session leader), SIGKILL to the group
+    if it has not exited after ``timeout`` s; SIGKILL at once if ``proc`` had already died
+    (its children may live on). Returns its exit status."""
+    try:
+        if proc.poll() is not None:
+            os.killpg(proc.pid, signal.SIGKILL)   # workers of a master that died
+        else:
+            os.killpg(proc.pid, sig)
+            try:
+                proc.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait(timeout=5)
+    except (ProcessLookupError, PermissionError):
+        pass
+    return proc.poll()
+
+
+class Managed:
+    """A server started on entering a ``with`` block and stopped on leaving it, also when
+    its start fails half-way (``start``/``stop`` are the subclass's)."""
+
+    def __enter__(self):
+        try:
+            self.start()
+        except BaseException:
+            self.stop()
+            raise
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+
+class Gunicorn(Managed):
     """The production server, in its own process group, its output in a temporary file.
 
     ``env`` is added to the inherited environment, from which SUSPDASH_*, DASH_DEBUG
@@ -169,17 +204,6 @@ class Gunicorn:
     @property
     def prefix(self) -> str:
         return url_prefix(self.env)
-
-    def __enter__(self) -> Gunicorn:
-        try:
-            self.start()
-        except BaseException:
-            self.stop()
-            raise
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.stop()
 
     def start(self, timeout: float = 60.0) -> None:
         self.launch()
@@ -244,21 +268,8 @@ class Gunicorn:
         Returns the master's exit status (None if it never ran); a second call does
         nothing more.
         """
-        proc = self.proc
-        if proc is not None and self.returncode is None:
-            try:
-                if proc.poll() is not None:
-                    os.killpg(proc.pid, signal.SIGKILL)   # workers of a master that died
-                else:
-                    os.killpg(proc.pid, signal.SIGTERM)
-                    try:
-                        proc.wait(timeout=timeout)
-                    except subprocess.TimeoutExpired:
-                        os.killpg(proc.pid, signal.SIGKILL)
-                        proc.wait(timeout=5)
-            except (ProcessLookupError, PermissionError):
-                pass
-            self.returncode = proc.poll()
+        if self.proc is not None and self.returncode is None:
+            self.returncode = stop_group(self.proc, signal.SIGTERM, timeout)
         if not self.log.closed:
             self.final_log = self.log_text()   # the whole log, shutdown included
             self.log.close()
