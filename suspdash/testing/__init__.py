@@ -12,6 +12,12 @@ werkzeug and Playwright are imported inside the functions that use them.
 - :mod:`suspdash.testing.dash_client`: Dash's protocol as the browser speaks it: callback
   bodies built from ``/_dash-dependencies`` and ``/_dash-layout``, keep-alive requests,
   compressed answers, Patch replies.
+- :mod:`suspdash.testing.students`: simulated students, each a thread on one keep-alive
+  connection, opening the page and dragging sliders at 5 Hz.
+- :mod:`suspdash.testing.nginx`: Debian's nginx with the shipped deploy/nginx.conf,
+  adapted in ports and paths only.
+- :mod:`suspdash.testing.replicas`: gunicorn instances behind that nginx, students
+  through it, one instance killed and restarted (bench/scale.py, tests/test_scale.py).
 - :mod:`suspdash.testing.report`: the environment and PASS/MISS lines of the benchmarks.
 - ``python -m suspdash.testing.container_probe``: the HTTP checks of a running container
   (scripts/container_check.sh).
