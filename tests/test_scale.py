@@ -3,15 +3,22 @@ deploy/nginx.conf, ports and paths adapted) to 3 production servers for 20 s; re
 SIGKILLed at 5 s (master and workers: its container dying) and started again at 10 s.
 
 No user may see a failed request; each replica answers its share; the restarted one
-answers again within 10 s of its restart. bench/scale.py runs the same
+answers again within 10 s of its restart. And the shipped per-client rate limit, on its
+own (nginx with no replica behind it). bench/scale.py runs the same
 (suspdash.testing.replicas) with the issue's figures: 100 users for 30 s, the kill at 10 s.
 """
 
 from __future__ import annotations
 
+import re
+import socket
+import time
+
 import pytest
 
+from suspdash.testing.nginx import SHIPPED, Nginx
 from suspdash.testing.replicas import run_scale
+from suspdash.testing.server import free_port
 
 USERS, DURATION, KILL_AT, RESTART_AT = 20, 20.0, 5.0, 10.0
 BACK_WITHIN = 10.0      # [s] the restarted replica answers again
@@ -67,3 +74,43 @@ def test_every_replica_answers_its_share(killed_run):
 def test_the_restarted_replica_answers_again_within_10_s(killed_run):
     back = killed_run.served_again()
     assert back is not None and back <= BACK_WITHIN, (back, killed_run.events)
+
+
+def pipelined(port: int, n: int, source: str = "127.0.0.1") -> tuple[list[int], float]:
+    """The statuses of ``n`` GET /health, pipelined (each connection's requests in one
+    write: nginx answers them in order, as fast as it can; it closes a client connection
+    after 1000, its keepalive_requests), and the seconds taken."""
+    request = b"GET /health HTTP/1.1\r\nHost: test\r\n\r\n"
+    statuses: list[int] = []
+    t0 = time.monotonic()
+    for batch in range(0, n, 1000):
+        count = min(1000, n - batch)
+        with socket.create_connection(("127.0.0.1", port), timeout=20,
+                                      source_address=(source, 0)) as sock:
+            sock.sendall(request * count)
+            data = b""
+            while data.count(b"HTTP/1.1 ") < count:
+                chunk = sock.recv(1 << 16)
+                assert chunk, f"nginx closed the connection after {data.count(b'HTTP/1.1 ')}"
+                data += chunk
+        statuses += [int(x) for x in re.findall(rb"^HTTP/1\.1 (\d{3}) ", data, re.M)]
+    return statuses, time.monotonic() - t0
+
+
+@pytest.mark.server
+def test_the_rate_limit_is_per_client_address_and_answers_429():
+    """deploy/nginx.conf's limit_req (its rate and burst read from it): the burst, then
+    the rate per address, then 429; another address is not limited by the first one's."""
+    text = SHIPPED.read_text()
+    rate = int(re.search(r"limit_req_zone .* rate=(\d+)r/s;", text).group(1))
+    burst = int(re.search(r"limit_req zone=\w+ burst=(\d+) nodelay;", text).group(1))
+    n = 2 * burst
+    with Nginx([free_port()]) as proxy:   # no replica: what passes the limit gets 502
+        statuses, seconds = pipelined(proxy.port, n)
+        other, _ = pipelined(proxy.port, 1, source="127.0.0.2")
+    assert seconds < 3, seconds
+    assert set(statuses) == {502, 429}
+    assert 429 not in statuses[:burst]    # the burst passes ...
+    limited = statuses.count(429)         # ... then all but the rate
+    assert limited >= n - burst - rate * seconds - 10, (limited, seconds)
+    assert other == [502]
