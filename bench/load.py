@@ -11,8 +11,8 @@ configuration's own, 2 × 4).
 Each simulated user is a thread with one keep-alive HTTP/1.1 connection and Chromium's
 ``Accept-Encoding: gzip, deflate, br, zstd``. It opens the page as the browser does:
 ``GET /`` (the page carries the signed ``end_id`` the browser echoes as ``?endId=``),
-``GET /_dash-layout``, ``GET /_dash-dependencies``, the first-render callback (the
-link's ``url.search`` changed, no view store yet) and the sliders' mount-time sync
+``GET /_dash-layout``, ``GET /_dash-dependencies``, the first-render callback (with
+no input changed, no view store yet) and the sliders' mount-time sync
 (every ``drag_value`` set to its value: the server answers 204). Then, every
 ``--interval`` (200 ms), it sends the request a slider gesture makes: a few
 ``drag_value`` moves of one slider, then the commit of its ``value``. Bodies are built
@@ -73,50 +73,33 @@ Run::
 from __future__ import annotations
 
 import argparse
-import http.client
-import json
 import os
-import random
 import re
 import signal
 import subprocess
 import sys
 import threading
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # this checkout's suspdash
 
 from suspdash.testing import HarnessError
-from suspdash.testing.dash_client import (
-    CHROMIUM_UA,
-    UNSET,
-    KeepAlive,
-    Page,
-    accept_encoding,
-    apply_response,
-)
+from suspdash.testing.dash_client import accept_encoding
 from suspdash.testing.report import load_average, machine, verdict, version
-from suspdash.testing.server import Gunicorn, exit_on_signals, read_file
-from suspdash.ui import ids  # the component ids are a contract
+from suspdash.testing.server import (
+    Gunicorn,
+    exit_on_signals,
+    machine_busy_seconds,
+    read_file,
+)
+from suspdash.testing.students import REQUEST_TIMEOUT, Crowd, Sample, percentile
 
-REQUEST_TIMEOUT = 10.0      # [s] a request that takes longer is an error
 TARGET_USERS = 50
 TARGET_P95_MS = 50.0
 TARGET_REQUESTS = 20_000
 MEMORY_TOLERANCE = (3.0, 0.03)   # [MB], [fraction]: "flat" means within the larger
-
-
-def percentile(xs: list[float], q: float) -> float:
-    """The q-th percentile (0–100) by linear interpolation; nan for no data."""
-    if not xs:
-        return float("nan")
-    xs = sorted(xs)
-    k = (len(xs) - 1) * q / 100.0
-    lo = int(k)
-    hi = min(lo + 1, len(xs) - 1)
-    return xs[lo] + (xs[hi] - xs[lo]) * (k - lo)
 
 
 # ------------------------------------------------------------------------ the server's processes
@@ -126,26 +109,6 @@ def _rss_pss_kb(pid: int) -> tuple[int, int]:
     rss = re.search(r"^VmRSS:\s+(\d+)", read_file(f"/proc/{pid}/status"), re.M)
     pss = re.search(r"^Pss:\s+(\d+)", read_file(f"/proc/{pid}/smaps_rollup"), re.M)
     return (int(rss.group(1)) if rss else 0, int(pss.group(1)) if pss else 0)
-
-
-def _cpu_seconds(pid: int, reaped: bool = False) -> float:
-    """User + system CPU time of a process [s] (with ``reaped``: and of its reaped
-    children, e.g. a killed worker)."""
-    fields = read_file(f"/proc/{pid}/stat").rpartition(")")[2].split()
-    if len(fields) < 15:
-        return 0.0
-    ticks = int(fields[11]) + int(fields[12])
-    if reaped:
-        ticks += int(fields[13]) + int(fields[14])
-    return ticks / os.sysconf("SC_CLK_TCK")
-
-
-def machine_busy_seconds() -> float:
-    """CPU time the whole machine has been busy since boot, all cores [s] (/proc/stat)."""
-    fields = [int(x) for x in read_file("/proc/stat").split("\n", 1)[0].split()[1:]]
-    idle = fields[3] + (fields[4] if len(fields) > 4 else 0)   # idle + iowait
-    guest = sum(fields[8:10])   # already counted in user and nice
-    return (sum(fields) - idle - guest) / os.sysconf("SC_CLK_TCK")
 
 
 @dataclass
@@ -175,209 +138,10 @@ def memory(server: Gunicorn, requests: int = 0) -> Memory:
     return Memory(time.monotonic(), requests, {p: _rss_pss_kb(p) for p in pids})
 
 
-def server_cpu_seconds(server: Gunicorn) -> float:
-    """CPU time of the master (and its reaped workers) and of the live workers [s]."""
-    return _cpu_seconds(server.proc.pid, reaped=True) + sum(
-        _cpu_seconds(p) for p in server.workers())
-
-
 def settings(server: Gunicorn) -> str:
     w = server.env.get("SUSPDASH_WORKERS", "2 (gunicorn.conf.py default)")
     t = server.env.get("SUSPDASH_THREADS", "4 (gunicorn.conf.py default)")
     return f"workers {w}, threads {t}"
-
-
-# ---------------------------------------------------------------------------- the users
-
-@dataclass
-class Sample:
-    """One request: what for, when [s, monotonic], the answer or the error."""
-
-    kind: str          # "page" (the four page-open requests), "callback", "sync"
-    t0: float
-    t1: float
-    status: int | None
-    error: str | None = None
-    retried: bool = False
-
-    @property
-    def ok(self) -> bool:
-        return self.error is None
-
-    @property
-    def ms(self) -> float:
-        return (self.t1 - self.t0) * 1000
-
-
-@dataclass
-class User:
-    """One simulated student: a thread, one connection, its own samples."""
-
-    n: int
-    port: int
-    page_link: str
-    interval: float
-    start_at: float
-    stop: threading.Event
-    accept_encoding: str
-    samples: list = field(default_factory=list)
-    ticks: int = 0
-    late: int = 0
-    failure: str | None = None
-    client: KeepAlive | None = None
-
-    def __post_init__(self) -> None:
-        self.client = KeepAlive(self.port, timeout=REQUEST_TIMEOUT)
-
-    def request(self, kind: str, method: str, path: str, body: bytes | None,
-                headers: dict, expect: tuple[int, ...]) -> tuple[Sample, bytes]:
-        """One request (sent once more on a new connection if it got no HTTP answer)."""
-        data = b""
-        t0 = time.monotonic()
-        try:
-            answer = self.client.request(method, path, body, headers)
-        except TimeoutError:
-            sample = Sample(kind, t0, time.monotonic(), None, "timeout", self.client.retried)
-        except (OSError, http.client.HTTPException) as err:   # no (whole) answer
-            sample = Sample(kind, t0, time.monotonic(), None, type(err).__name__,
-                            self.client.retried)
-        else:
-            sample = Sample(kind, t0, time.monotonic(), answer.status,
-                            retried=self.client.retried)
-            data = answer.data
-            if answer.status not in expect:
-                sample.error = f"HTTP {answer.status}"
-            else:
-                try:
-                    data = answer.body()
-                except OSError as err:   # a corrupt compressed body
-                    sample.error = type(err).__name__
-        self.samples.append(sample)
-        return sample, data
-
-    def get(self, path: str, accept: str) -> tuple[Sample, bytes]:
-        return self.request("page", "GET", path, None,
-                            {"Accept": accept, "Accept-Encoding": self.accept_encoding,
-                             "User-Agent": CHROMIUM_UA}, (200,))
-
-    def post(self, kind: str, page: Page, values: dict, changed: list[str],
-             expect: tuple[int, ...] = (200,)) -> dict | None:
-        body = json.dumps(page.body(values, changed), separators=(",", ":")).encode()
-        sample, data = self.request(kind, "POST", page.path, body, {
-            "Content-Type": "application/json", "Accept": "application/json",
-            "Accept-Encoding": self.accept_encoding, "User-Agent": CHROMIUM_UA}, expect)
-        if not sample.ok or sample.status != 200:
-            return None
-        try:
-            reply = json.loads(data)
-        except ValueError:
-            sample.error = "not JSON"
-            return None
-        if not isinstance(reply, dict) or ids.READOUTS not in (reply.get("response") or {}):
-            sample.error = "no readouts in the answer"
-            return None
-        apply_response(values, reply)
-        return reply
-
-    def open_page(self) -> tuple[Page, dict] | None:
-        s1, html = self.get(self.page_link or "/", "text/html,application/xhtml+xml")
-        s2, layout = self.get("/_dash-layout", "application/json")
-        s3, deps = self.get("/_dash-dependencies", "application/json")
-        if not (s1.ok and s2.ok and s3.ok):
-            return None
-        page = Page.from_responses(html.decode(), json.loads(layout), json.loads(deps))
-        search = self.page_link.partition("?")[2]
-        values = page.initial("?" + search if search else "")
-        # the first render: no input changed, no view store yet
-        self.post("page", page, values, [])
-        # the sliders copy value into drag_value when they mount: PreventUpdate, 204
-        sync = []
-        for sid in ids.SLIDERS.values():
-            values[f"{sid}.drag_value"] = values.get(f"{sid}.value")
-            sync.append(f"{sid}.drag_value")
-        self.post("sync", page, values, sync, expect=(204,))
-        return page, values
-
-    def run(self) -> None:
-        rng = random.Random(self.n)
-        try:
-            while time.monotonic() < self.start_at:
-                if self.stop.wait(min(0.05, max(0.0, self.start_at - time.monotonic()))):
-                    return
-            opened = self.open_page()
-            if opened is None:
-                return
-            page, values = opened
-            ranges = page.slider_ranges()
-            sliders = list(ranges)
-            sid, steps, delta = sliders[0], 0, 0.0
-            next_tick = time.monotonic()
-            while not self.stop.is_set():
-                next_tick += self.interval
-                now = time.monotonic()
-                if now > next_tick:
-                    self.late += 1
-                    next_tick = now
-                elif self.stop.wait(next_tick - now):
-                    break
-                self.ticks += 1
-                if steps == 0:   # a new gesture: which slider, how far, which way
-                    sid = rng.choice(sliders)
-                    lo, hi, step = ranges[sid]
-                    steps = rng.randint(3, 8)
-                    delta = rng.choice((-1, 1)) * step * rng.randint(1, 5)
-                lo, hi, step = ranges[sid]
-                current = values.get(f"{sid}.drag_value")
-                current = values.get(f"{sid}.value") if current in (None, UNSET) else current
-                steps -= 1
-                if steps > 0:    # pointer moving: drag_value only
-                    if not lo <= float(current) + delta <= hi:
-                        delta = -delta   # bounce off the end: a move always moves
-                    new = round(round((float(current) + delta) / step) * step, 6)
-                    values[f"{sid}.drag_value"] = min(hi, max(lo, new))
-                    # back on the committed value: the app answers 204 (nothing to redraw)
-                    self.post("callback", page, values, [f"{sid}.drag_value"], (200, 204))
-                else:            # pointer released: the value commits
-                    values[f"{sid}.value"] = values[f"{sid}.drag_value"]
-                    self.post("callback", page, values, [f"{sid}.value"])
-        except (HarnessError, ValueError, KeyError) as err:   # an unusable page: say so
-            self.failure = f"{type(err).__name__}: {err}"
-        finally:
-            self.client.close()
-
-
-class Crowd:
-    """N users on threads, started over ``ramp`` seconds, stopped together."""
-
-    def __init__(self, port: int, n: int, interval: float, ramp: float,
-                 link: str = "/", first_user: int = 0) -> None:
-        self.stop = threading.Event()
-        self.t_start = time.monotonic()
-        self.ramp = ramp
-        encoding = accept_encoding()
-        self.users = [User(first_user + i, port, link, interval,
-                           self.t_start + ramp * i / max(n, 1), self.stop, encoding)
-                      for i in range(n)]
-        self.threads = [threading.Thread(target=u.run, name=f"user-{u.n}", daemon=True)
-                        for u in self.users]
-
-    def start(self) -> None:
-        for t in self.threads:
-            t.start()
-
-    def finish(self) -> None:
-        self.stop.set()
-        for t in self.threads:
-            t.join(timeout=REQUEST_TIMEOUT * 3)
-
-    def requests(self) -> int:
-        return sum(len(u.samples) for u in self.users)
-
-    def samples(self) -> list[Sample]:
-        return [s for u in self.users for s in list(u.samples)]
-
-    def failures(self) -> list[str]:
-        return [f"user {u.n}: {u.failure}" for u in self.users if u.failure]
 
 
 # -------------------------------------------------------------------------------- load runs
@@ -418,7 +182,7 @@ def sample_memory(server: Gunicorn, crowd: Crowd, stop: threading.Event, out: li
 def run_load(server: Gunicorn, n: int, seconds: float, interval: float, ramp: float,
              first_user: int) -> Run:
     load_before = load_average()
-    cpu0, client0 = server_cpu_seconds(server), time.process_time()
+    cpu0, client0 = server.cpu_seconds(), time.process_time()
     machine0 = machine_busy_seconds()
     crowd = Crowd(server.port, n, interval, ramp, first_user=first_user)
     samples = [memory(server, 0)]
@@ -437,7 +201,7 @@ def run_load(server: Gunicorn, n: int, seconds: float, interval: float, ramp: fl
     samples.append(memory(server, crowd.requests()))
     return Run(n, seconds, crowd.samples(), sum(u.ticks for u in crowd.users),
                sum(u.late for u in crowd.users), samples, t_end,
-               server_cpu_seconds(server) - cpu0,
+               server.cpu_seconds() - cpu0,
                time.process_time() - client0, machine_busy_seconds() - machine0, load_before,
                crowd.failures())
 

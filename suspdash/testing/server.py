@@ -107,14 +107,72 @@ def children(pid: int) -> list[int]:
     return sorted(out)
 
 
-class Gunicorn:
+def cpu_seconds(pid: int, reaped: bool = False) -> float:
+    """User + system CPU time of a process [s] (with ``reaped``: and of its reaped
+    children, e.g. a killed worker)."""
+    fields = read_file(f"/proc/{pid}/stat").rpartition(")")[2].split()
+    if len(fields) < 15:
+        return 0.0
+    ticks = int(fields[11]) + int(fields[12])
+    if reaped:
+        ticks += int(fields[13]) + int(fields[14])
+    return ticks / os.sysconf("SC_CLK_TCK")
+
+
+def machine_busy_seconds() -> float:
+    """CPU time the whole machine has been busy since boot, all cores [s] (/proc/stat)."""
+    fields = [int(x) for x in read_file("/proc/stat").split("\n", 1)[0].split()[1:]]
+    idle = fields[3] + (fields[4] if len(fields) > 4 else 0)   # idle + iowait
+    guest = sum(fields[8:10])   # already counted in user and nice
+    return (sum(fields) - idle - guest) / os.sysconf("SC_CLK_TCK")
+
+
+def stop_group(proc: subprocess.Popen, sig: int, timeout: float) -> int | None:
+    """``sig`` to the process group of ``proc`` (a session leader), SIGKILL to the group
+    if it has not exited after ``timeout`` s; SIGKILL at once if ``proc`` had already died
+    (its children may live on). Returns its exit status."""
+    try:
+        if proc.poll() is not None:
+            os.killpg(proc.pid, signal.SIGKILL)   # workers of a master that died
+        else:
+            os.killpg(proc.pid, sig)
+            try:
+                proc.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait(timeout=5)
+    except (ProcessLookupError, PermissionError):
+        pass
+    return proc.poll()
+
+
+class Managed:
+    """A server started on entering a ``with`` block and stopped on leaving it, also when
+    its start fails half-way (``start``/``stop`` are the subclass's)."""
+
+    def __enter__(self):
+        try:
+            self.start()
+        except BaseException:
+            self.stop()
+            raise
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+
+class Gunicorn(Managed):
     """The production server, in its own process group, its output in a temporary file.
 
     ``env`` is added to the inherited environment, from which SUSPDASH_*, DASH_DEBUG
     and GUNICORN_CMD_ARGS are removed first; ``workers``/``threads`` set
-    SUSPDASH_WORKERS/SUSPDASH_THREADS (else gunicorn.conf.py's defaults, 2 × 4); ``root``
-    is the checkout served (another revision's, for a benchmark's baseline).
-    :meth:`start` returns once ``GET <prefix>health`` answers 200 and every worker is up;
+    SUSPDASH_WORKERS/SUSPDASH_THREADS (else gunicorn.conf.py's defaults, 2 × 4); ``port``
+    (else a free one) is where it listens on 127.0.0.1, e.g. the port of a replica that
+    was killed, restarted; ``root`` is the checkout served (another revision's, for a
+    benchmark's baseline).
+    :meth:`start` returns once ``GET <prefix>health`` answers 200 and every worker is up
+    (:meth:`launch` and :meth:`wait_ready` are its two halves, to start several at once);
     :meth:`stop` stops it (SIGTERM, then SIGKILL), also a master that died, and keeps the
     whole log in :attr:`final_log` and the exit status in :attr:`returncode`. As a context
     manager it starts and stops.
@@ -122,8 +180,8 @@ class Gunicorn:
 
     def __init__(self, env: dict | None = None, *, workers: int | None = None,
                  threads: int | None = None, log_prefix: str = "gunicorn-",
-                 root: Path = ROOT) -> None:
-        self.port = free_port()
+                 port: int | None = None, root: Path = ROOT) -> None:
+        self.port = port or free_port()
         self.root = Path(root)
         self.cmd = command(self.root)
         self.env = {k: v for k, v in os.environ.items()
@@ -149,21 +207,19 @@ class Gunicorn:
     def prefix(self) -> str:
         return url_prefix(self.env)
 
-    def __enter__(self) -> Gunicorn:
-        try:
-            self.start()
-        except BaseException:
-            self.stop()
-            raise
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.stop()
-
     def start(self, timeout: float = 60.0) -> None:
+        self.launch()
+        self.wait_ready(timeout)
+
+    def launch(self) -> None:
+        """Start the master (it then forks its workers); returns at once."""
         self.proc = subprocess.Popen(self.cmd, cwd=self.root, env=self.env, stdout=self.log,
                                      stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                      start_new_session=True, preexec_fn=_die_with_parent)
+
+    def wait_ready(self, timeout: float = 60.0) -> None:
+        """Until ``GET <prefix>health`` answers 200 and every worker is up (ServerError
+        if the master exits or ``timeout`` passes first)."""
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:
@@ -189,6 +245,14 @@ class Gunicorn:
         """The worker processes' ids (the master's children)."""
         return children(self.proc.pid) if self.proc else []
 
+    def cpu_seconds(self) -> float:
+        """CPU time of the master (and its reaped workers) and of the live workers [s];
+        0 once it has stopped."""
+        if self.proc is None or self.returncode is not None:
+            return 0.0
+        return cpu_seconds(self.proc.pid, reaped=True) + sum(
+            cpu_seconds(p) for p in self.workers())
+
     def log_text(self) -> str:
         if self.log.closed:
             return self.final_log
@@ -206,21 +270,8 @@ class Gunicorn:
         Returns the master's exit status (None if it never ran); a second call does
         nothing more.
         """
-        proc = self.proc
-        if proc is not None and self.returncode is None:
-            try:
-                if proc.poll() is not None:
-                    os.killpg(proc.pid, signal.SIGKILL)   # workers of a master that died
-                else:
-                    os.killpg(proc.pid, signal.SIGTERM)
-                    try:
-                        proc.wait(timeout=timeout)
-                    except subprocess.TimeoutExpired:
-                        os.killpg(proc.pid, signal.SIGKILL)
-                        proc.wait(timeout=5)
-            except (ProcessLookupError, PermissionError):
-                pass
-            self.returncode = proc.poll()
+        if self.proc is not None and self.returncode is None:
+            self.returncode = stop_group(self.proc, signal.SIGTERM, timeout)
         if not self.log.closed:
             self.final_log = self.log_text()   # the whole log, shutdown included
             self.log.close()
