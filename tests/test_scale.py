@@ -22,7 +22,9 @@ from suspdash.testing.server import free_port
 
 USERS, DURATION, KILL_AT, RESTART_AT = 20, 20.0, 5.0, 10.0
 BACK_WITHIN = 10.0      # [s] the restarted replica answers again
-MIN_SHARE = 0.15        # each replica, the killed one too (it is down 5–8 s of the 20)
+# the killed replica is down from 5 s until it has started again, which takes up to ~8 s
+# on a loaded 2-core machine: it still serves; the two others share the rest
+MIN_SHARE_KILLED, MIN_SHARE = 0.05, 0.25
 
 
 @pytest.fixture(scope="module")
@@ -66,8 +68,8 @@ def test_the_killed_replica_was_down_and_nginx_passed_its_requests_on(killed_run
 
 @pytest.mark.server
 def test_every_replica_answers_its_share(killed_run):
-    shares = killed_run.shares()
-    assert min(shares) >= MIN_SHARE, shares
+    shares = killed_run.shares()         # the killed one first (run.addresses[0])
+    assert shares[0] >= MIN_SHARE_KILLED and min(shares[1:]) >= MIN_SHARE, shares
 
 
 @pytest.mark.server

@@ -59,9 +59,17 @@ class Replicas(Managed):
         return [f"127.0.0.1:{server.port}" for server in self.instances]
 
     def busy(self, i: int) -> bool:
-        """Whether a worker of instance i is running (computing an answer) right now."""
-        return any(read_file(f"/proc/{pid}/stat").rpartition(")")[2].split()[:1] == ["R"]
-                   for pid in self.instances[i].workers())
+        """Whether a thread of a worker of instance i is running (computing an answer)
+        right now: the requests run in the workers' threads, not their main thread."""
+        for pid in self.instances[i].workers():
+            try:
+                tasks = os.listdir(f"/proc/{pid}/task")
+            except OSError:
+                continue
+            if any(read_file(f"/proc/{pid}/task/{tid}/stat").rpartition(")")[2].split()[:1]
+                   == ["R"] for tid in tasks):
+                return True
+        return False
 
     def kill(self, i: int, busy_within: float = 0.0) -> bool:
         """SIGKILL to instance i's process group: the master and its workers at once.
