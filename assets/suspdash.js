@@ -16,6 +16,14 @@
                                        {data: {search: window.location.search, n: ++n}});
     }
   });
+  // a message's close button empties it (the next accepted step would too)
+  document.addEventListener("click", function (event) {
+    var button = event.target.closest && event.target.closest(".message-close");
+    var box = button && button.closest(".message[id]");
+    if (box && window.dash_clientside && window.dash_clientside.set_props) {
+      window.dash_clientside.set_props(box.id, {children: []});
+    }
+  });
   window.suspdashLink = function (query) {
     if (typeof query !== "string") return;
     if (!written) {          // the first render completes the link it was opened with

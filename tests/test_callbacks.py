@@ -27,7 +27,7 @@ from suspdash.ui.callbacks import _trigger, current_link, read_controls, update
 from suspdash.ui.figures import SWEEP_BA, current_points, display_index, display_step
 from suspdash.ui.format import fmt
 from suspdash.ui.results import Bundle
-from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_query
+from suspdash.ui.urlstate import PRESETS, defaults, encode_query, format_number, parse_query
 
 LAYOUT_VALUES = [0.3, 300.0, 1.0, 5.0, 2.0]   # the sliders as the layout creates them
 NO_DRAG = [None] * 5
@@ -51,7 +51,7 @@ def operations(patch: Patch) -> dict[tuple, object]:
 def message_lines(message) -> list[str]:
     if not message:
         return []
-    _strong, ul = message
+    _strong, ul, _close = message
     return [li.children for li in ul.children]
 
 
@@ -96,7 +96,7 @@ def test_first_render_returns_full_figures(trigger):
     out = first_render("", trigger)
     assert out["url"] == DEFAULT_QUERY          # an empty link is completed
     assert list(out["sliders"].values()) == LAYOUT_VALUES
-    assert out["Z"] == 29.42 and out["toggle"] == ["on"]
+    assert out["Z"] == "29.42" and out["toggle"] == ["on"]
     for fig in out["figures"].values():
         assert isinstance(fig, dict) and {"data", "layout"} <= fig.keys()
         go.Figure(fig)                        # plotly accepts it (validation: tests only)
@@ -114,7 +114,8 @@ def test_first_render_of_a_complete_link_keeps_it():
     assets/suspdash.js writes it only when it differs)."""
     out = first_render("?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10")
     assert out["url"] == "?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10"
-    assert list(out["sliders"].values()) == [0.5, 400.0, 1.5, 6.0, 3.0] and out["Z"] == 10.0
+    assert list(out["sliders"].values()) == [0.5, 400.0, 1.5, 6.0, 3.0] and out["Z"] == "10"
+    assert out["boxes"] == {"zeta": "0.5", "m": "400", "f_n": "1.5", "ba": "1e6", "f_in": "3"}
 
 
 def test_store_keys():
@@ -231,7 +232,7 @@ def test_back_sets_the_controls_and_the_link_store():
     out = update(trigger, search, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"], store)
     assert out["url"] == encode_query(p)
     assert list(out["sliders"].values()) == pytest.approx(slider_values(p), rel=1e-12)
-    assert out["Z"] == -5.0 and out["toggle"] == ["on"]
+    assert out["Z"] == "-5" and out["toggle"] == ["on"]
     assert all(isinstance(fig, Patch) for fig in out["figures"].values())
     step = out["store"]["grid"][-1]
     assert out["store"] == {"curves": [1200.0, 2.5, 0.7],
@@ -256,9 +257,12 @@ def test_invalid_Z_is_named_and_the_url_keeps_its_Z(Z):
     lines = message_lines(out["message"])
     assert len(lines) == 1, lines
     assert lines[0].startswith("Z = "), lines
-    assert "-1e6 to 1e6 N" in lines[0], lines      # the range and the unit
-    assert "keeping the previous value" in lines[0]
+    assert "−1×10⁶ to 1×10⁶ N" in lines[0], lines      # the range and the unit
+    assert lines[0].endswith("; keeping 10 N"), lines
     assert out["url"] is no_update                   # the link still says Z = 10
+    assert out["Z"] == "10"                          # and so does the box again
+    for word in ("None", "nan", "NaN", "inf", "null", "undefined"):
+        assert word not in lines[0], lines
     assert out["store"]["grid"][4] == 10.0                # Z in the grid key
 
 
@@ -306,7 +310,7 @@ def test_preset_sets_controls_and_url(name):
                  [0.5, 400.0, 1.5, 6.0, 3.0], NO_DRAG, 10.0, ["on"], store)
     assert out["url"] == encode_query(p)
     assert list(out["sliders"].values()) == pytest.approx(slider_values(p), rel=1e-12)
-    assert out["Z"] == p["Z"]
+    assert out["Z"] == format_number(p["Z"])
     assert out["toggle"] == (["on"] if p["ba"] > 0 else [])
     assert out["ba_label"] == ("= 0 kg² (regulator off)" if p["ba"] == 0
                                else f"= {fmt(p['ba'])} kg²")
@@ -440,7 +444,7 @@ def test_a_ba_that_is_no_exact_power_of_ten_survives_other_changes():
     assert out["url"] == "?zeta=0.45&m=420&fn=1.3&ba=30000&fin=1.5&Z=20&lang=ja"
     # moving the b/a slider itself takes the slider's value
     out = update("slider-ba.value", query, [*values[:3], 4.5, 1.5], NO_DRAG, 20.0, ["on"], store)
-    assert parse_query(out["url"])[0]["ba"] == 10 ** 4.5
+    assert parse_query(out["url"])[0]["ba"] == 31622.8     # 10**4.5 to 6 digits
 
 
 @pytest.mark.parametrize(("zeta", "m", "f_n", "ba", "f_in"), list(itertools.product(
@@ -521,3 +525,86 @@ def test_the_page_address_is_the_opened_one_with_the_current_link():
     assert page_href("http://h:1/app/?m=500#x", "?m=600&lang=ja") == "http://h:1/app/?m=600&lang=ja"
     assert page_href("http://h/?m=5", None) == "http://h/?m=5"
     assert page_href(None, "?m=6") is None
+
+
+# ------------------------------------------------------------------------ the number boxes
+
+BOXES0 = {"zeta": "0.3", "m": "300", "f_n": "1", "ba": "1e5", "f_in": "2"}
+
+
+def test_a_typed_value_commits_like_a_slider_release():
+    store = first_render()["store"]
+    out = update("input-zeta.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
+                 store, boxes={**BOXES0, "zeta": " 0.7 "})
+    assert out["url"] == encode_query({**defaults(), "zeta": 0.7})    # the link at once
+    assert out["sliders"]["zeta"] == 0.7 and out["boxes"]["zeta"] == "0.7"
+    assert out["message"] is no_update and isinstance(out["figures"]["locus"], Patch)
+
+
+@pytest.mark.parametrize("typed", ["3.62e6", "3.62E+06", "3620000"])
+def test_the_ba_box_takes_scientific_notation_as_typed(typed):
+    store = first_render()["store"]
+    out = update("input-ba.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 29.42, [], store,
+                 boxes={**BOXES0, "ba": typed})
+    assert parse_query(out["url"])[0]["ba"] == 3.62e6 and "ba=3.62e6" in out["url"]
+    assert out["sliders"]["ba"] == pytest.approx(math.log10(3.62e6), rel=1e-15)
+    assert out["boxes"]["ba"] == "3.62e6"
+    assert out["ba_label"] == "= 3.62×10⁶ kg²"
+    # the slider, still where the box put it, keeps the exact value on the next step
+    after = update("slider-zeta.value", out["url"],
+                   [0.4, 300.0, 1.0, out["sliders"]["ba"], 2.0], NO_DRAG, 29.42, ["on"],
+                   out["store"], boxes={**BOXES0, "ba": "3.62e6"})
+    assert parse_query(after["url"])[0]["ba"] == 3.62e6
+
+
+def test_typing_a_ba_turns_the_regulator_on():
+    store = first_render(encode_query({**defaults(), "ba": 0.0}))["store"]
+    out = update("input-ba.value", encode_query({**defaults(), "ba": 0.0}), LAYOUT_VALUES,
+                 NO_DRAG, 29.42, [], store, boxes={**BOXES0, "ba": "1e6"})
+    assert out["toggle"] == ["on"] and parse_query(out["url"])[0]["ba"] == 1e6
+
+
+@pytest.mark.parametrize(("box", "typed", "kept", "allowed"), [
+    ("ba", "3,62e6", "1×10⁵ kg²", "0 (no control) or 1 to 1×10¹⁰ kg²"),
+    ("ba", "", "1×10⁵ kg²", "0 (no control) or 1 to 1×10¹⁰ kg²"),
+    ("zeta", "abc", "0.3", "0 to 2 (dimensionless)"),
+    ("m", "0.5", "300 kg", "50 to 2000 kg"),
+    ("m", "NaN", "300 kg", "50 to 2000 kg"),
+    ("f_in", "1e9", "2 Hz", "0.1 to 10 Hz"),
+])
+def test_a_rejected_box_says_what_was_typed_and_reads_back_the_value_kept(box, typed, kept,
+                                                                           allowed):
+    store = first_render()["store"]
+    out = update(f"{ids.BOXES[box]}.value", DEFAULT_QUERY, LAYOUT_VALUES, NO_DRAG, 29.42,
+                 ["on"], store, boxes={**BOXES0, box: typed})
+    (line,) = message_lines(out["message"])
+    shown = f"'{typed}'" if typed else "'' (empty)"
+    assert f" = {shown} rejected: allowed {allowed}; keeping {kept}" in line, line
+    assert out["url"] is no_update and out["sliders"][box] is no_update
+    assert out["boxes"][box] == BOXES0[box]                 # the box reads the kept value
+    for word in ("None", "nan", "inf", "null", "undefined"):
+        assert word not in line.replace("NaN", "") or typed == "NaN", line
+
+
+def test_a_slider_step_writes_its_box_and_a_six_digit_ba():
+    store = first_render()["store"]
+    values = [*LAYOUT_VALUES[:3], 5.01, LAYOUT_VALUES[4]]
+    out = update("slider-ba.value", DEFAULT_QUERY, values, NO_DRAG, 29.42, ["on"], store,
+                 boxes=BOXES0)
+    assert out["boxes"]["ba"] == "1.02329e5" and "ba=1.02329e5&" in out["url"]
+    assert out["store"]["params"]["ba"] == 102329.0
+    assert all(out["boxes"][n] is no_update for n in ("zeta", "m", "f_n", "f_in"))
+    drag = update("slider-m.drag_value", DEFAULT_QUERY, LAYOUT_VALUES,
+                  [None, 512.0, None, None, None], 29.42, ["on"], store, boxes=BOXES0)
+    assert drag["boxes"]["m"] == "512" and drag["url"] is no_update
+
+
+def test_defaults_resets_the_design_settings_and_a_figure_preset_keeps_them():
+    query = DEFAULT_QUERY + "&view=design&cost=stroke&sigma=2&wk=0"
+    store = first_render(query)["store"]
+    out = update(preset_trigger("defaults"), query, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
+                 store, "en", "design")
+    assert out["url"] == DEFAULT_QUERY + "&view=design"
+    out = update(preset_trigger("Fig. 4-6"), query, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
+                 store, "en", "design")
+    assert out["url"].endswith("&view=design&cost=stroke&sigma=2&wk=0")

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from urllib.parse import urlencode
+from urllib.parse import parse_qs, urlencode
 
 import pytest
 from hypothesis import example, given
@@ -21,9 +21,9 @@ from suspdash.ui.urlstate import (
 
 # What each message must say the allowed values are (the spec, written out once).
 ALLOWED = {"zeta": "0 to 2 (dimensionless)", "m": "50 to 2000 kg", "f_n": "0.2 to 5 Hz",
-           "ba": "0 (no control) or 1 to 1e10 kg²", "f_in": "0.1 to 10 Hz",
-           "Z": "-1e6 to 1e6 N"}
-DEFAULT_TEXT = {"zeta": "0.3", "m": "300 kg", "f_n": "1 Hz", "ba": "1e5 kg²", "f_in": "2 Hz",
+           "ba": "0 (no control) or 1 to 1×10¹⁰ kg²", "f_in": "0.1 to 10 Hz",
+           "Z": "−1×10⁶ to 1×10⁶ N"}
+DEFAULT_TEXT = {"zeta": "0.3", "m": "300 kg", "f_n": "1 Hz", "ba": "1×10⁵ kg²", "f_in": "2 Hz",
                 "Z": "29.42 N"}
 
 
@@ -161,11 +161,13 @@ def test_repeated_key_is_reported():
     assert messages == ["m given 2 times: using the last, 500 kg"]
 
 
-def test_missing_keys_are_reported_with_their_default():
-    values, messages = parse_query("?zeta=0.5")
-    assert values == {**defaults(), "zeta": 0.5}
-    assert messages == [f"{BY_NAME[n].label} missing from the link: using the default "
-                        f"{DEFAULT_TEXT[n]}" for n in ("m", "f_n", "ba", "f_in", "Z")]
+@pytest.mark.parametrize("search", ["?zeta=0.5", "?ba=1e6", "?ba=3.62e6&lang=ja"])
+def test_a_link_naming_some_values_takes_the_defaults_for_the_rest_silently(search):
+    """``?ba=1e6`` asks for exactly that: no warning about the keys it leaves out."""
+    values, messages = parse_query(search)
+    named = {p.name: float(v[0]) for p in PARAMS
+             if (v := parse_qs(search[1:]).get(p.key))}
+    assert values == {**defaults(), **named} and messages == []
 
 
 def test_a_very_long_query_resets_everything():

@@ -61,6 +61,7 @@ from .paper import paper_figures
 from .readouts import fmt, readout_updates, readouts
 from .results import Bundle, DesignSettings
 from .urlstate import (
+    BY_NAME,
     CHOICES,
     PARAMS,
     PRESETS,
@@ -68,6 +69,7 @@ from .urlstate import (
     check_design,
     defaults,
     encode_query,
+    format_number,
     parse_choices,
     parse_design,
     parse_query,
@@ -86,6 +88,7 @@ OUTPUTS = {
     "sliders": {name: Output(sid, "value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
                                                                  strict=True)},
     "Z": Output(ids.INPUT_Z, "value"),
+    "boxes": {name: Output(ids.BOXES[name], "value") for name in SLIDER_ORDER},
     "toggle": Output(ids.TOGGLE_CONTROL, "value"),
     "figures": {"locus": Output(ids.GRAPH_LOCUS, "figure"),
                 "kappa": Output(ids.GRAPH_KAPPA, "figure"),
@@ -113,6 +116,7 @@ INPUTS = {
     "drags": {name: Input(sid, "drag_value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
                                                                   strict=True)},
     "Z": Input(ids.INPUT_Z, "value"),
+    "boxes": {name: Input(ids.BOXES[name], "value") for name in SLIDER_ORDER},
     "toggle": Input(ids.TOGGLE_CONTROL, "value"),
     "presets": Input({"type": ids.PRESET, "index": ALL}, "n_clicks"),
     "lang": Input(ids.LANG_SWITCH, "value"),
@@ -121,9 +125,14 @@ INPUTS = {
 }
 
 
+#: Significant digits of a b/a from the log slider: its link stays short and reopens the
+#: same state (10**5.01 = 102329.29922807537 → 102329).
+BA_DIGITS = 6
+
+
 def ba_from_exponent(exponent: float) -> float:
-    """b/a [kg²] from the b/a slider's value, log₁₀(b/a)."""
-    return float(10.0 ** exponent)
+    """b/a [kg²] from the b/a slider's value, log₁₀(b/a), to BA_DIGITS digits."""
+    return float(f"{10.0 ** exponent:.{BA_DIGITS}g}")
 
 
 def ba_to_exponent(ba: float) -> float:
@@ -153,28 +162,42 @@ def _ba_from_slider(exponent, link_ba: float):
     return ba_from_exponent(exponent)
 
 
-def read_controls(trigger, search, values, drags, Z, toggle, lang: str = "en"):
+#: The number box id → its parameter.
+BOX_NAMES = {bid: name for name, bid in ids.BOXES.items()}
+#: What moves b/a (and so turns the regulator on).
+BA_TRIGGERS = (ids.SLIDER_BA + ".value", ids.SLIDER_BA + ".drag_value", ids.BOXES["ba"] + ".value")
+
+
+def _keep(name: str, base: dict, lang: str) -> str:
+    p = BY_NAME[name]
+    return tr(lang, "msg_keep", value=f"{fmt(base[name])} {p.unit}".rstrip())
+
+
+def read_controls(trigger, search, values, drags, Z, toggle, lang: str = "en", boxes=None):
     """Parameters from the controls (falling back to the URL's), and messages.
 
-    ``values``/``drags``: the five sliders' value and drag_value in SLIDER_ORDER.
-    The slider being dragged contributes its drag_value.
+    ``values``/``drags``: the five sliders' value and drag_value in SLIDER_ORDER;
+    ``boxes``: their number boxes' text by name. The slider being dragged contributes
+    its drag_value, the box that was committed its text (b/a itself, not its exponent).
     """
     base, _ = parse_query(search)
     params, messages = {}, []
+    typed = BOX_NAMES.get((trigger or "").rsplit(".", 1)[0])
     for name, sid, value, drag in zip(SLIDER_ORDER, SLIDER_IDS, values, drags, strict=True):
         raw = drag if (trigger == sid + ".drag_value" and drag is not None) else value
-        if name == "ba":
+        if name == typed:
+            raw = (boxes or {}).get(name)
+        elif name == "ba":
             raw = _ba_from_slider(raw, base["ba"])
         x, msg = validate(name, raw, lang)
         if msg:
-            messages.append(msg + tr(lang, "msg_keep"))
+            messages.append(msg + _keep(name, base, lang))
         params[name] = base[name] if x is None else x
-    if trigger not in (ids.SLIDER_BA + ".value", ids.SLIDER_BA + ".drag_value") \
-            and "on" not in (toggle if isinstance(toggle, list) else []):
+    if trigger not in BA_TRIGGERS and "on" not in (toggle if isinstance(toggle, list) else []):
         params["ba"] = 0.0
     x, msg = validate("Z", Z, lang)
     if msg:
-        messages.append(msg + tr(lang, "msg_keep"))
+        messages.append(msg + _keep("Z", base, lang))
     params["Z"] = base["Z"] if x is None else x
     return params, messages
 
@@ -196,6 +219,8 @@ class Step:
     write_url: bool = True        # write the state to the link
     tab_only: bool = False        # the tab changed: only the link and the tab's store
     present: bool = False         # presentation mode (large type, one screen)
+    boxes: dict = field(default_factory=dict)   # the number boxes' text, by name
+    keep_design: bool = True      # the link keeps the Design tab's settings
 
 
 def _sync_trigger(trigger, values, drags, store):
@@ -227,7 +252,7 @@ def _language_and_view(step: Step, lang_value, view_value) -> None:
 
 
 def resolve(trigger, search, values, drags, Z, toggle, store, lang_value="en",
-            view_value="live") -> Step:
+            view_value="live", boxes=None) -> Step:
     """The state of one call: parameters, messages, language, view, what to write."""
     # what comes back from the browser is checked for shape first (a forged request may
     # send anything): a search that is no string reads as none, a store that is no dict
@@ -235,7 +260,8 @@ def resolve(trigger, search, values, drags, Z, toggle, store, lang_value="en",
     search = Search(search if isinstance(search, str) else "")    # parsed once, read thrice
     store = store if isinstance(store, dict) else None
     trigger = _sync_trigger(trigger, values, drags, store)
-    step = Step(trigger, search, store, "en", "live")
+    step = Step(trigger, search, store, "en", "live",
+                boxes=boxes if isinstance(boxes, dict) else {})
     _language_and_view(step, lang_value, view_value)
     if trigger == ids.TABS + ".value" and store is not None:
         step.params, _ = parse_query(search)
@@ -245,11 +271,13 @@ def resolve(trigger, search, values, drags, Z, toggle, store, lang_value="en",
         step.messages += parse_choices(search, step.lang)[1]
         step.set_controls = True
     elif trigger.startswith("{"):
-        step.params = dict(PRESETS.get(_preset_name(trigger), defaults()))
+        name = _preset_name(trigger)
+        step.params = dict(PRESETS.get(name, defaults()))
         step.set_controls = True
+        step.keep_design = name in PRESETS       # "Defaults" resets the Design tab too
     else:
         step.params, step.messages = read_controls(trigger, search, values, drags, Z, toggle,
-                                                   step.lang)
+                                                   step.lang, boxes)
         step.write_url = not trigger.endswith(".drag_value")
     return step
 
@@ -259,7 +287,7 @@ def resolve(trigger, search, values, drags, Z, toggle, store, lang_value="en",
 def _no_outputs() -> dict:
     """Every output of the main callback left as it is."""
     return {"url": no_update, "sliders": dict.fromkeys(SLIDER_ORDER, no_update),
-            "Z": no_update, "toggle": no_update,
+            "Z": no_update, "toggle": no_update, "boxes": dict.fromkeys(SLIDER_ORDER, no_update),
             "figures": dict.fromkeys(("locus", "kappa", "accel"), no_update),
             "readouts": no_update, "message": no_update, "ba_label": no_update,
             "store": no_update, "lang": no_update, "view": no_update,
@@ -269,7 +297,8 @@ def _no_outputs() -> dict:
 
 
 def _query(step: Step, params: dict) -> str:
-    return encode_query(params, parse_design(step.search)[0], lang=step.lang, view=step.view,
+    design = parse_design(step.search)[0] if step.keep_design else None
+    return encode_query(params, design, lang=step.lang, view=step.view,
                         present="1" if step.present else "0")
 
 
@@ -318,13 +347,28 @@ def _controls(step: Step, before: dict) -> dict:
     on = ["on"] if p["ba"] > 0 else []
     if step.set_controls:
         values = [p["zeta"], p["m"], p["f_n"], ba_to_exponent(p["ba"]), p["f_in"]]
-        return {"sliders": dict(zip(SLIDER_ORDER, values, strict=True)), "Z": p["Z"],
-                "toggle": on}
+        return {"sliders": dict(zip(SLIDER_ORDER, values, strict=True)),
+                "Z": format_number(p["Z"]), "toggle": on,
+                "boxes": {n: format_number(p[n]) for n in SLIDER_ORDER}}
     # any other control leaves the toggle as the user set it (b/a is 0 when it is off)
-    moved_ba = bool(step.trigger and step.trigger.startswith(ids.SLIDER_BA))
+    moved_ba = step.trigger in BA_TRIGGERS
     was_on = before.get("ba", 0) != 0
-    return {"sliders": dict.fromkeys(SLIDER_ORDER, no_update), "Z": no_update,
-            "toggle": ["on"] if moved_ba and not was_on else no_update}
+    out = {"sliders": dict.fromkeys(SLIDER_ORDER, no_update), "Z": no_update,
+           "toggle": ["on"] if moved_ba and not was_on else no_update,
+           "boxes": dict.fromkeys(SLIDER_ORDER, no_update)}
+    cid = (step.trigger or "").rsplit(".", 1)[0]
+    if cid in SLIDER_IDS:         # the box beside a slider follows it (its drag too)
+        name = SLIDER_ORDER[SLIDER_IDS.index(cid)]
+        out["boxes"][name] = format_number(p[name])
+    elif cid in BOX_NAMES:        # a typed value: the slider moves to it, the box reads
+        name = BOX_NAMES[cid]     # it back as the app took it (or the value kept)
+        out["boxes"][name] = format_number(p[name])
+        accepted = validate(name, step.boxes.get(name))[0] is not None
+        if accepted and not (name == "ba" and p["ba"] == 0):
+            out["sliders"][name] = ba_to_exponent(p["ba"]) if name == "ba" else p[name]
+    elif cid == ids.INPUT_Z:
+        out["Z"] = format_number(p["Z"])
+    return out
 
 
 def _before(store: dict | None) -> dict:
@@ -372,15 +416,17 @@ def produce(step: Step) -> dict:
 
 
 def update(trigger: str | None, search, values, drags, Z, toggle, store,
-           lang_value: str | None = "en", view_value: str | None = "live") -> dict:
+           lang_value: str | None = "en", view_value: str | None = "live",
+           boxes: dict | None = None) -> dict:
     """The main callback's body, callable without Dash (tests call it directly).
 
     ``values``/``drags``: the five sliders' value and drag_value in SLIDER_ORDER;
-    ``lang_value``/``view_value``: the language switch and the tab shown. Returns the
-    outputs by name, as :data:`OUTPUTS` names them.
+    ``lang_value``/``view_value``: the language switch and the tab shown; ``boxes``: the
+    sliders' number boxes' text by name. Returns the outputs by name, as :data:`OUTPUTS`
+    names them.
     """
     return produce(resolve(trigger, search, values, drags, Z, toggle, store, lang_value,
-                           view_value))
+                           view_value, boxes))
 
 
 def _tab_stores(view: str, store: dict) -> dict:
@@ -392,7 +438,9 @@ def _tab_stores(view: str, store: dict) -> dict:
 def _message(messages: list[str], lang: str = "en") -> list:
     if not messages:
         return []
-    return [html.Strong(tr(lang, "msg_head")), html.Ul([html.Li(m) for m in messages])]
+    return [html.Strong(tr(lang, "msg_head")), html.Ul([html.Li(m) for m in messages]),
+            html.Button("×", className="message-close", type="button",
+                        title=tr(lang, "msg_close"), **{"aria-label": tr(lang, "msg_close")})]
 
 
 def _preset_name(trigger: str) -> str:
@@ -528,13 +576,13 @@ def current_link(trigger, history, opened, link, store) -> tuple[str | None, obj
 
 def _register_main(app) -> None:
     @app.callback(output=OUTPUTS, inputs=INPUTS, state=STATES)
-    def on_change(history, values, drags, Z, toggle, presets, lang, view, present, store,
-                  opened, link):
+    def on_change(history, values, drags, Z, boxes, toggle, presets, lang, view, present,
+                  store, opened, link):
         trigger, search = current_link(_trigger(callback_context), history, opened, link,
                                        store)
         return update(trigger, search,
                       [values[n] for n in SLIDER_ORDER], [drags[n] for n in SLIDER_ORDER],
-                      Z, toggle, store, lang, view)
+                      Z, toggle, store, lang, view, boxes)
 
 
 def _register_language(app) -> None:

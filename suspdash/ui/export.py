@@ -455,7 +455,7 @@ def report_html(bundle: Bundle, lang: str = "en", href=None) -> str:
     paper = [(f"paper-{f.key}", f.figure, f.caption) for f in paper_figures(bundle, lang)]
     param_rows = "".join(
         f"<tr><th scope='row'>{_html.escape(p.label)}</th>"
-        f"<td>{format_number(params[p.name])}</td><td>{_html.escape(p.unit or '–')}</td></tr>"
+        f"<td>{fmt_exact(params[p.name])}</td><td>{_html.escape(p.unit or '–')}</td></tr>"
         for p in PARAMS)
     eqs = "".join(
         f"<div class='eq'><b>{_html.escape(e['title'])}</b><br>"

@@ -72,8 +72,8 @@ MARKED = np.arange(0, SWEEP_BA.size, MARK_EVERY)
 COLORSCALE = "Plotly3"
 TOP = 0.9
 MARK_COLORS = sample_colorscale(COLORSCALE, list(np.tile(LOG_SWEEP[MARKED], 2) / 10.0 * TOP))
-#: b/a of each sweep point for the hover, as 10^x.xx.
-BA_TEXT = [f"10^{x:.2f}" for x in LOG_SWEEP]
+#: b/a of each sweep point for the hover, as 1.023×10⁵ (sent once, with the skeleton).
+BA_TEXT = [fmt(b) for b in SWEEP_BA]
 
 
 def _color_key(lang: str = "en") -> dict:
@@ -231,14 +231,14 @@ def current_hover(x: float, y: float, text: str) -> dict:
 # -- 2. κ₁, κ₂ against b/a -----------------------------------------------------------------
 
 def kappa_base(lang: str = "en") -> dict:
-    line = {"type": "scatter", "mode": "lines", "x": pack(SWEEP_BA)}
+    line = {"type": "scatter", "mode": "lines", "x": pack(SWEEP_BA), "text": BA_TEXT}
     return {
         "data": [
             {**line, "name": "κ₁ = k₁/(mω²)", "line": {"color": BLUE, "width": 3},
-             "hovertemplate": "b/a = %{x:.3e} kg²<br>κ₁ = %{y:.4g}<extra></extra>"},
+             "hovertemplate": "b/a = %{text} kg²<br>κ₁ = %{y:.4g}<extra></extra>"},
             {**line, "name": "κ₂ = k₂/(2ζmω)",
              "line": {"color": ORANGE, "width": 3, "dash": "dash"},
-             "hovertemplate": "b/a = %{x:.3e} kg²<br>κ₂ = %{y:.4g}<extra></extra>"},
+             "hovertemplate": "b/a = %{text} kg²<br>κ₂ = %{y:.4g}<extra></extra>"},
         ],
         "layout": layout(
             tr(lang, "kappa_title"),

@@ -21,6 +21,9 @@ PRESET = "preset"          # pattern-matching type: {"type": PRESET, "index": na
 
 SLIDERS = {"zeta": SLIDER_ZETA, "m": SLIDER_M, "f_n": SLIDER_FN, "ba": SLIDER_BA,
            "f_in": SLIDER_FIN}
+#: Each slider's number box (a text input: what was typed reaches the app as typed).
+BOXES = {"zeta": "input-zeta", "m": "input-m", "f_n": "input-fn", "ba": "input-ba",
+         "f_in": "input-fin"}
 
 LANG_SWITCH = "lang-switch"
 TABS = "tabs"

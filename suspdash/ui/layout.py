@@ -8,6 +8,7 @@ from . import ids
 from .design import DESIGN_DEFAULTS, FORMS
 from .equations import errata_lines
 from .figures import accel_base, kappa_base, locus_base
+from .format import fmt
 from .i18n import LANG_NAMES, tr
 from .urlstate import BY_NAME, PRESETS, defaults, format_number
 
@@ -68,7 +69,7 @@ def preset_title(name: str, lang: str) -> str:
     if name == "defaults":
         return tr(lang, "defaults_title")
     v = PRESETS[name]
-    ba = tr(lang, "preset_no_control") if v["ba"] == 0 else f"{format_number(v['ba'])} kg²"
+    ba = tr(lang, "preset_no_control") if v["ba"] == 0 else f"{fmt(v['ba'])} kg²"
     return tr(lang, "preset_title", ba=ba, f_in=f"{v['f_in']:g}")
 
 
@@ -80,23 +81,34 @@ def _slider(name: str, sid: str, lo: float, hi: float, step: float, marks: dict)
     label = [html.Span(sym, className="sym"), html.Span(f" [{unit}]", className="unit"),
              " ", text(what, className="what")]
     if is_ba:
-        label.append(html.Span(f"= {format_number(d['ba'])} kg²", id=ids.BA_VALUE,
+        label.append(html.Span(f"= {fmt(d['ba'])} kg²", id=ids.BA_VALUE,
                                className="ba-value"))
     extra = {"id": ids.BA_CONTROL, "className": "control control-ba"} if is_ba else {
         "className": "control"}
+    box = ids.BOXES[name]
     return html.Div(**extra, children=[
         html.Label(label, htmlFor=sid, id=f"{sid}-label"),
-        dcc.Slider(
-            id=sid, min=lo, max=hi, step=step, value=value, marks=marks,
-            updatemode="mouseup", included=False,
-            allow_direct_input=not is_ba,
-            tooltip={"placement": "bottom", "always_visible": False,
-                     **({"transform": "pow10"} if is_ba else {})},
-        ),
+        html.Div(className="slider-row", children=[
+            dcc.Slider(
+                id=sid, min=lo, max=hi, step=step, value=value, marks=marks,
+                updatemode="mouseup", included=False, allow_direct_input=False,
+                tooltip={"placement": "bottom", "always_visible": False,
+                         **({"transform": "pow10"} if is_ba else {})},
+                className="slider"),
+            number_box(box, format_number(d[name])),
+        ]),
         *([_sweep_controls(),
            html.A(text("to_controls"), href="#" + ids.CONTROLS, className="to-controls")]
           if is_ba else []),
     ])
+
+
+def number_box(bid: str, value: str) -> dcc.Input:
+    """A text box for a number: Enter or leaving it commits what was typed, exactly as
+    typed (a ``type=number`` box drops letters and commas before the app sees them, so no
+    message could say what was typed); ``inputmode`` brings up a phone's number keys."""
+    return dcc.Input(id=bid, type="text", value=value, debounce=True, inputMode="decimal",
+                     autoComplete="off", spellCheck=False, className="number-input")
 
 
 def _sweep_controls() -> html.Div:
@@ -131,9 +143,7 @@ def _controls() -> html.Section:
         html.Div(className="control", children=[
             html.Label([html.Span("Z", className="sym"), html.Span(" [N]", className="unit"),
                         " ", text("what_Z", className="what")], htmlFor=ids.INPUT_Z),
-            dcc.Input(id=ids.INPUT_Z, type="number", value=z.default, step="any",
-                      min=z.lo, max=z.hi, debounce=True, inputMode="decimal",
-                      className="number-input"),
+            number_box(ids.INPUT_Z, format_number(z.default)),
         ]),
         html.H3(text("presets")),
         html.Div(className="presets", children=[
@@ -210,13 +220,11 @@ def _design_tab() -> list:
         html.Div(className="control inline", children=[
             html.Label([html.Span("ζ_min", className="sym"), html.Span(" [–]", className="unit"),
                         " ", text("d_zeta_min", className="what")], htmlFor=ids.INPUT_ZETA_MIN),
-            dcc.Input(id=ids.INPUT_ZETA_MIN, type="number", value=d["zeta_min"], min=0, max=1,
-                      step=0.05, debounce=True, className="number-input")]),
+            number_box(ids.INPUT_ZETA_MIN, format_number(d["zeta_min"]))]),
         html.Div(className="control inline", children=[
             html.Label([html.Span("T_s", className="sym"), html.Span(" [s]", className="unit"),
                         " ", text("d_ts", className="what")], htmlFor=ids.INPUT_TS),
-            dcc.Input(id=ids.INPUT_TS, type="number", value=d["t_s"], min=0.05, max=60,
-                      step="any", debounce=True, className="number-input")]),
+            number_box(ids.INPUT_TS, format_number(d["t_s"]))]),
         dcc.Checklist(id=ids.CHECK_WK, options=wk_options("en"),
                       value=["on"] if d["wk"] else [], className="toggle"),
         html.Div(id=ids.DESIGN_MESSAGE, className="message", role="alert"),

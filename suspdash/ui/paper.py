@@ -171,11 +171,12 @@ def _fig_3_1(core: PaperResults, T: dict) -> PaperFigure:
     """Both closed-loop poles (3·6) over b/a, the passive poles and the double pole (3·7)."""
     sw, ba, crit = core.sweep, core.params.ba, core.crit
     lam = sw.poles
-    hover = pk.hover("b/a = %{customdata:.4~g} kg²", "λ = %{x:.4g} %{y:+.4g}i rad/s")
+    hover = pk.hover("b/a = %{text} kg²", "λ = %{x:.4g} %{y:+.4g}i rad/s")
+    ba_text = [fmt(b) for b in core.grid]
     data = [
-        pk.line(T["branch1"], lam[:, 0].real, lam[:, 0].imag, BLUE, hover, customdata=core.grid),
+        pk.line(T["branch1"], lam[:, 0].real, lam[:, 0].imag, BLUE, hover, text=ba_text),
         pk.line(T["branch2"], lam[:, 1].real, lam[:, 1].imag, SKY, hover, dash="dash",
-              customdata=core.grid),
+                text=ba_text),
         {**pk.points(T["passive_poles"], core.passive.poles.real, core.passive.poles.imag, BLACK,
                    pk.hover(T["h_passive"], "λ = %{x:.4g} %{y:+.4g}i rad/s"), symbol="x-thin",
                    size=14),
@@ -302,10 +303,11 @@ def _fig_3_4(core: PaperResults, T: dict) -> PaperFigure:
     k1, k2 = sw.kappa1, sw.kappa2
     c = 0.25 / (z * z) if z > 0 else math.inf                 # 1/(4ζ²), inf at ζ = 0
     asym = k1 + c
-    hover = pk.hover("κ₁ = %{x:.4g}", "κ₂ = %{y:.4g}", "b/a = %{customdata:.4~g} kg²")
+    hover = pk.hover("κ₁ = %{x:.4g}", "κ₂ = %{y:.4g}", "b/a = %{text} kg²")
     data, notes = [], []
     drawn = np.isfinite(k2) & (z > 0)          # at ζ = 0 only b/a = 0 is finite: no curve
-    data.append(pk.line(T["hyperbola"], k1, k2, BLUE, hover, customdata=sw.ba, mask=drawn))
+    data.append(pk.line(T["hyperbola"], k1, k2, BLUE, hover, mask=drawn,
+                        text=[fmt(b) for b in sw.ba]))
     data.append(pk.line(T["asymptote"], k1, asym, GREY, pk.hover("κ₁ = %{x:.4g}",
                                                               "κ₁ + 1/(4ζ²) = %{y:.4g}"),
                       dash="dash", width=2.5, mask=np.isfinite(asym)))

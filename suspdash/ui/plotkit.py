@@ -166,17 +166,21 @@ def finite(*arrays) -> np.ndarray:
 
 
 def line(name, x, y, color, hovertemplate, *, dash=None, width=3, yaxis="y",
-         customdata=None, mask=None) -> dict:
-    """A curve as packed float32 arrays; ``mask`` leaves out points the axes cannot show."""
+         customdata=None, mask=None, text=None) -> dict:
+    """A curve as packed float32 arrays; ``mask`` leaves out points the axes cannot show;
+    ``text``: a string per point for the hover (``%{text}``, e.g. b/a as 1.23×10⁵)."""
     x, y = np.asarray(x), np.asarray(y)
     if mask is not None:
         x, y = x[mask], y[mask]
         customdata = None if customdata is None else np.asarray(customdata)[mask]
+        text = None if text is None else [t for t, keep in zip(text, mask, strict=True) if keep]
     trace = {"type": "scatter", "mode": "lines", "name": name, "x": pack(x), "y": pack(y),
              "line": {"color": color, "width": width, **({"dash": dash} if dash else {})},
              "hovertemplate": hovertemplate, "xaxis": "x", "yaxis": yaxis}
     if customdata is not None:
         trace["customdata"] = pack(customdata)
+    if text is not None:
+        trace["text"] = list(text)
     return trace
 
 

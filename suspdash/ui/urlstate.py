@@ -14,9 +14,11 @@ from urllib.parse import parse_qs, urlencode
 
 import numpy as np
 
+from .format import fmt
 from .i18n import tr
 
 __all__ = [
+    "BY_NAME",
     "CHOICES",
     "DESIGN_DEFAULTS",
     "DESIGN_FORMS",
@@ -33,6 +35,7 @@ __all__ = [
     "parse_choices",
     "parse_design",
     "parse_query",
+    "shown",
     "validate",
 ]
 
@@ -56,7 +59,7 @@ class Param:
 
     def allowed(self, lang: str = "en") -> str:
         unit = self.unit or tr(lang, "dimensionless")
-        text = tr(lang, "range", lo=format_number(self.lo), hi=format_number(self.hi), unit=unit)
+        text = tr(lang, "range", lo=fmt(self.lo), hi=fmt(self.hi), unit=unit)
         return tr(lang, "range_zero", text=text) if self.zero_ok else text
 
 
@@ -93,13 +96,24 @@ def format_number(x: float) -> str:
     return np.format_float_positional(x, unique=True, trim="-")
 
 
+def shown(value, lang: str = "en") -> str:
+    """A value as a message quotes it: what was typed, in quotes ('' for an empty box),
+    never a Python word (None, True, nan)."""
+    if value is None or value == "":
+        return tr(lang, "empty_value")
+    if isinstance(value, str):
+        text = value if len(value) <= MAX_VALUE_CHARS else value[:MAX_VALUE_CHARS] + "…"
+        return f"'{text}'"
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return tr(lang, "not_a_number")
+    return f"'{format_number(value)}'" if math.isfinite(value) else tr(lang, "not_a_number")
+
+
 def validate(name: str, value, lang: str = "en") -> tuple[float | None, str | None]:
     """(value as float, None) if allowed, else (None, message in ``lang``)."""
     p = BY_NAME[name]
-    shown = repr(value) if not isinstance(value, str) else f"'{value}'"
-    if len(shown) > MAX_VALUE_CHARS + 2:
-        shown = shown[:MAX_VALUE_CHARS] + "…'"
-    msg = tr(lang, "msg_rejected", label=p.label, shown=shown, allowed=p.allowed(lang))
+    msg = tr(lang, "msg_rejected", label=p.label, shown=shown(value, lang),
+             allowed=p.allowed(lang))
     if value is None or isinstance(value, bool):
         return None, msg
     if isinstance(value, str):
@@ -144,28 +158,24 @@ def _fields(search: str | None) -> dict[str, list[str]]:
 def parse_query(search: str | None, lang: str = "en") -> tuple[dict[str, float], list[str]]:
     """Parameters from a query string, and a message (in ``lang``) for each rejected one.
 
-    Missing keys take their default silently only when the whole query is
-    empty; otherwise a missing key is reported too. Unknown keys are ignored.
+    A missing key takes its default silently: ``?ba=1e6`` asks for exactly that, the
+    rest as usual (the link written back holds every key). Unknown keys are ignored.
     """
     values, messages = defaults(), []
     query = (search or "").lstrip("?")
     if len(query) > MAX_QUERY_CHARS:
         return values, [tr(lang, "msg_too_long", n=len(query))]
     fields = _fields(search)
-    if not any(p.key in fields for p in PARAMS):   # e.g. only ?lang=ja: the defaults
-        return values, messages
     for p in PARAMS:
         given = fields.get(p.key)
         if given is None:
-            fallback = f"{format_number(p.default)} {p.unit}".rstrip()
-            messages.append(tr(lang, "msg_missing", label=p.label, fallback=fallback))
             continue
         x, msg = validate(p.name, given[-1], lang)
         if len(given) > 1 and msg is None:
             messages.append(tr(lang, "msg_repeated", label=p.label, n=len(given),
-                               value=f"{format_number(x)} {p.unit}".rstrip()))
+                               value=f"{fmt(x)} {p.unit}".rstrip()))
         if msg is not None:
-            fallback = f"{format_number(p.default)} {p.unit}".rstrip()
+            fallback = f"{fmt(p.default)} {p.unit}".rstrip()
             messages.append(msg + tr(lang, "msg_default", fallback=fallback))
         else:
             values[p.name] = x
@@ -225,7 +235,7 @@ def check_design(raw: dict, lang: str = "en") -> tuple[dict, list[str]]:
     for p in DESIGN_PARAMS:
         x, msg = _checked(p, raw.get(p.name, p.default), lang)
         if msg:
-            fallback = f"{format_number(p.default)} {p.unit}".rstrip()
+            fallback = f"{fmt(p.default)} {p.unit}".rstrip()
             messages.append(msg + tr(lang, "msg_default", fallback=fallback))
         else:
             out[p.name] = x
@@ -242,8 +252,8 @@ def check_design(raw: dict, lang: str = "en") -> tuple[dict, list[str]]:
 
 def _checked(p: Param, value, lang: str):
     """:func:`validate` for a Param outside PARAMS."""
-    shown = repr(value) if not isinstance(value, str) else f"'{value[:MAX_VALUE_CHARS]}'"
-    msg = tr(lang, "msg_rejected", label=p.label, shown=shown, allowed=p.allowed(lang))
+    msg = tr(lang, "msg_rejected", label=p.label, shown=shown(value, lang),
+             allowed=p.allowed(lang))
     if value is None or isinstance(value, bool):
         return None, msg
     if isinstance(value, str):
