@@ -1,5 +1,6 @@
 // Accessibility of Dash 4's own components, which take no aria props (WCAG 2.1 AA):
-// - a slider's thumb and its number box are named by the slider's <label id="<slider>-label">;
+// - a slider's thumb is named by the slider's <label id="<slider>-label"> (which is the
+//   <label for> of the number box beside it);
 //   the b/a thumb also says its value in kg² (aria-valuetext);
 // - RadioItems and Checklist render role=listbox with role=option labels around native
 //   inputs (an interactive role holding a focusable control): they become a radiogroup /
@@ -17,14 +18,6 @@
     return id ? document.getElementById(id + "-label") : null;
   }
   function sliders() {
-    // the number box beside a slider is named by the slider's label too
-    document.querySelectorAll(".slider-row").forEach(function (row) {
-      var slider = row.querySelector(".dash-slider-container[id]");
-      var label = slider ? labelOf(slider.id) : null;
-      row.querySelectorAll("input.number-input").forEach(function (el) {
-        if (label) set(el, "aria-labelledby", label.id);
-      });
-    });
     document.querySelectorAll(".dash-slider-container[id]").forEach(function (box) {
       var label = labelOf(box.id);
       box.querySelectorAll("[role=slider], input").forEach(function (el) {

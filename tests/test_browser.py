@@ -247,7 +247,7 @@ def test_ba_slider_keyboard_moves_the_current_point(page, live_server):
     wait_for_plots_change(page, before)              # every graph moved
     wait_for_text_change(page, "#readouts", readouts0)
     p = url_params(query)
-    assert p["ba"] == pytest.approx(10**5.01, rel=1e-12)
+    assert p["ba"] == float(f"{10**5.01:.6g}") == 102329.0     # 6 significant digits
     assert {k: v for k, v in p.items() if k != "ba"} == {
         k: v for k, v in defaults().items() if k != "ba"}
     assert slider_value(page, "slider-ba") == pytest.approx(5.01)
@@ -406,8 +406,8 @@ def test_invalid_link_names_every_rejected_value(page, live_server):
     open_app(page, live_server, "?zeta=abc&m=-4&fn=nan&ba=1e99&fin=&Z=1e999")
     lines = rejected_lines(page)
     expected = [("ζ", "'abc'", "0 to 2"), ("m", "'-4'", "50 to 2000 kg"),
-                ("f_n", "'nan'", "0.2 to 5 Hz"), ("b/a", "'1e99'", "1 to 1e10 kg²"),
-                ("f_in", "''", "0.1 to 10 Hz"), ("Z", "'1e999'", "-1e6 to 1e6 N")]
+                ("f_n", "'nan'", "0.2 to 5 Hz"), ("b/a", "'1e99'", "1 to 1×10¹⁰ kg²"),
+                ("f_in", "'' (empty)", "0.1 to 10 Hz"), ("Z", "'1e999'", "−1×10⁶ to 1×10⁶ N")]
     assert len(lines) == len(expected), lines
     for (label, given, allowed), line in zip(expected, lines, strict=True):
         assert line.startswith(f"{label} = {given} rejected"), line
@@ -422,9 +422,8 @@ def test_link_with_text_and_missing_keys(page, live_server):
     open_app(page, live_server, "?zeta=0.5&m=heavy&ba=1e6")
     lines = rejected_lines(page)
     assert any(li.startswith("m = 'heavy' rejected") and "50 to 2000 kg" in li for li in lines)
-    for label in ("f_n", "f_in", "Z"):
-        assert any(li.startswith(f"{label} missing") for li in lines), (label, lines)
-    assert not any(li.startswith(("ζ", "b/a")) for li in lines), lines
+    # the keys it leaves out take their defaults silently: only m is named
+    assert len(lines) == 1, lines
     p = {**defaults(), "zeta": 0.5, "ba": 1e6}
     wait_for_search(page, encode_query(p))
     check_all(page, p)

@@ -146,9 +146,9 @@ def check_names(pg, lang: str) -> None:
         assert thumb.count() == 1, (sid, lang)
         assert thumb.get_attribute("aria-valuenow") == slider_thumb(pg, sid) \
             .get_attribute("aria-valuenow")
-        if sid != ids.SLIDER_BA:                        # b/a has no number box
-            assert pg.get_by_role("spinbutton", name=tr(lang, key)).count() == 1, (sid, lang)
-    assert pg.get_by_role("spinbutton", name=tr(lang, "what_Z")).count() == 1
+        # its number box (a text box: what is typed reaches the app as typed)
+        assert pg.get_by_role("textbox", name=tr(lang, key)).count() == 1, (sid, lang)
+    assert pg.get_by_role("textbox", name=tr(lang, "what_Z")).count() == 1
     assert pg.get_by_role("radiogroup", name=tr(lang, "language")).count() == 1
     assert pg.get_by_role("radiogroup", name=tr(lang, "speed")).count() == 1
     assert pg.get_by_role("radio", name=tr(lang, "speed_fast")).count() == 1
@@ -161,7 +161,7 @@ def check_names(pg, lang: str) -> None:
     assert pg.get_by_role("button", name=tr(lang, "preset_name", fig="4-6")).count() == 1
     assert pg.get_by_role("button", name=tr(lang, "export_csv")).count() == 1
     ba = slider_thumb(pg, ids.SLIDER_BA).get_attribute("aria-valuetext")
-    assert ba.endswith(" kg²") and "×10^" in ba
+    assert ba.endswith(" kg²") and "×10" in ba and "^" not in ba
 
 
 def test_every_control_is_named_in_the_language_shown(page, live_server):
@@ -290,7 +290,7 @@ def test_tab_reaches_every_control_with_a_visible_focus(page, live_server):
             page.wait_for_function("() => getComputedStyle(document.activeElement"
                                    ".closest('.modebar-group')).opacity === '1'")
         seen.setdefault(_kind(f), where)
-    for kind in ("tab", "slider", "button", "radio", "checkbox", "number", "modebar"):
+    for kind in ("tab", "slider", "button", "radio", "checkbox", "text", "modebar"):
         assert kind in seen, (kind, sorted(seen))
     assert_console_clean(page)
 

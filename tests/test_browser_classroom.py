@@ -226,7 +226,7 @@ def test_the_sweep_moves_plots_and_url_and_pause_stops_both(page, live_server):
     assert search(page) == paused_url and fingerprint(page) == paused_plots
     assert slider_value(page, "slider-ba") == paused_ba
     # what is shown is the URL's state
-    assert parse_query(paused_url)[0]["ba"] == pytest.approx(10 ** paused_ba, rel=1e-12)
+    assert parse_query(paused_url)[0]["ba"] == float(f"{10 ** paused_ba:.6g}")   # 6 digits
     assert_console_clean(page)
 
 

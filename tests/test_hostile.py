@@ -210,8 +210,8 @@ def test_a_mangled_link_opens_and_names_every_rejected_parameter(live, search):
     for name in ("zeta", "m", "f_n", "f_in"):    # the link's values reach the controls
         assert got[f"{ids.SLIDERS[name]}.value"] == params[name], name
 
-    # independently of urlstate: each clearly bad or missing value is named, each plain
-    # in-range value reaches its control
+    # independently of urlstate: each clearly bad value is named (a missing one takes its
+    # default silently), each plain in-range value reaches its control
     query = search.lstrip("?")
     fields = parse_qs(query, keep_blank_values=True)
     if len(query) > 4096:
@@ -219,7 +219,9 @@ def test_a_mangled_link_opens_and_names_every_rejected_parameter(live, search):
     elif any(key in fields for key in BY_KEY):
         for key, p in BY_KEY.items():
             given_ = fields.get(key)
-            if given_ is None or clearly_bad(p, given_[-1]):
+            if given_ is None:
+                assert not any(m.startswith(p.label + " ") for m in messages), (key, messages)
+            elif clearly_bad(p, given_[-1]):
                 assert any(m.startswith(p.label + " ") for m in messages), (key, messages)
             elif PLAIN.fullmatch(given_[-1].strip()) and len(given_[-1]) <= 64 and key in (
                     "zeta", "m", "fn", "fin"):

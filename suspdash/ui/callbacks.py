@@ -136,8 +136,15 @@ def ba_from_exponent(exponent: float) -> float:
 
 
 def ba_to_exponent(ba: float) -> float:
-    """The b/a slider's value, log₁₀(b/a), for b/a [kg²]; the default 5 for b/a = 0."""
-    return math.log10(ba) if ba > 0 else 5.0
+    """The b/a slider's value, log₁₀(b/a), for b/a [kg²]; the default 5 for b/a = 0.
+
+    A b/a that the slider's own step gives (102329 from 10**5.01, to BA_DIGITS digits)
+    puts the slider back on that step, not at log₁₀(102329) = 5.0099987."""
+    if ba <= 0:
+        return 5.0
+    x = math.log10(ba)
+    on_step = round(x, 2)
+    return on_step if ba_from_exponent(on_step) == ba else x
 
 
 def ba_label(ba: float, lang: str = "en") -> str:

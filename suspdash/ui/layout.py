@@ -87,7 +87,9 @@ def _slider(name: str, sid: str, lo: float, hi: float, step: float, marks: dict)
         "className": "control"}
     box = ids.BOXES[name]
     return html.Div(**extra, children=[
-        html.Label(label, htmlFor=sid, id=f"{sid}-label"),
+        # the label is the number box's (a slider's div is no labelable element); the
+        # slider's thumb is named by it too (assets/a11y.js)
+        html.Label(label, htmlFor=box, id=f"{sid}-label"),
         html.Div(className="slider-row", children=[
             dcc.Slider(
                 id=sid, min=lo, max=hi, step=step, value=value, marks=marks,

@@ -1,0 +1,214 @@
+"""Typed values, messages, links and the notation of powers of ten, in Chromium.
+
+Every edge a user hits says what happened: Enter commits a typed value as a slider
+release does (plots, readouts and the link at once); the b/a box takes scientific
+notation; a rejected value gets a message in the language shown that quotes what was
+typed, names the range and the value kept, and moves no control; the sweep adds at most
+one history entry; every power of ten on screen is written 1.23×10⁵.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+from playwright.sync_api import expect
+
+from suspdash.ui import ids
+from suspdash.ui.format import fmt
+from suspdash.ui.i18n import tr
+from suspdash.ui.urlstate import BY_NAME, defaults, encode_query, format_number, parse_query
+from tests.browser import (
+    assert_console_clean,
+    fingerprint,
+    open_app,
+    readout_cells,
+    search,
+    slider_thumb,
+    slider_value,
+    wait_for_idle,
+    wait_for_plots_change,
+    wait_for_search,
+)
+
+pytestmark = [pytest.mark.browser]
+
+#: Words no visible text may hold: a value the app could not read is quoted as typed.
+FORBIDDEN = re.compile(r"\b(None|NaN|null|undefined|nan|Infinity)\b")
+#: A power of ten written for machines (1e5, 1.0e+05, 10^5) rather than as 1×10⁵.
+MACHINE_POWER = re.compile(r"\d[eE][+-]?\d|\^")
+
+
+def commit(pg, box: str, typed: str) -> None:
+    """Type ``typed`` into a number box and press Enter."""
+    field = pg.locator("#" + box)
+    field.fill(typed)
+    field.press("Enter")
+
+
+def body_text(pg) -> str:
+    return pg.evaluate("document.body.innerText")
+
+
+def message_lines(pg) -> list[str]:
+    expect(pg.locator("#message li").first).to_be_visible()
+    return [li.inner_text() for li in pg.locator("#message li").all()]
+
+
+# ------------------------------------------------------------------------------ 1. Enter
+
+@pytest.mark.parametrize(("box", "typed", "key", "value"), [
+    ("input-zeta", "0.7", "zeta", 0.7), ("input-m", "1234", "m", 1234.0),
+    ("input-Z", "-12.5", "Z", -12.5)])
+def test_enter_commits_a_typed_value_and_the_link_follows_within_a_second(
+        page, live_server, box, typed, key, value):
+    open_app(page, live_server)
+    wait_for_idle(page)
+    before = fingerprint(page, (ids.GRAPH_ACCEL,))
+    commit(page, box, typed)
+    # the link, at once (no blur needed): within 1 s of the key press
+    page.wait_for_function("(k) => new URLSearchParams(location.search).get(k[0]) === k[1]",
+                           arg=[{"zeta": "zeta", "m": "m", "Z": "Z"}[key], typed],
+                           timeout=1000)
+    wait_for_plots_change(page, before, (ids.GRAPH_ACCEL,))
+    wait_for_idle(page)
+    assert parse_query(search(page))[0] == {**defaults(), key: value}
+    if key != "Z":
+        assert slider_value(page, ids.SLIDERS[key]) == pytest.approx(value)
+    assert page.locator("#" + box).input_value() == typed
+    assert page.locator("#message").inner_text() == ""
+    assert_console_clean(page)
+
+
+# --------------------------------------------------------------------------- 2. the b/a box
+
+def test_the_ba_box_and_the_log_slider_follow_each_other(page, live_server):
+    open_app(page, live_server)
+    wait_for_idle(page)
+    commit(page, "input-ba", "3.62e6")
+    wait_for_search(page, encode_query({**defaults(), "ba": 3.62e6}))
+    wait_for_idle(page)
+    assert slider_value(page, ids.SLIDER_BA) == pytest.approx(math.log10(3.62e6), abs=1e-9)
+    expect(page.locator("#" + ids.BA_VALUE)).to_have_text("= 3.62×10⁶ kg²")
+    assert readout_cells(page)["b/a"][0] == fmt(3.62e6)
+    # the other way: the slider's key moves the box, to 6 significant digits
+    slider_thumb(page, ids.SLIDER_BA).focus()
+    page.keyboard.press("ArrowRight")
+    page.wait_for_function("(q) => location.search !== q", arg=search(page))
+    wait_for_idle(page)
+    ba = parse_query(search(page))[0]["ba"]
+    exponent = slider_value(page, ids.SLIDER_BA)
+    assert exponent > math.log10(3.62e6) and ba == float(f"{10 ** exponent:.6g}")
+    assert page.locator("#input-ba").input_value() == format_number(ba)
+    assert_console_clean(page)
+
+
+# ----------------------------------------------------------------- 3. rejected values
+
+CASES = [  # (box, its parameter, typed, the kept value as written, as the box reads it)
+    ("input-zeta", "zeta", "", "0.3", "0.3"),
+    ("input-zeta", "zeta", "abc", "0.3", "0.3"),
+    ("input-m", "m", "0.5", "300 kg", "300"),
+    ("input-ba", "ba", "3,62e6", "1×10⁵ kg²", "1e5"),
+    ("input-Z", "Z", "1e9", "29.42 N", "29.42"),
+    ("input-Z", "Z", "30,5", "29.42 N", "29.42"),
+]
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+@pytest.mark.parametrize(("box", "name", "typed", "kept", "readback"), CASES)
+def test_a_rejected_value_says_what_was_typed_and_moves_no_control(
+        page, live_server, lang, box, name, typed, kept, readback):
+    open_app(page, live_server, "?lang=ja" if lang == "ja" else "")
+    wait_for_idle(page)
+    link = search(page)
+    thumb = slider_thumb(page, ids.SLIDER_BA)
+    where = thumb.bounding_box()
+    commit(page, box, typed)
+    (line,) = message_lines(page)
+    shown = f"'{typed}'" if typed else tr(lang, "empty_value")
+    allowed = BY_NAME[name].allowed(lang)
+    assert line.startswith(BY_NAME[name].label + " = " + shown), line
+    assert allowed in line and kept in line, line
+    assert tr(lang, "msg_keep", value=kept) in line, line      # in the language shown
+    assert not FORBIDDEN.search(body_text(page)), body_text(page)
+    # nothing moved under the pointer, nothing changed behind the message
+    after = thumb.bounding_box()
+    assert abs(after["y"] - where["y"]) <= 2 and abs(after["x"] - where["x"]) <= 2
+    assert search(page) == link
+    expect(page.locator("#" + box)).to_have_value(readback)   # the box reads it back
+    # the control still works: its slider's arrow key (or the box again)
+    if name != "Z":
+        slider_thumb(page, ids.SLIDERS[name]).focus()
+        page.keyboard.press("ArrowRight")
+        page.wait_for_function("(q) => location.search !== q", arg=link)
+    else:
+        commit(page, box, "20")
+        wait_for_search(page, encode_query({**defaults(), "Z": 20.0})
+                        + ("&lang=ja" if lang == "ja" else ""))
+    wait_for_idle(page)
+    expect(page.locator("#message")).to_have_text("")        # an accepted step clears it
+    assert not FORBIDDEN.search(body_text(page))
+    assert_console_clean(page)
+
+
+def test_the_message_closes_from_its_button(page, live_server):
+    open_app(page, live_server)
+    wait_for_idle(page)
+    commit(page, "input-m", "heavy")
+    message_lines(page)
+    page.locator("#message .message-close").click()
+    expect(page.locator("#message")).to_have_text("")
+    assert_console_clean(page)
+
+
+# ------------------------------------------------------------------------ 4. the sweep
+
+def test_a_four_second_sweep_adds_at_most_two_history_entries(page, live_server):
+    open_app(page, live_server)
+    wait_for_idle(page)
+    history0 = page.evaluate("history.length")
+    page.locator("#" + ids.SWEEP_BUTTON).click()
+    page.wait_for_timeout(4000)
+    page.locator("#" + ids.SWEEP_BUTTON).click()
+    wait_for_idle(page)
+    page.wait_for_timeout(300)
+    assert page.evaluate("history.length") - history0 <= 2
+    # the link holds the b/a it stopped at, to at most 6 significant digits
+    ba_text = dict(re.findall(r"([a-zA-Z]+)=([^&]+)", search(page)))["ba"]
+    assert len(re.sub(r"[^0-9]", "", ba_text.split("e")[0]).strip("0")) <= 6, ba_text
+    assert float(ba_text) == pytest.approx(10 ** slider_value(page, ids.SLIDER_BA), rel=1e-5)
+    assert_console_clean(page)
+
+
+# --------------------------------------------------------------- 5. powers of ten on screen
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_every_power_of_ten_on_screen_is_written_as_times_ten_to_the(page, live_server, lang):
+    open_app(page, live_server, "?ba=1.02329e5" + ("&lang=ja" if lang == "ja" else ""))
+    wait_for_idle(page)
+    seen = [body_text(page)]
+    seen += page.evaluate("Array.from(document.querySelectorAll('[title]'), e => e.title)")
+    seen += page.evaluate("Array.from(document.querySelectorAll('[aria-valuetext]'),"
+                          " e => e.getAttribute('aria-valuetext'))")
+    # the slider's tooltip, as shown while its thumb is pressed
+    thumb = slider_thumb(page, ids.SLIDER_BA)
+    box = thumb.bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.mouse.down()
+    tooltip = page.locator(".dash-slider-tooltip:visible").filter(has_text="kg²")
+    expect(tooltip).to_have_count(1)
+    seen.append(tooltip.inner_text())
+    page.mouse.up()
+    for text in seen:
+        assert not MACHINE_POWER.search(text.replace("×10", "")), text
+    assert "1.023×10⁵ kg²" in seen[-1]
+    expect(page.locator("#" + ids.BA_VALUE)).to_have_text("= 1.023×10⁵ kg²")
+    assert readout_cells(page)["b/a"][0] == "1.023×10⁵"
+    # the tooltip's formatter writes what fmt writes, over the slider's whole range
+    for x in np.linspace(0, 10, 41):
+        js = page.evaluate("(x) => window.dccFunctions.pow10(x)", float(x))
+        assert js == f"{fmt(10 ** x)} kg²", (x, js)
+    assert_console_clean(page)
