@@ -608,3 +608,15 @@ def test_defaults_resets_the_design_settings_and_a_figure_preset_keeps_them():
     out = update(preset_trigger("Fig. 4-6"), query, LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
                  store, "en", "design")
     assert out["url"].endswith("&view=design&cost=stroke&sigma=2&wk=0")
+
+
+def test_a_tiny_zeta_draws_no_kappa2_beyond_float32_and_says_so():
+    """ζ = 1.3×10⁻¹⁹⁵ from a link: κ₂ ~ 10¹⁹⁵ is finite in float64, not in the plots'
+    float32 arrays (found by tests/test_hostile.py's link fuzzing)."""
+    out = first_render("?zeta=1.3143816008519286e-195")
+    kappa = out["figures"]["kappa"]
+    assert kappa["data"][1]["y"] == []
+    notes = " ".join(a["text"] for a in kappa["layout"]["annotations"])
+    assert "κ₂ not drawn" in notes and "1.314×10⁻¹⁹⁵" in notes
+    lo, hi = kappa["layout"]["yaxis"]["range"]
+    assert math.isfinite(lo) and math.isfinite(hi) and hi < 39

@@ -37,8 +37,8 @@ from .results import SWEEP_BA, LiveResults
 
 __all__ = ["LOG_SWEEP", "SWEEP_BA", "accel_base", "accel_updates", "apply_updates",
            "critical_point", "current_hover", "current_mark", "current_points",
-           "display_index", "display_step", "force_samples", "kappa_base", "kappa_range",
-           "kappa_updates", "locus_base", "locus_updates"]
+           "display_index", "display_step", "drawable", "force_samples", "kappa_base",
+           "kappa_range", "kappa_updates", "locus_base", "locus_updates"]
 
 LOG_SWEEP = np.log10(SWEEP_BA)
 
@@ -256,7 +256,7 @@ def kappa_updates(res: LiveResults, curves: bool, lang: str = "en"):
     if curves:
         out.append((("data", 0, "y"), pack(res.sweep.kappa1)))
         k2 = res.sweep.kappa2
-        out.append((("data", 1, "y"), pack(k2) if np.all(np.isfinite(k2)) else []))
+        out.append((("data", 1, "y"), pack(k2) if drawable(k2) else []))
         out.append((("layout", "yaxis", "range"), kappa_range(res)))
     shapes, notes = [], []
     if ba > 0:
@@ -271,18 +271,31 @@ def kappa_updates(res: LiveResults, curves: bool, lang: str = "en"):
     if math.isfinite(crit) and SWEEP_BA[0] <= crit <= SWEEP_BA[-1]:
         shapes.append(vline(crit, GREEN, "dot"))
         notes.append(vlabel(crit, tr(lang, "critical", ba=fmt(crit)), GREEN, 0.95))
-    if res.suspension.zeta == 0:
+    if res.suspension.zeta == 0 or not drawable(res.sweep.kappa2):
+        why = (tr(lang, "kappa2_unbounded") if res.suspension.zeta == 0 else
+               tr(lang, "kappa2_too_large", zeta=fmt(res.suspension.zeta), top=fmt(F32_MAX)))
         notes.append({"x": 0.02, "y": 0.5, "xref": "paper", "yref": "paper", "showarrow": False,
-                      "xanchor": "left", "text": tr(lang, "kappa2_unbounded"),
-                      "font": {"color": ORANGE, "size": 13}})
+                      "xanchor": "left", "text": why, "font": {"color": ORANGE, "size": 13}})
     out += [(("layout", "shapes"), shapes), (("layout", "annotations"), notes)]
     return out
+
+
+#: The largest magnitude a plotted (float32) array holds.
+F32_MAX = float(np.finfo(np.float32).max)
+
+
+def drawable(values) -> bool:
+    """Whether every value is finite and within float32 (the plots' arrays): κ₂ at a ζ of
+    10⁻¹⁹⁵ is finite in float64 but no plot can hold it."""
+    v = np.asarray(values, dtype=float)
+    return bool(np.all(np.isfinite(v) & (np.abs(v) <= F32_MAX)))
 
 
 def kappa_range(res: LiveResults) -> list[float]:
     """The κ axis' range, log₁₀ [–]: the curves' finite positive values with Plotly's
     autorange margin (5 % a side); fixed per curve family, so a b/a step leaves it."""
-    k = np.concatenate([res.sweep.kappa1, res.sweep.kappa2])
+    k2 = res.sweep.kappa2 if drawable(res.sweep.kappa2) else np.empty(0)
+    k = np.concatenate([res.sweep.kappa1, k2])
     k = k[np.isfinite(k) & (k > 0)]
     if not k.size:
         return [-1.0, 1.0]

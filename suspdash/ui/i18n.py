@@ -160,6 +160,8 @@ _LIVE: dict[str, tuple[str, str]] = {
     "critical": ("critical {ba} kg²", "臨界 {ba} kg²"),
     "kappa2_unbounded": ("κ₂ unbounded: c = 2ζmω = 0 at ζ = 0",
                          "κ₂ は発散: ζ = 0 では c = 2ζmω = 0"),
+    "kappa2_too_large": ("κ₂ not drawn: beyond {top} at ζ = {zeta}",
+                         "κ₂ は描けません: ζ = {zeta} では {top} を超えます"),
     # figures: acceleration
     "accel_title": ("Acceleration ẋ₂ under the pulse (4·3)",
                     "正弦半波入力時のばね上加速度 ẋ₂ (4·3)"),
