@@ -72,8 +72,7 @@ def test_the_cost_selector_moves_locus_waveform_and_comfort(page, live_server):
         # the stroke weight is in use only for (c)
         disabled = page.locator("#slider-stroke .dash-slider-root").get_attribute("aria-disabled")
         assert (disabled == "true") == (form != "stroke"), (form, disabled)
-        assert page.locator("#slider-stroke input[type=number]").is_disabled() == (
-            form != "stroke")
+        assert page.locator("#input-stroke").is_disabled() == (form != "stroke")
         # waveform and comfort of the chosen regulator, against the core
         now = sd.lq_regulate(S, P["ba"], form=form, stroke=sigma)
         acc = blue(page, "graph-design-accel")[0]

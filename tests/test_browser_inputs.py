@@ -19,7 +19,14 @@ from playwright.sync_api import expect
 from suspdash.ui import ids
 from suspdash.ui.format import fmt
 from suspdash.ui.i18n import tr
-from suspdash.ui.urlstate import BY_NAME, defaults, encode_query, format_number, parse_query
+from suspdash.ui.urlstate import (
+    BY_NAME,
+    DESIGN_PARAMS,
+    defaults,
+    encode_query,
+    format_number,
+    parse_query,
+)
 from tests.browser import (
     assert_console_clean,
     fingerprint,
@@ -28,6 +35,7 @@ from tests.browser import (
     search,
     slider_thumb,
     slider_value,
+    wait_for_drawn,
     wait_for_idle,
     wait_for_plots_change,
     wait_for_search,
@@ -35,6 +43,7 @@ from tests.browser import (
 
 pytestmark = [pytest.mark.browser]
 
+BY_NAME_DESIGN = {p.name: p for p in DESIGN_PARAMS}
 #: Words no visible text may hold: a value the app could not read is quoted as typed.
 FORBIDDEN = re.compile(r"\b(None|NaN|null|undefined|nan|Infinity)\b")
 #: A power of ten written for machines (1e5, 1.0e+05, 10^5) rather than as 1×10⁵.
@@ -211,4 +220,22 @@ def test_every_power_of_ten_on_screen_is_written_as_times_ten_to_the(page, live_
     for x in np.linspace(0, 10, 41):
         js = page.evaluate("(x) => window.dccFunctions.pow10(x)", float(x))
         assert js == f"{fmt(10 ** x)} kg²", (x, js)
+    assert_console_clean(page)
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_the_design_boxes_say_what_was_typed(page, live_server, lang):
+    page.goto(live_server + "/?view=design&cost=stroke" + ("&lang=ja" if lang == "ja" else ""))
+    wait_for_drawn(page, [ids.GRAPH_DESIGN[k] for k in ("locus", "accel")])
+    expect(page.locator("#input-stroke")).to_be_enabled()
+    wait_for_idle(page)
+    commit(page, "input-stroke", "2.5")
+    page.wait_for_function("() => location.search.includes('sigma=2.5')", timeout=2000)
+    wait_for_idle(page)
+    assert slider_value(page, ids.SLIDER_STROKE) == pytest.approx(2.5)
+    commit(page, "input-zeta-min", "2")
+    line = page.locator("#" + ids.DESIGN_MESSAGE + " li").first
+    expect(line).to_contain_text("'2'")
+    expect(line).to_contain_text(BY_NAME_DESIGN["zeta_min"].allowed(lang))
+    assert not FORBIDDEN.search(body_text(page)), body_text(page)
     assert_console_clean(page)

@@ -134,7 +134,7 @@ def test_an_unknown_cost_falls_back():
 def test_a_control_writes_its_settings_to_the_link():
     *_, url, controls = run("stroke", 2.0, 0.6, 3.0, (), full=True)
     assert url == QUERY + "&cost=stroke&sigma=2&zmin=0.6&ts=3&wk=0"
-    assert controls == [no_update] * 5
+    assert controls == [no_update] * 6
     assert parse_design(url)[0] == {"form": "stroke", "sigma": 2.0, "zeta_min": 0.6, "t_s": 3.0,
                                     "wk": False}
     # the defaults leave the link alone
@@ -142,12 +142,27 @@ def test_a_control_writes_its_settings_to_the_link():
     assert url is no_update
 
 
+def test_the_stroke_box_commits_like_its_slider_and_says_what_was_typed():
+    store = {"params": P, "lang": "en"}
+    out = design_outputs(store, "stroke", 1.0, 0.5, 1.5, ["on"], QUERY,
+                         "input-stroke.value", sigma_box="2.5")
+    assert "sigma=2.5" in out["url"]
+    assert out["controls"]["sigma"] == 2.5 and out["controls"]["sigma_box"] == "2.5"
+    bad = design_outputs(store, "stroke", 1.0, 0.5, 1.5, ["on"], QUERY,
+                         "input-stroke.value", sigma_box="2,5")
+    text = " ".join(li.children for li in bad["message"][1].children)
+    assert "σ = '2,5' rejected: allowed 0 to 4" in text, text
+    moved = design_outputs(store, "stroke", 3.0, 0.5, 1.5, ["on"], QUERY,
+                           "slider-stroke.value", sigma_box="1")
+    assert moved["controls"]["sigma_box"] == "3" and moved["controls"]["sigma"] is no_update
+
+
 def test_the_link_sets_the_controls_when_the_tab_is_shown():
     link = QUERY + "&view=design&cost=paper&zmin=0.7&ts=2.5&wk=0"
     figs, _, message, disabled, url, controls = run(
         "true", 1.0, 0.5, 1.5, ("on",), trigger="design-store.data", search=link, full=True)
     assert url is no_update and message == [] and disabled is True
-    assert controls == ["paper", 1.0, 0.7, 2.5, []]
+    assert controls == ["paper", 1.0, "1", "0.7", "2.5", []]
     rect = next(s for s in figs["locus"]["layout"]["shapes"] if s["type"] == "rect")
     assert rect["x0"] == pytest.approx(-4.6 / 2.5)
     assert not any(t.get("line", {}).get("dash") == "dot" for t in figs["locus"]["data"])
@@ -160,7 +175,7 @@ def test_a_bad_link_setting_is_named():
     for part in ("cost = 'x' rejected", "σ = '9' rejected", "T_s = 'abc' rejected",
                  "wk = '2' rejected"):
         assert part in text, (part, text)
-    assert controls == ["true", 1.0, 0.5, 1.5, ["on"]]
+    assert controls == ["true", 1.0, "1", "0.5", "1.5", ["on"]]
 
 
 def test_no_store_no_update():

@@ -501,14 +501,17 @@ def equations_output(data) -> str:
 
 
 DESIGN_CONTROLS = {"form": (ids.DESIGN_FORM, "value"), "sigma": (ids.SLIDER_STROKE, "value"),
+                   "sigma_box": (ids.INPUT_STROKE, "value"),
                    "zeta_min": (ids.INPUT_ZETA_MIN, "value"), "t_s": (ids.INPUT_TS, "value"),
                    "wk": (ids.CHECK_WK, "value")}
 
 
-def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=None) -> dict:
+def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=None,
+                   sigma_box=None) -> dict:
     """The Design tab's outputs, by name: four figures and their text alternatives, the
-    readout table, a message for rejected settings, whether the stroke slider is unused,
-    the link (with the settings in it) and the five controls.
+    readout table, a message for rejected settings, whether the stroke slider (and its
+    number box ``sigma_box``) is unused, the link (with the settings in it) and the
+    controls.
 
     Triggered by the state (the tab shown, a slider moved, Back): the link's settings
     win and are copied to the controls. Triggered by a control: its settings win and
@@ -522,9 +525,10 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
     if from_link:
         design, messages = parse_design(search, lang)
     else:
+        typed_sigma = trigger == ids.INPUT_STROKE + ".value"
         design, messages = check_design(
-            {"form": form, "sigma": sigma, "zeta_min": zeta_min, "t_s": t_s,
-             "wk": isinstance(wk, list) and "on" in wk}, lang)
+            {"form": form, "sigma": sigma_box if typed_sigma else sigma, "zeta_min": zeta_min,
+             "t_s": t_s, "wk": isinstance(wk, list) and "on" in wk}, lang)
     bundle = Bundle.of(params, DesignSettings.of(design))
     view = design_view(bundle, lang)
     url_out = no_update
@@ -533,14 +537,19 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
         choices, _ = parse_choices(search)
         query = encode_query(base, design, **choices)
         url_out = query if query != search else no_update
-    controls = {k: design[k] for k in ("form", "sigma", "zeta_min", "t_s")}
-    controls["wk"] = ["on"] if design["wk"] else []
+    controls = {"form": design["form"], "sigma": design["sigma"],
+                **{k: format_number(design[src]) for k, src in
+                   (("sigma_box", "sigma"), ("zeta_min", "zeta_min"), ("t_s", "t_s"))},
+                "wk": ["on"] if design["wk"] else []}
     if not from_link:     # keep what the user typed (a rejected value stays visible)
-        controls = dict.fromkeys(DESIGN_CONTROLS, no_update)
+        moved = {ids.SLIDER_STROKE + ".value": ("sigma_box",),
+                 ids.INPUT_STROKE + ".value": ("sigma", "sigma_box")}.get(trigger, ())
+        controls = {k: v if k in moved else no_update for k, v in controls.items()}
     return {"figures": {k: getattr(view, k) for k in DESIGN_GRAPHS},
             "alt": design_alts(bundle.design, lang),
             "readouts": view.readouts, "message": _message(messages, lang),
-            "stroke_disabled": design["form"] != "stroke", "url": url_out,
+            "stroke_disabled": design["form"] != "stroke",
+            "stroke_box_disabled": design["form"] != "stroke", "url": url_out,
             "controls": controls}
 
 
@@ -633,6 +642,7 @@ def _register_tabs(app) -> None:
         "readouts": Output(ids.DESIGN_READOUTS, "children"),
         "message": Output(ids.DESIGN_MESSAGE, "children"),
         "stroke_disabled": Output(ids.SLIDER_STROKE, "disabled"),
+        "stroke_box_disabled": Output(ids.INPUT_STROKE, "disabled"),
         "url": Output(ids.LINK, "data", allow_duplicate=True),
         "controls": {k: Output(cid, prop) for k, (cid, prop) in DESIGN_CONTROLS.items()},
     }
@@ -641,9 +651,9 @@ def _register_tabs(app) -> None:
 
     @app.callback(output=output, inputs=inputs, state={"search": State(ids.LINK, "data")},
                   prevent_initial_call=True)
-    def on_design(data, form, sigma, zeta_min, t_s, wk, search):
+    def on_design(data, form, sigma, sigma_box, zeta_min, t_s, wk, search):
         return design_outputs(data, form, sigma, zeta_min, t_s, wk, search,
-                              _trigger(callback_context))
+                              _trigger(callback_context), sigma_box)
 
     @app.callback(Output(ids.DOWNLOAD, "data"),
                   Input({"type": ids.EXPORT, "index": ALL}, "n_clicks"),

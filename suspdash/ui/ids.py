@@ -58,6 +58,7 @@ TAB_DESIGN = "tab-design"
 DESIGN_STORE = "design-store"
 DESIGN_FORM = "design-form"
 SLIDER_STROKE = "slider-stroke"
+INPUT_STROKE = "input-stroke"       # its number box
 INPUT_ZETA_MIN = "input-zeta-min"
 INPUT_TS = "input-ts"
 CHECK_WK = "check-wk"

@@ -105,12 +105,12 @@ def _slider(name: str, sid: str, lo: float, hi: float, step: float, marks: dict)
     ])
 
 
-def number_box(bid: str, value: str) -> dcc.Input:
+def number_box(bid: str, value: str, **extra) -> dcc.Input:
     """A text box for a number: Enter or leaving it commits what was typed, exactly as
     typed (a ``type=number`` box drops letters and commas before the app sees them, so no
     message could say what was typed); ``inputmode`` brings up a phone's number keys."""
     return dcc.Input(id=bid, type="text", value=value, debounce=True, inputMode="decimal",
-                     autoComplete="off", spellCheck=False, className="number-input")
+                     autoComplete="off", spellCheck=False, className="number-input", **extra)
 
 
 def _sweep_controls() -> html.Div:
@@ -213,12 +213,16 @@ def _design_tab() -> list:
                            className="form-options")]),
         html.Div(className="control", children=[
             html.Label([html.Span("σ", className="sym"), html.Span(" [–]", className="unit"),
-                        " ", text("d_sigma", className="what")], htmlFor=ids.SLIDER_STROKE,
+                        " ", text("d_sigma", className="what")], htmlFor=ids.INPUT_STROKE,
                        id=ids.SLIDER_STROKE + "-label"),
-            dcc.Slider(id=ids.SLIDER_STROKE, min=0.0, max=4.0, step=0.05, value=d["sigma"],
-                       marks={v: f"{v:g}" for v in (0, 1, 2, 3, 4)}, updatemode="mouseup",
-                       included=False, disabled=d["form"] != "stroke",
-                       tooltip={"placement": "bottom", "always_visible": False})]),
+            html.Div(className="slider-row", children=[
+                dcc.Slider(id=ids.SLIDER_STROKE, min=0.0, max=4.0, step=0.05, value=d["sigma"],
+                           marks={v: f"{v:g}" for v in (0, 1, 2, 3, 4)}, updatemode="mouseup",
+                           included=False, disabled=d["form"] != "stroke",
+                           allow_direct_input=False, className="slider",
+                           tooltip={"placement": "bottom", "always_visible": False}),
+                number_box(ids.INPUT_STROKE, format_number(d["sigma"]),
+                           disabled=d["form"] != "stroke")])]),
         html.Div(className="control inline", children=[
             html.Label([html.Span("ζ_min", className="sym"), html.Span(" [–]", className="unit"),
                         " ", text("d_zeta_min", className="what")], htmlFor=ids.INPUT_ZETA_MIN),
