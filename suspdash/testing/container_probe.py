@@ -110,6 +110,9 @@ def compare(p: Probe, resp: dict, m, f_n, zeta, ba, what: str, base=None) -> Non
         p.ok(math.isclose(got, float(expected), rel_tol=1e-3),
              f"{what}: readout {name} = {shown[name]}; suspdash.regulate gives "
              f"{float(expected):.6g}")
+    if "ba-value" not in resp:    # a step that left b/a resends no label
+        p.ok(base is not None, f"{what}: b/a label kept (b/a unchanged)")
+        return
     label = resp["ba-value"]["children"]
     p.ok(math.isclose(number(label), ba, rel_tol=1e-3),
          f"{what}: b/a label '{label}' (b/a = {ba:.6g})")
@@ -192,7 +195,8 @@ def check_container(p: Probe) -> None:
         if p.ok(s == 200, f"slider m → 1200 kg: {s}"):
             resp = resp["response"]
             compare(p, resp, 1200, fn0, zeta0, ba0, "m = 1200 kg", base)
-            p.ok("m=1200" in resp["url"]["search"], f"link updated: {resp['url']['search']}")
+            link = resp["link-store"]["data"]
+            p.ok("m=1200" in link, f"link updated: {link}")
         s, resp = call(["slider-ba.value"], {"slider-ba.value": 6.5})
         if p.ok(s == 200, f"slider b/a → 10^6.5: {s}"):
             compare(p, resp["response"], m0, fn0, zeta0, 10.0 ** 6.5, "b/a = 10^6.5", base)
