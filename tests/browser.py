@@ -278,6 +278,14 @@ def search(pg) -> str:
     return pg.evaluate("window.location.search")
 
 
+def rejected_lines(pg) -> list[str]:
+    """The lines of the message shown (it must be shown)."""
+    from playwright.sync_api import expect
+
+    expect(pg.locator("#message li").first).to_be_visible()
+    return [li.inner_text() for li in pg.locator("#message li").all()]
+
+
 def text(pg, selector: str) -> str:
     return pg.evaluate("(s) => document.querySelector(s).innerText", selector)
 

@@ -31,6 +31,7 @@ from tests.browser import (
     fingerprint,
     open_app,
     readout_cells,
+    rejected_lines,
     search,
     slider_thumb,
     slider_value,
@@ -396,11 +397,6 @@ def test_back_after_a_run_of_key_presses_and_a_release_skips_them(page, live_ser
 
 
 # ------------------------------------------------------------------------- f. invalid links
-
-def rejected_lines(pg) -> list[str]:
-    expect(pg.locator("#message")).to_be_visible()
-    return [li.inner_text() for li in pg.locator("#message li").all()]
-
 
 def test_invalid_link_names_every_rejected_value(page, live_server):
     open_app(page, live_server, "?zeta=abc&m=-4&fn=nan&ba=1e99&fin=&Z=1e999")

@@ -32,9 +32,11 @@ from tests.browser import (
     fingerprint,
     open_app,
     readout_cells,
+    rejected_lines,
     search,
     slider_thumb,
     slider_value,
+    text,
     wait_for_drawn,
     wait_for_idle,
     wait_for_plots_change,
@@ -58,12 +60,7 @@ def commit(pg, box: str, typed: str) -> None:
 
 
 def body_text(pg) -> str:
-    return pg.evaluate("document.body.innerText")
-
-
-def message_lines(pg) -> list[str]:
-    expect(pg.locator("#message li").first).to_be_visible()
-    return [li.inner_text() for li in pg.locator("#message li").all()]
+    return text(pg, "body")
 
 
 # ------------------------------------------------------------------------------ 1. Enter
@@ -136,7 +133,7 @@ def test_a_rejected_value_says_what_was_typed_and_moves_no_control(
     thumb = slider_thumb(page, ids.SLIDER_BA)
     where = thumb.bounding_box()
     commit(page, box, typed)
-    (line,) = message_lines(page)
+    (line,) = rejected_lines(page)
     shown = f"'{typed}'" if typed else tr(lang, "empty_value")
     allowed = BY_NAME[name].allowed(lang)
     assert line.startswith(BY_NAME[name].label + " = " + shown), line
@@ -167,7 +164,7 @@ def test_the_message_closes_from_its_button(page, live_server):
     open_app(page, live_server)
     wait_for_idle(page)
     commit(page, "input-m", "heavy")
-    message_lines(page)
+    rejected_lines(page)
     page.locator("#message .message-close").click()
     expect(page.locator("#message")).to_have_text("")
     assert_console_clean(page)
@@ -211,8 +208,8 @@ def test_every_power_of_ten_on_screen_is_written_as_times_ten_to_the(page, live_
     expect(tooltip).to_have_count(1)
     seen.append(tooltip.inner_text())
     page.mouse.up()
-    for text in seen:
-        assert not MACHINE_POWER.search(text.replace("×10", "")), text
+    for shown_text in seen:
+        assert not MACHINE_POWER.search(shown_text.replace("×10", "")), shown_text
     assert "1.023×10⁵ kg²" in seen[-1]
     expect(page.locator("#" + ids.BA_VALUE)).to_have_text("= 1.023×10⁵ kg²")
     assert readout_cells(page)["b/a"][0] == "1.023×10⁵"
