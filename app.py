@@ -7,7 +7,8 @@ import os
 import flask
 from dash import Dash
 
-from suspdash.ui.callbacks import register
+from suspdash.ui import direct
+from suspdash.ui.callbacks import MAIN, register
 from suspdash.ui.i18n import lang_or_default, tr
 from suspdash.ui.layout import build_layout
 from suspdash.ui.serving import Settings, harden
@@ -24,11 +25,13 @@ class SuspdashApp(Dash):
         return super().interpolate_index(**kwargs).replace("<html>", f'<html lang="{lang}">', 1)
 
 
-def create_app(settings: Settings | None = None) -> Dash:
-    """A fresh app: layout, the one callback, headers and optional auth.
+def create_app(settings: Settings | None = None, answer_directly: bool = True) -> Dash:
+    """A fresh app: layout, the callbacks, headers, optional auth and the main callback
+    answered directly (suspdash/ui/direct.py).
 
     ``settings`` default to the environment (see README "Deploy"); assets/ is
-    found next to this file.
+    found next to this file. ``answer_directly=False`` leaves the main callback to
+    Dash's own dispatch (the tests compare the two).
     """
     settings = Settings.from_env() if settings is None else settings
     app = SuspdashApp(
@@ -45,6 +48,8 @@ def create_app(settings: Settings | None = None) -> Dash:
     app.layout = build_layout
     register(app)
     harden(app, settings)
+    if answer_directly:
+        direct.install(app, MAIN)   # after the guard: it answers from the guard's parse
     return app
 
 

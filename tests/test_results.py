@@ -31,6 +31,9 @@ COMPUTING = {name for name in sd.__all__ if inspect.isfunction(getattr(sd, name)
 #: once per f_in and grid (at the defaults 4-5…4-7 share one: four in all).
 LIVE = {"regulate": 2, "response_grid": 1, "half_sine_response": 2, "response_metrics": 2,
         "critical_ba": 1, "half_sine_force": 1}
+#: A b/a step with the passive system and pulse unchanged: the passive part is memoised
+#: (results._passive), so only the regulated loop and both metrics (J at the new b/a).
+LIVE_BA_STEP = {"half_sine_response": 1, "response_metrics": 2}
 PAPER = {"regulate": 6 + 4, "critical_ba": 1, "regulate_zeta": 1, "response_grid": 6,
          "half_sine_response": 9, "response_metrics": 9}
 EQUATIONS = {"regulate": 3, "critical_ba": 1}
@@ -55,6 +58,7 @@ def _key(value):
 def calls(monkeypatch):
     """Every call of a core function made through the results step: name → [args]."""
     seen = collections.defaultdict(list)
+    results._passive.cache_clear()     # a memo filled by an earlier test would hide calls
     for name in COMPUTING & set(vars(results)):
         real = getattr(results, name)
 
@@ -89,12 +93,42 @@ def test_one_live_update_runs_each_core_computation_once(calls):
     assert out["figures"]["locus"]["data"]
     assert _counts(calls) == LIVE
     _no_repeats(calls)
-    calls.clear()                      # a slider step: the same, as Patches
+    calls.clear()                      # a b/a step: the regulated loop only, as Patches
     moved = callbacks.update("slider-ba.value", out["url"], [0.3, 300, 1, 6.0, 2], [None] * 5,
                              29.42, ["on"], out["store"])
     assert moved["url"].endswith("ba=1e6&fin=2&Z=29.42")
+    assert _counts(calls) == LIVE_BA_STEP
+    _no_repeats(calls)
+    calls.clear()                      # a ζ step changes the passive system: all again
+    callbacks.update("slider-zeta.value", moved["url"], [0.31, 300, 1, 6.0, 2], [None] * 5,
+                     29.42, ["on"], moved["store"])
     assert _counts(calls) == LIVE
     _no_repeats(calls)
+
+
+def test_the_memoised_passive_part_is_what_a_fresh_computation_gives():
+    """A b/a step reuses the passive part: it must equal the core's own results for the
+    step's parameters, bit for bit, and be read-only (it is shared between calls)."""
+    results._passive.cache_clear()
+    first = Bundle.of(dict(defaults(), ba=1e5)).live
+    step = Bundle.of(dict(defaults(), ba=3.16228e5)).live
+    assert step.sweep is first.sweep and step.uncontrolled is first.uncontrolled
+    s = sd.Suspension(300.0, 1.0, 0.3)
+    sweep = sd.regulate(s, results.SWEEP_BA)
+    t = sd.response_grid(sweep, 2.0)
+    np.testing.assert_array_equal(step.controlled.t, t)
+    for name in ("acceleration", "displacement", "velocity", "force"):
+        np.testing.assert_array_equal(getattr(step.uncontrolled, name),
+                                      getattr(sd.half_sine_response(s, 0.0, 2.0, 29.42, t), name))
+        np.testing.assert_array_equal(
+            getattr(step.controlled, name),
+            getattr(sd.half_sine_response(s, 3.16228e5, 2.0, 29.42, t), name))
+    np.testing.assert_array_equal(step.sweep.poles, sweep.poles)
+    assert step.critical_ba == sd.critical_ba(s)
+    assert step.m_uncontrolled == sd.response_metrics(
+        sd.half_sine_response(s, 0.0, 2.0, 29.42, t), ba=3.16228e5)
+    with pytest.raises(ValueError, match="read-only"):
+        step.uncontrolled.acceleration[0] = 1.0
 
 
 def test_each_tab_runs_its_part_once(calls):

@@ -61,6 +61,7 @@ class Sample:
     status: int | None
     error: str | None = None
     retried: bool = False
+    wire: int = 0      # [bytes] of the answer's body as sent (compressed)
 
     @property
     def ok(self) -> bool:
@@ -106,7 +107,7 @@ class User:
                             self.client.retried)
         else:
             sample = Sample(kind, t0, time.monotonic(), answer.status,
-                            retried=self.client.retried)
+                            retried=self.client.retried, wire=len(answer.data))
             data = answer.data
             if answer.status not in expect:
                 sample.error = f"HTTP {answer.status}"

@@ -35,6 +35,7 @@ from .. import ParameterError
 from . import ids, present
 from .describe import DESIGN_GRAPHS, LIVE_GRAPHS, design_alts, live_alts
 from .design import design_view
+from .direct import Direct
 from .equations import equations_markdown
 from .export import export_file
 from .figures import (
@@ -590,15 +591,21 @@ def current_link(trigger, history, opened, link, store) -> tuple[str | None, obj
     return trigger, link if isinstance(link, str) and store is not None else opened
 
 
+def main_call(trigger, history, values, drags, Z, boxes, toggle, presets, lang, view,
+              present, store, opened, link) -> dict:
+    """The main callback, from its trigger and its named inputs and states (Dash's
+    dispatch and :mod:`.direct` both call it)."""
+    trigger, search = current_link(trigger, history, opened, link, store)
+    return update(trigger, search, [values[n] for n in SLIDER_ORDER],
+                  [drags[n] for n in SLIDER_ORDER], Z, toggle, store, lang, view, boxes)
+
+
 def _register_main(app) -> None:
     @app.callback(output=OUTPUTS, inputs=INPUTS, state=STATES)
     def on_change(history, values, drags, Z, boxes, toggle, presets, lang, view, present,
                   store, opened, link):
-        trigger, search = current_link(_trigger(callback_context), history, opened, link,
-                                       store)
-        return update(trigger, search,
-                      [values[n] for n in SLIDER_ORDER], [drags[n] for n in SLIDER_ORDER],
-                      Z, toggle, store, lang, view, boxes)
+        return main_call(_trigger(callback_context), history, values, drags, Z, boxes,
+                         toggle, presets, lang, view, present, store, opened, link)
 
 
 def _register_language(app) -> None:
@@ -706,24 +713,37 @@ def register(app) -> None:
     _register_clientside(app)
 
 
-def _trigger(ctx) -> str | None:
-    """'<id>.<prop>' of the input that fired, or None on the first render."""
-    fired = [t["prop_id"] for t in ctx.triggered if t.get("prop_id") not in (None, ".")]
+def trigger_of(changed: list, values: dict) -> str | None:
+    """'<id>.<prop>' of the input that fired, or None on the first render.
+
+    ``changed``: the request's changedPropIds; ``values``: the inputs' values by
+    '<id>.<prop>' (pattern-matching inputs may be left out)."""
+    fired = [p for p in changed if isinstance(p, str) and p not in ("", ".")]
     if not fired:
         return None
     if any(p.startswith("{") and p.endswith(".n_clicks") for p in fired):
         return next(p for p in fired if p.startswith("{"))
     # a slider commit fires value (and maybe drag_value): prefer value; of several
     # drag_values (sliders mounting) take one that really differs from its value
-    values = {t["prop_id"]: t.get("value") for t in ctx.triggered}
     for p in sorted(fired, key=lambda p: (not p.endswith(".value"), p)):
         if p.endswith(".drag_value"):
             sid = p.split(".")[0]
-            if values.get(p) == ctx.inputs.get(sid + ".value"):
+            if values.get(p) == values.get(sid + ".value"):
                 continue
         return p
     return fired[0]
 
 
-__all__ = ["INPUTS", "OUTPUTS", "STATES", "Step", "current_link", "params_from_store",
-           "produce", "read_controls", "register", "resolve", "translate", "update"]
+def _trigger(ctx) -> str | None:
+    """:func:`trigger_of` for Dash's callback context."""
+    values = dict(ctx.inputs)
+    values.update({t["prop_id"]: t.get("value") for t in ctx.triggered})
+    return trigger_of([t.get("prop_id") for t in ctx.triggered], values)
+
+
+#: The main callback as :mod:`.direct` answers it (app.py installs it after the guard).
+MAIN = Direct(OUTPUTS, INPUTS, STATES, main_call, trigger_of)
+
+__all__ = ["INPUTS", "MAIN", "OUTPUTS", "STATES", "Step", "current_link", "main_call",
+           "params_from_store", "produce", "read_controls", "register", "resolve", "translate",
+           "trigger_of", "update"]

@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -148,23 +148,55 @@ class LiveResults:
     force: np.ndarray            #: the half-sine force there (4·1) [N]
 
 
-def _live(p: Params) -> LiveResults:
-    s = p.suspension
+@dataclass(frozen=True)
+class _Passive:
+    """What the live tab shows that b/a does not change (a b/a step reuses it)."""
+
+    sweep: RegulatorResult
+    t: np.ndarray
+    uncontrolled: HalfSineResponse
+    critical_ba: float
+    critical_pole: float | None
+    force_t: np.ndarray
+    force: np.ndarray
+
+
+def _frozen(*arrays: np.ndarray) -> None:
+    for a in arrays:
+        a.flags.writeable = False    # shared between calls: nothing may write into it
+
+
+@lru_cache(maxsize=64)
+def _passive(s: Suspension, f_in: float, Z: float) -> _Passive:
+    """The b/a sweep, the time grid, the passive response (4·1)–(4·4) and the critical
+    b/a (3·7) of one passive system and pulse. A pure function of its arguments,
+    memoised per worker: a b/a step (a fifth of a drag) recomputes only the regulated
+    loop."""
     sweep = regulate(s, SWEEP_BA)
-    t = response_grid(sweep, p.f_in)
-    ctrl = half_sine_response(s, p.ba, p.f_in, p.Z, t)
-    unc = half_sine_response(s, 0.0, p.f_in, p.Z, t)
+    t = response_grid(sweep, f_in)
+    unc = half_sine_response(s, 0.0, f_in, Z, t)
     crit = critical_ba(s)
     on_locus = math.isfinite(crit) and 0 < crit <= SWEEP_BA[-1]
-    tau, T = ctrl.tau, float(t[-1])
+    tau, T = unc.tau, float(t[-1])
     tf = np.concatenate([np.linspace(0.0, min(tau, T), 101), [T]])
+    force = half_sine_force(tf, f_in, Z)
+    _frozen(t, tf, force, unc.t, unc.force, unc.control, unc.displacement, unc.velocity,
+            unc.acceleration)
+    return _Passive(sweep, t, unc, crit,
+                    float(regulate(s, crit).omega_q) if on_locus else None, tf, force)
+
+
+def _live(p: Params) -> LiveResults:
+    s = p.suspension
+    base = _passive(s, p.f_in, p.Z)
+    ctrl = half_sine_response(s, p.ba, p.f_in, p.Z, base.t)
+    unc = base.uncontrolled
     return LiveResults(
-        params=p, suspension=s, sweep=sweep, reg=ctrl.regulator, passive=unc.regulator,
-        critical_ba=crit,
-        critical_pole=float(regulate(s, crit).omega_q) if on_locus else None,
+        params=p, suspension=s, sweep=base.sweep, reg=ctrl.regulator, passive=unc.regulator,
+        critical_ba=base.critical_ba, critical_pole=base.critical_pole,
         controlled=ctrl, uncontrolled=unc,
         m_controlled=response_metrics(ctrl), m_uncontrolled=response_metrics(unc, ba=p.ba),
-        force_t=tf, force=half_sine_force(tf, p.f_in, p.Z))
+        force_t=base.force_t, force=base.force)
 
 
 # -- the paper's figures --------------------------------------------------------------------

@@ -17,7 +17,10 @@ import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import orjson
 from werkzeug.security import check_password_hash
+
+from .direct import BODY
 
 __all__ = ["CSP_BASE", "MAX_BODY_BYTES", "MAX_BODY_DEPTH", "Settings", "SettingsError",
            "callback_body_problem", "harden", "load_users"]
@@ -128,9 +131,10 @@ def _kind(value) -> str:
     return "an array" if isinstance(value, list) else "an object"
 
 
-def _scan(body) -> str | None:
+def _scan(body, numbers: bool = True) -> str | None:
     """What Python's json accepts but a browser never sends: deep nesting (later code
-    would recurse into it), NaN/Infinity, integers beyond a double. None if clean."""
+    would recurse into it), NaN/Infinity, integers beyond a double. None if clean.
+    ``numbers=False``: the depth only (orjson has refused the rest already)."""
     stack = [(body, 1)]
     while stack:   # iterative: the depth is what is being checked
         value, depth = stack.pop()
@@ -138,7 +142,12 @@ def _scan(body) -> str | None:
             if depth > MAX_BODY_DEPTH:
                 return f"the body nests arrays/objects deeper than {MAX_BODY_DEPTH} levels"
             items = value.values() if isinstance(value, dict) else value
-            stack.extend((v, depth + 1) for v in items)
+            if numbers:
+                stack.extend((v, depth + 1) for v in items)
+            else:
+                stack.extend((v, depth + 1) for v in items if isinstance(v, (list, dict)))
+        elif not numbers:
+            continue
         elif isinstance(value, float) and not math.isfinite(value):
             return "NaN and Infinity are not JSON numbers"
         elif isinstance(value, int) and not isinstance(value, bool) and abs(value) > _MAX_INT:
@@ -216,16 +225,17 @@ def _changed_problem(changed, specs: list) -> str | None:
     return None
 
 
-def callback_body_problem(body, callback_map: dict) -> str | None:
+def callback_body_problem(body, callback_map: dict, numbers: bool = True) -> str | None:
     """Why ``body`` (parsed JSON) is no request for one of the app's callbacks, or None.
 
     The shape is checked against the registered callback ``callback_map[output]``:
     the outputs, inputs and state the browser sends for it, each naming the
     registered component id and property, and ``changedPropIds`` naming inputs.
     Input *values* are not judged here: that is the callback's job (it answers a
-    bad value with a message).
+    bad value with a message). ``numbers=False`` when orjson parsed the body (it refuses
+    NaN, Infinity and numbers beyond a double itself).
     """
-    problem = _scan(body)
+    problem = _scan(body, numbers)
     if problem:
         return problem
     if not isinstance(body, dict):
@@ -281,7 +291,7 @@ def _guard_callbacks(app) -> None:
     Without this Dash answers most of them with 500 (an AttributeError or KeyError
     on the body), which logs a traceback per request and reads as a server fault.
     """
-    from flask import Response, request
+    from flask import Response, g, request
     from werkzeug.exceptions import RequestEntityTooLarge
 
     path = app.config.routes_pathname_prefix + "_dash-update-component"
@@ -296,18 +306,22 @@ def _guard_callbacks(app) -> None:
             return None
         if not request.is_json:
             return refuse(415, "Content-Type must be application/json")
-        body, refusal = _request_body(request, RequestEntityTooLarge)
+        body, refusal, strict = _request_body(request, RequestEntityTooLarge)
         if refusal:
             return refuse(*refusal)
         if isinstance(body, dict) and (body.get("streamDownlink") is not None
                                        or body.get("streamCancel") is not None):
             return None   # Dash's stream control messages: Dash answers them (403 here)
-        problem = callback_body_problem(body, app.callback_map)
-        return refuse(400, problem) if problem else None
+        problem = callback_body_problem(body, app.callback_map, numbers=not strict)
+        if problem:
+            return refuse(400, problem)
+        setattr(g, BODY, body)   # parsed once: suspdash.ui.direct answers from it
+        return None
 
 
-def _request_body(request, too_large) -> tuple[object, tuple[int, str] | None]:
-    """(the parsed JSON body, None), or (None, (status, reason)) to refuse it."""
+def _request_body(request, too_large) -> tuple[object, tuple[int, str] | None, bool]:
+    """(the parsed JSON body, None, strict), or (None, (status, reason), False) to refuse
+    it; ``strict``: orjson parsed it (no NaN, Infinity or number beyond a double)."""
     encoding = request.headers.get("Content-Encoding", "").strip().lower()
     if request.content_length is None and len(request.get_data()) >= MAX_BODY_BYTES:
         # chunked: werkzeug stops reading at the limit and returns what it has; the
@@ -315,17 +329,21 @@ def _request_body(request, too_large) -> tuple[object, tuple[int, str] | None]:
         raise too_large(f"the body reaches {MAX_BODY_BYTES} bytes")
     try:
         if encoding in ("", "identity"):
-            body = request.get_json(silent=True)   # cached: Dash reuses the parse
+            try:
+                return orjson.loads(request.get_data()), None, True
+            except orjson.JSONDecodeError:
+                pass     # Python's json says why (or accepts what _scan then names)
+            body = request.get_json(silent=True)
             if body is None:
-                return None, (400, "the body is not JSON (or is null)")
-            return body, None
+                return None, (400, "the body is not JSON (or is null)"), False
+            return body, None, False
         if encoding == "gzip":                     # Dash's compressed payloads
-            return _gunzip_json(request.get_data()), None
-        return None, (415, "Content-Encoding must be gzip or none")
+            return _gunzip_json(request.get_data()), None, False
+        return None, (415, "Content-Encoding must be gzip or none"), False
     except ValueError as err:
-        return None, (400, str(err))
+        return None, (400, str(err)), False
     except RecursionError:
-        return None, (400, "the body nests arrays/objects too deeply")
+        return None, (400, "the body nests arrays/objects too deeply"), False
 
 
 def harden(app, settings: Settings) -> None:
