@@ -8,8 +8,11 @@ second gunicorn started the same way from there.
 
 Each measurement is a batch: ``--clients`` simulated users (default 2), each with one
 keep-alive connection and Chromium's ``Accept-Encoding``, open the page as the browser
-does (``suspdash.testing.students.User.open_page``) and then send, back to back, the
-request of one ArrowRight (or ArrowLeft at the slider's end) on one slider's thumb:
+does (``suspdash.testing.students.User.open_page``), each with a link of its own (a
+sprung mass m no other user of the run has: ``?m=300.01``, ``?m=300.02``, …), and then
+send, back to back, :data:`PRESSES` requests of one ArrowRight on one slider's thumb
+(ArrowLeft from the slider's end on; no value is visited twice, so no memo of an
+earlier state can help: the server computes every step afresh):
 ``value`` and ``drag_value`` both set to the next step, both named in ``changedPropIds``,
 exactly as Chromium sends a key press (the bodies are built from the server's own
 ``/_dash-dependencies`` and ``/_dash-layout``, so each revision gets its own format).
@@ -19,9 +22,9 @@ gunicorn processes' CPU seconds (``/proc``, master and workers) are read after t
 opens and after the steps, and divided by the steps answered.
 
 Batches alternate between the servers (current, baseline; the order flips each round)
-and between the sliders (b/a: only the regulator moves; ζ: the curves move too), for
-``--rounds`` rounds; each batch has ``--requests`` ÷ ``--rounds`` steps per slider and
-server. Printed: CPU per callback per batch, the median over the rounds, the overall
+and between the sliders (b/a: only the regulator moves; ζ: the curves move too); a
+round is one batch of each, and there are enough rounds for ``--requests`` steps per
+slider and server. Printed: CPU per callback per batch, the median over the rounds, the overall
 figure (CPU seconds ÷ requests over every batch), the bytes on the wire, and the ratio
 current ÷ baseline (< 1: the current code uses less). Every step must be answered 200,
 else exit status 1.
@@ -32,7 +35,7 @@ Targets (PASS/MISS printed; a MISS does not change the exit status): CPU per cal
 Run::
 
     cd /work/main && .venv/bin/python bench/cpu.py --baseline a811830
-    cd /work/main && .venv/bin/python bench/cpu.py --baseline a811830 --requests 4000 --rounds 8
+    cd /work/main && .venv/bin/python bench/cpu.py --baseline a811830 --requests 4800
     cd /work/main && .venv/bin/python bench/cpu.py                 # the current code only
 """
 
@@ -40,6 +43,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import itertools
 import statistics
 import sys
 import threading
@@ -59,6 +63,9 @@ from suspdash.ui import ids
 SLIDERS = (("b/a", ids.SLIDER_BA), ("ζ", ids.SLIDER_ZETA))
 TARGETS = {"b/a": 1 / 3, "ζ": 1 / 2}     # current ÷ baseline, at most
 TARGET_REQUESTS = 2000
+#: Key presses per user and batch: fewer than the steps from the default to either end
+#: of the ζ slider (0.3 → 2 in 0.01), so none revisits a value.
+PRESSES = 150
 
 
 class Failure(HarnessError):
@@ -104,15 +111,16 @@ class Stepper(User):
             raise Failure(f"a {sid} step got {sample.error or sample.status}")
 
 
-def batch(variant: Variant, label: str, sid: str, n: int, clients: int) -> None:
-    """``n`` key presses on ``sid`` from ``clients`` users; the CPU they cost the server."""
-    users = [Stepper(i, variant.server.port, "/", 0.0, 0.0, threading.Event(),
-                     accept_encoding()) for i in range(clients)]
+def batch(variant: Variant, label: str, sid: str, clients: int, masses) -> None:
+    """:data:`PRESSES` key presses on ``sid`` from each of ``clients`` users, each with
+    the next mass of ``masses`` in its link; the CPU they cost the server."""
+    users = [Stepper(i, variant.server.port, f"/?m={next(masses):.2f}", 0.0, 0.0,
+                     threading.Event(), accept_encoding()) for i in range(clients)]
     opened = [u.open_page() for u in users]
     if any(o is None for o in opened):
         raise Failure(f"{variant.name}: a page did not open")
     errors: list[BaseException] = []
-    counts = [n // clients + (i < n % clients) for i in range(clients)]
+    counts = [PRESSES] * clients
 
     def press(user: Stepper, page_values, count: int) -> None:
         page, values = page_values
@@ -138,7 +146,7 @@ def batch(variant: Variant, label: str, sid: str, n: int, clients: int) -> None:
         raise Failure(f"{variant.name}, {label}: {errors[0]}")
     cell = variant.cells[label]
     cell.cpu.append(cpu1 - cpu0)
-    cell.requests.append(n)
+    cell.requests.append(sum(counts))
     cell.wire += [s.wire for u, c in zip(users, counts, strict=True) for s in u.samples[-c:]]
 
 
@@ -172,13 +180,13 @@ def main(argv=None) -> int:
     ap.add_argument("--baseline", metavar="REV", default=None,
                     help="also measure REV (a git revision), interleaved")
     ap.add_argument("--requests", type=int, default=2400,
-                    help="key presses per slider and server over all rounds (default 2400)")
-    ap.add_argument("--rounds", type=int, default=4, help="interleaved rounds (default 4)")
+                    help="key presses per slider and server at least (default 2400)")
     ap.add_argument("--clients", type=int, default=2,
                     help="users sending back to back in each batch (default 2)")
     args = ap.parse_args(argv)
-    if args.rounds < 1 or args.clients < 1 or args.requests < args.rounds * args.clients:
-        ap.error("--rounds ≥ 1, --clients ≥ 1, --requests ≥ rounds × clients")
+    if args.clients < 1 or args.requests < 1:
+        ap.error("--clients ≥ 1 and --requests ≥ 1")
+    rounds = -(-args.requests // (args.clients * PRESSES))
     exit_on_signals()
     servers = [Gunicorn(workers=2, threads=4, log_prefix="cpu-gunicorn-")]
     try:
@@ -200,17 +208,17 @@ def main(argv=None) -> int:
             for v in variants:
                 print(f"  {v.name}: {' '.join(['python', *v.server.cmd[1:]])} from "
                       f"{v.server.root}, 2 workers × 4 threads")
-            per = args.requests // args.rounds
-            print(f"  {args.rounds} rounds × {per} key presses per slider and server, "
-                  f"{args.clients} users back to back")
-            for r in range(args.rounds):
+            print(f"  {rounds} rounds; a batch: {args.clients} users back to back, "
+                  f"{PRESSES} key presses each")
+            masses = itertools.count(300.01, 0.01)    # a link of its own for every user
+            for r in range(rounds):
                 order = variants if r % 2 == 0 else variants[::-1]
                 for label, sid in (SLIDERS if r % 2 == 0 else SLIDERS[::-1]):
                     for v in order:
-                        batch(v, label, sid, per, args.clients)
-                print(f"  round {r + 1}/{args.rounds} done; load average {load_average()}",
+                        batch(v, label, sid, args.clients, masses)
+                print(f"  round {r + 1}/{rounds} done; load average {load_average()}",
                       flush=True)
-            report(variants, args.rounds)
+            report(variants, rounds)
             return 0
     except HarnessError as err:
         logs = "\n".join(f"last lines of {s.root}'s gunicorn log:\n{s.tail(15)}"

@@ -98,3 +98,23 @@ def test_the_locus_decade_colours_are_never_the_critical_green(deficiency):
     chips = re.findall(r"color:([^']+)'", figures.COLOR_KEYS["en"]["text"])
     key = [_lab(sim @ _linear(c)) for c in chips]
     assert len(key) == 6 and all(b[0] > a[0] for a, b in itertools.pairwise(key))
+
+
+def test_updates_on_a_patch_are_the_operations_dash_s_proxy_records():
+    """apply_updates writes a Patch's Assign operations itself: they must be what
+    ``patch[a][b] = value`` records, also under a Patch of a sub-location."""
+    from dash import Patch
+
+    updates = [(("data", 1, "y"), {"dtype": "f4", "bdata": "AAAA"}),
+               (("layout", "shapes"), [{"type": "path"}]), (("layout", "title", "text"), "x")]
+    for location in ([], ["figure"]):
+        ours = pk.apply_updates(Patch(location=list(location)), updates)
+        theirs = Patch(location=list(location))
+        for path, value in updates:
+            node = theirs
+            for key in path[:-1]:
+                node = node[key]
+            node[path[-1]] = value
+        assert ours.to_plotly_json() == theirs.to_plotly_json()
+    plain = pk.apply_updates({"data": [{}, {"y": 0}], "layout": {"title": {}}}, updates)
+    assert plain["data"][1]["y"]["bdata"] == "AAAA" and plain["layout"]["title"]["text"] == "x"

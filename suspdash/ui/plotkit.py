@@ -9,6 +9,7 @@ seven significant digits, far below a pixel; readouts and exports carry float64.
 from __future__ import annotations
 
 import base64
+import functools
 import math
 import re
 import unicodedata
@@ -46,10 +47,12 @@ def pack2(values) -> dict:
 def apply_updates(fig, updates):
     """Apply (path, value) updates to a plain-dict figure or a dash.Patch; return it."""
     if isinstance(fig, Patch):
-        # one proxy per update at its parent's location (indexing a Patch key by key
-        # makes one per level: a third of a slider step's server time)
+        # the Assign operations Patch()[...][key] = value records, written at once (a
+        # proxy per path level was a third of a slider step's server time)
+        ops, base = fig._operations, fig._location
         for path, value in updates:
-            Patch(location=[*fig._location, *path[:-1]], parent=fig)[path[-1]] = value
+            ops.append({"operation": "Assign", "location": [*base, *path],
+                        "params": {"value": value}})
         return fig
     for path, value in updates:
         node = fig
@@ -232,9 +235,11 @@ def vlabel(x: float, text: str, color: str, y: float) -> dict:
 KAPPA = 0.5522847498
 
 
+@functools.lru_cache(maxsize=16)
 def circle_path(r: float) -> str:
     """An SVG path of a circle of radius ``r`` [px] about (0, 0), for a pixel-sized shape:
-    four cubic Bézier quarters (Plotly's shape paths have no arcs)."""
+    four cubic Bézier quarters (Plotly's shape paths have no arcs). Memoised: a few
+    radii serve every step."""
     c = KAPPA * r
     pts = [(r, 0), (r, c, c, r, 0, r), (-c, r, -r, c, -r, 0), (-r, -c, -c, -r, 0, -r),
            (c, -r, r, -c, r, 0)]

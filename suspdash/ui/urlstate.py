@@ -109,30 +109,31 @@ def shown(value, lang: str = "en") -> str:
     return f"'{format_number(value)}'" if math.isfinite(value) else tr(lang, "not_a_number")
 
 
-def validate(name: str, value, lang: str = "en") -> tuple[float | None, str | None]:
-    """(value as float, None) if allowed, else (None, message in ``lang``)."""
-    p = BY_NAME[name]
-    msg = tr(lang, "msg_rejected", label=p.label, shown=shown(value, lang),
-             allowed=p.allowed(lang))
+def _number(value) -> float | None:
+    """A finite number from a control or the link (a float, an int, or ASCII decimal
+    text), else None."""
     if value is None or isinstance(value, bool):
-        return None, msg
+        return None
     if isinstance(value, str):
-        if len(value) > MAX_VALUE_CHARS:
-            return None, msg
-        if not _NUMBER.fullmatch(value.strip()):   # ASCII decimal only: no 1_00, no １００
-            return None, msg
+        if len(value) > MAX_VALUE_CHARS or not _NUMBER.fullmatch(value.strip()):
+            return None                            # ASCII decimal only: no 1_00, no １００
         x = float(value.strip())
     elif isinstance(value, (int, float)):
         x = float(value)
     else:
-        return None, msg
-    if not math.isfinite(x):
-        return None, msg
-    if p.zero_ok and x == 0:
-        return 0.0, None
-    if not (p.lo <= x <= p.hi):
-        return None, msg
-    return x, None
+        return None
+    return x if math.isfinite(x) else None
+
+
+def validate(name: str, value, lang: str = "en") -> tuple[float | None, str | None]:
+    """(value as float, None) if allowed, else (None, message in ``lang``)."""
+    p = BY_NAME[name]
+    x = _number(value)
+    if x is not None and ((p.zero_ok and x == 0) or p.lo <= x <= p.hi):
+        return (0.0 if x == 0 and p.zero_ok else x), None
+    # the message only when it is needed: a step validates a dozen values
+    return None, tr(lang, "msg_rejected", label=p.label, shown=shown(value, lang),
+                    allowed=p.allowed(lang))
 
 
 class Search(str):
