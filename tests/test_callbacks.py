@@ -489,6 +489,33 @@ def test_readout_patches_rewrite_every_value_cell(lang):
     assert tables == to_json_plotly_tree(readouts(Bundle.of(p).live, lang))
 
 
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_a_b_a_step_s_readout_patch_leaves_only_unchanged_cells_out(lang):
+    """A chain of b/a steps (with a ζ step between) patches the tables to exactly each
+    state's own: the passive column and the critical b/a, left out of a b/a step's
+    Patch, are what they would be."""
+    import copy
+
+    from suspdash.ui.readouts import PASSIVE_CELLS, readouts
+    out = update(None, DEFAULT_QUERY + ("&lang=ja" if lang == "ja" else ""), LAYOUT_VALUES,
+                 NO_DRAG, 29.42, ["on"], None)
+    tables = copy.deepcopy(to_json_plotly_tree(out["readouts"]))
+    for sid, values in (("slider-ba", [0.3, 300, 1, 6.5, 2]), ("slider-ba", [0.3, 300, 1, 2.0, 2]),
+                        ("slider-zeta", [0.9, 300, 1, 2.0, 2]),
+                        ("slider-ba", [0.9, 300, 1, 9.0, 2])):
+        out = update(f"{sid}.value", out["url"], values, NO_DRAG, 29.42, ["on"], out["store"],
+                     lang)
+        ops = out["readouts"].to_plotly_json()["operations"]
+        assert len(ops) == (25 if sid == "slider-zeta" else 25 - len(PASSIVE_CELLS))  # of 25
+        for op in ops:
+            node = tables
+            for key in op["location"][:-1]:
+                node = node[key]
+            node[op["location"][-1]] = op["params"]["value"]
+        p = dict(out["store"]["params"])
+        assert tables == to_json_plotly_tree(readouts(Bundle.of(p).live, lang))
+
+
 def to_json_plotly_tree(components):
     import json
     return json.loads(to_json_plotly(components))

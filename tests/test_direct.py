@@ -162,3 +162,19 @@ def test_a_malformed_body_is_refused_before_the_lane():
     raw = json.dumps(page.body(page.initial(""), [])).replace('"value": 0.3', '"value": NaN', 1)
     r = client.post(page.path, data=raw, headers={"Content-Type": "application/json"})
     assert r.status_code == 400 and b"NaN and Infinity" in r.get_data()
+
+
+@pytest.mark.parametrize("depth", [1, 2, 63, 64, 65, 66, 200])
+@pytest.mark.parametrize("kind", ["list", "dict", "mixed"])
+def test_the_depth_check_after_orjson_agrees_with_the_full_scan(depth, kind):
+    """An orjson-parsed body is checked for depth only: the same verdict as the scan of
+    a body Python's json parsed, at the limit and around it, nested in a wide body."""
+    from suspdash.ui.serving import _scan
+
+    value = 0
+    for i in range(depth):
+        as_dict = kind == "dict" or (kind == "mixed" and i % 2)
+        value = {"k": value, "n": 1.5} if as_dict else [1, value, "x"]
+    body = {"inputs": [{"id": "a", "value": [1, 2]}] * 5, "state": value}
+    assert _scan(body, numbers=False) == _scan(body, numbers=True)
+    assert (_scan(body, numbers=False) is None) == (depth + 1 <= 64)

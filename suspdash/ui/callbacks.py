@@ -407,7 +407,8 @@ def produce(step: Step) -> dict:
         **_controls(step, before),
         "figures": figs,
         "readouts": readouts(res, lang) if first
-        else apply_updates(Patch(), readout_updates(res, lang)),
+        else apply_updates(Patch(), readout_updates(res, lang,
+                                                    passive=store.get("grid") != grid_key)),
         "message": _message(step.messages, lang)
         if step.messages or first or store.get("msg", True) else no_update,
         "ba_label": ba_label(step.params["ba"], lang)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -9,8 +10,10 @@ import numpy as np
 _SUP = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
+@functools.lru_cache(maxsize=4096)
 def fmt(x: float, digits: int = 4) -> str:
-    """A readable number: 4 significant digits, powers of ten as 1.23×10⁵, ∞ for inf."""
+    """A readable number: 4 significant digits, powers of ten as 1.23×10⁵, ∞ for inf.
+    Memoised (a pure function): a step formats about 50 numbers, most as before."""
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return "–"
     if math.isinf(x):

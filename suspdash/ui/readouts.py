@@ -81,8 +81,16 @@ def readouts(res: LiveResults, lang: str = "en") -> list:
     ]
 
 
-def readout_updates(res: LiveResults, lang: str = "en") -> list[tuple[tuple, str]]:
-    """(location, text) of every value cell of :func:`readouts`, for a ``dash.Patch``.
+#: The cells a b/a step leaves as they are: (table, row, cell) of the critical b/a and
+#: of the passive column (they follow m, f_n, ζ, f_in and Z only).
+PASSIVE_CELLS = frozenset({(0, 9, 0)} | {(1, i, 1) for i in range(5)})
+
+
+def readout_updates(res: LiveResults, lang: str = "en",
+                    passive: bool = True) -> list[tuple[tuple, str]]:
+    """(location, text) of the value cells of :func:`readouts`, for a ``dash.Patch``;
+    without :data:`PASSIVE_CELLS` when ``passive`` is False (the passive system and
+    the pulse are unchanged, so those cells already say what they would).
 
     The tables' shape depends on the language only, so after the first render a change
     resends the values (about half the bytes, and React touches only the text). The
@@ -93,6 +101,7 @@ def readout_updates(res: LiveResults, lang: str = "en") -> list[tuple[tuple, str
     for table, (rows, body) in enumerate(zip(_rows(res, lang), (1, 2), strict=True)):
         for i, (_, _, cells) in enumerate(rows):
             for j, text in enumerate(cells):
-                out.append(((table, "props", "children", body, "props", "children", i,
-                             "props", "children", 1 + j, "props", "children"), text))
+                if passive or (table, i, j) not in PASSIVE_CELLS:
+                    out.append(((table, "props", "children", body, "props", "children", i,
+                                 "props", "children", 1 + j, "props", "children"), text))
     return out

@@ -131,10 +131,25 @@ def _kind(value) -> str:
     return "an array" if isinstance(value, list) else "an object"
 
 
+def _deeper_than(value, levels: int) -> bool:
+    """Whether arrays/objects nest more than ``levels`` deep in ``value`` (a container);
+    containers only, so the recursion stops after ``levels`` + 1 calls."""
+    if levels <= 0:
+        return True
+    for v in (value.values() if type(value) is dict else value):
+        if (type(v) is dict or type(v) is list) and _deeper_than(v, levels - 1):
+            return True
+    return False
+
+
 def _scan(body, numbers: bool = True) -> str | None:
     """What Python's json accepts but a browser never sends: deep nesting (later code
     would recurse into it), NaN/Infinity, integers beyond a double. None if clean.
     ``numbers=False``: the depth only (orjson has refused the rest already)."""
+    if not numbers:
+        deep = isinstance(body, (list, dict)) and _deeper_than(body, MAX_BODY_DEPTH)
+        return f"the body nests arrays/objects deeper than {MAX_BODY_DEPTH} levels" \
+            if deep else None
     stack = [(body, 1)]
     while stack:   # iterative: the depth is what is being checked
         value, depth = stack.pop()
@@ -142,12 +157,7 @@ def _scan(body, numbers: bool = True) -> str | None:
             if depth > MAX_BODY_DEPTH:
                 return f"the body nests arrays/objects deeper than {MAX_BODY_DEPTH} levels"
             items = value.values() if isinstance(value, dict) else value
-            if numbers:
-                stack.extend((v, depth + 1) for v in items)
-            else:
-                stack.extend((v, depth + 1) for v in items if isinstance(v, (list, dict)))
-        elif not numbers:
-            continue
+            stack.extend((v, depth + 1) for v in items)
         elif isinstance(value, float) and not math.isfinite(value):
             return "NaN and Infinity are not JSON numbers"
         elif isinstance(value, int) and not isinstance(value, bool) and abs(value) > _MAX_INT:
