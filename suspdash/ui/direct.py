@@ -7,9 +7,10 @@ Dash's generic dispatch, with the reply Dash would give: the same outputs, the s
 (tests/test_direct.py compares both, request by request). What this leaves out is
 what a step does not need: the callback context, the grouping validation and a
 serialisation that walks every value of the reply in Python (plotly's
-``clean_to_json_compatible``), about half of a step's server CPU. The figures' arrays
-are already packed (base64 float32, :func:`.plotkit.pack`), so orjson writes the reply
-at C speed.
+``clean_to_json_compatible``), the larger part of what a step cost beyond its own
+computation (docs/operations.md, "Server CPU per callback"). The figures' arrays are
+already packed (base64 float32, :func:`.plotkit.pack`), so orjson writes the reply at
+C speed.
 """
 
 from __future__ import annotations
