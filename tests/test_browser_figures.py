@@ -3,9 +3,11 @@ both languages: measured in headless Chromium on each tab (live, paper, Design) 
 presentation mode.
 
 For every graph: its title, subtitle, legend, axis titles and annotations lie inside the
-graph's own SVG; the title is drawn whole (the figure's title, less its ``<br>``); the
-legend meets neither the title nor an axis title; tick labels on a log axis stay apart; and
-the Design tab's pulse-spectrum axis spans a handful of decades, not its zeros' seventeen.
+graph's own SVG; the title and subtitle stay off the plot areas; the title is drawn whole
+(the figure's title, less its ``<br>``); the legend meets neither the title nor an axis
+title; tick labels on a log axis stay apart; and the Design tab's pulse-spectrum axis
+spans a handful of decades, not its zeros' seventeen. The locus keeps equal scales over
+the x range the server chose, with every branch in view, at each size.
 One page load per tab × size × language checks all graphs of that tab.
 """
 
@@ -72,6 +74,17 @@ _GEOMETRY_JS = """
       problems.push(`the legend meets the ${t}`);
   for (const a of axisTitles)
     if (parts.legend && meet(parts[a], parts.legend)) problems.push(`the legend meets the ${a}`);
+  // the plot areas (inside their frames: the axes' lines), clear of the title and its
+  // subtitle
+  for (const [name, sp] of Object.entries(gd._fullLayout._plots || {})) {
+    const xa = sp.xaxis, ya = sp.yaxis;
+    if (!xa || !ya) continue;
+    const area = {l: svg.left + xa._offset, t: svg.top + ya._offset,
+                  r: svg.left + xa._offset + xa._length, b: svg.top + ya._offset + ya._length};
+    for (const t of ['gtitle', 'gtitle-subtitle'])
+      if (parts[t] && meet(parts[t], area))
+        problems.push(`the ${t} ${fmt(parts[t])} meets the plot area ${name} ${fmt(area)}`);
+  }
   const fl = gd._fullLayout;
   const logRanges = {};
   for (const name of Object.keys(fl)) {
@@ -116,4 +129,38 @@ def test_every_figure_fits_its_box(browser_context, live_server, tab, size, lang
             lo, hi = next(g for g in found if g["id"] == "graph-design-frequency"
                           )["logRanges"]["yaxis2"]
             assert 3 <= hi - lo <= MAX_SPECTRUM_DECADES, (lo, hi)
+        assert_console_clean(pg)
+
+
+_LOCUS_JS = """
+() => {
+  const gd = document.querySelector('#graph-locus .js-plotly-plot');
+  const fl = gd._fullLayout, xa = fl.xaxis, ya = fl.yaxis;
+  let top = 0;
+  for (const i of [0, 1, 2]) for (const y of gd._fullData[i].y) top = Math.max(top, Math.abs(y));
+  return {sent: gd.layout.xaxis.range, x: xa.range.slice(), y: ya.range.slice(),
+          xPerPx: (xa.range[1] - xa.range[0]) / xa._length,
+          yPerPx: (ya.range[1] - ya.range[0]) / ya._length, top};
+}
+"""
+
+
+@pytest.mark.parametrize("link", ["", "?zeta=0.05&fn=5&ba=1e3", "?zeta=1.6&m=2000&fn=0.2"])
+@pytest.mark.parametrize("size", list(SIZES))
+def test_the_locus_keeps_its_aspect_and_its_x_range(browser_context, live_server, size, link):
+    """At every size the locus is drawn at equal scales (1 rad/s the same length on both
+    axes), over the x range the server chose (Plotly narrows the plot instead of
+    rewriting it, which would redraw the axes on every step), with every branch and the
+    passive poles inside its y range (Plotly's own, grown to the aspect)."""
+    width, height = SIZES[size]
+    with recorded_page(browser_context) as pg:
+        pg.set_viewport_size({"width": width, "height": height})
+        pg.goto(live_server + "/" + link)
+        wait_for_first_render(pg)
+        wait_for_drawn(pg, (ids.GRAPH_LOCUS,), min_x=10)
+        wait_for_idle(pg)
+        got = pg.evaluate(_LOCUS_JS)
+        assert got["x"] == pytest.approx(got["sent"], rel=1e-9, abs=1e-9)
+        assert got["xPerPx"] == pytest.approx(got["yPerPx"], rel=5e-3)
+        assert got["y"][0] < -got["top"] and got["y"][1] > got["top"], got
         assert_console_clean(pg)

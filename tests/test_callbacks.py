@@ -647,3 +647,17 @@ def test_a_tiny_zeta_draws_no_kappa2_beyond_float32_and_says_so():
     assert "κ₂ not drawn" in notes and "1.314×10⁻¹⁹⁵" in notes
     lo, hi = kappa["layout"]["yaxis"]["range"]
     assert math.isfinite(lo) and math.isfinite(hi) and hi < 39
+
+
+@pytest.mark.parametrize("curves", [True, False])
+def test_the_locus_sets_its_x_range_and_leaves_the_y_range_to_plotly(curves):
+    """The aspect is kept by narrowing the x domain, and the y range is Plotly's own
+    (tests/test_browser_figures.py draws it): no y range is ever sent, and the x axis
+    carries the "domain" constraint."""
+    from suspdash.ui.figures import locus_base, locus_updates
+    base = locus_base()["layout"]
+    assert base["xaxis"]["constrain"] == "domain" and "range" not in base["yaxis"]
+    assert "constrain" not in base["yaxis"] and base["yaxis"]["scaleanchor"] == "x"
+    paths = [path for path, _ in locus_updates(Bundle.of(defaults()).live, curves)]
+    assert ("layout", "yaxis", "range") not in paths
+    assert (("layout", "xaxis", "range") in paths) == curves

@@ -89,6 +89,8 @@ def _color_key(lang: str = "en") -> dict:
 
 
 COLOR_KEYS = {lang: _color_key(lang) for lang in ("en", "ja")}
+#: The room the colour key's line takes under the locus title [px] (12 px type).
+SUBTITLE_ROOM = 18
 
 
 def locus_base(lang: str = "en") -> dict:
@@ -119,14 +121,19 @@ def locus_base(lang: str = "en") -> dict:
         ],
         "layout": layout(
             tr(lang, "locus_title"),
-            # "domain": the aspect is kept by the plot's size, not by rewriting the
-            # ranges (which made Plotly redraw the axes on every step)
+            # the aspect without Plotly rewriting a range we set (which redraws the axes
+            # on every step): the x range is set and, where the plot is too wide for it,
+            # its domain narrows; the y range is Plotly's own (autorange), grown to the
+            # aspect where the plot is too tall. A y domain that narrows instead cost
+            # every automargin pass of a first draw a whole draw (locus 156 → 60 ms).
             xaxis=live_axis("Re λ [rad/s]", constrain="domain"),
-            yaxis=live_axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1, constrain="domain"),
+            yaxis=live_axis("Im λ [rad/s]", scaleanchor="x", scaleratio=1),
             shapes=[], annotations=[],
         ),
     }
     fig["layout"]["title"]["subtitle"] = COLOR_KEYS[lang]
+    # the subtitle hangs below the title's anchor: the pad under the title holds it
+    fig["layout"]["title"]["pad"] = {**fig["layout"]["title"]["pad"], "b": 6 + SUBTITLE_ROOM}
     return fig
 
 
@@ -146,7 +153,7 @@ def _locus_view(res: LiveResults):
 def locus_updates(res: LiveResults, curves: bool, lang: str = "en"):
     """Updates for the locus; ``curves`` when m, f_n or ζ changed (the branches move)."""
     out = []
-    xr, yr = _locus_view(res)     # also tells which current pole is off view
+    xr, _ = _locus_view(res)      # also tells which current pole is off view
     if curves:
         sw = res.sweep
         custom = np.stack([sw.f_q, sw.zeta_q], -1)                   # f_q, ζ_q per point
@@ -172,8 +179,7 @@ def locus_updates(res: LiveResults, curves: bool, lang: str = "en"):
                     (("data", 4, "name"), tr(lang, why))]
         p = res.params
         key = [p.m, p.f_n, p.zeta]
-        out += [(("layout", "xaxis", "range"), xr), (("layout", "yaxis", "range"), yr),
-                (("layout", "uirevision"), str(key))]
+        out += [(("layout", "xaxis", "range"), xr), (("layout", "uirevision"), str(key))]
     notes, shapes = [], []
     if res.params.ba > 0:
         cp = res.reg.poles
