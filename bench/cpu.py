@@ -188,18 +188,11 @@ def main(argv=None) -> int:
         ap.error("--clients ≥ 1 and --requests ≥ 1")
     rounds = -(-args.requests // (args.clients * PRESSES))
     exit_on_signals()
-    servers = [Gunicorn(workers=2, threads=4, log_prefix="cpu-gunicorn-")]
+    servers: list = []
     try:
         with contextlib.ExitStack() as stack:
-            variants = [Variant("current", servers[0])]
-            if args.baseline:
-                commit = revision.resolve(args.baseline)
-                root = stack.enter_context(revision.checkout(commit))
-                servers.append(Gunicorn(workers=2, threads=4, root=root,
-                                        log_prefix="cpu-baseline-"))
-                variants.append(Variant(f"baseline {commit[:7]}", servers[1]))
-            for server in servers:
-                server.start()
+            servers = revision.side_by_side(stack, args.baseline, "cpu")
+            variants = [Variant(name, server) for name, server in servers]
             print("suspdash server CPU per callback (bench/cpu.py)")
             print(f"  {machine()}; load average {load_average()}")
             print(f"  gunicorn {version('gunicorn')}, dash {version('dash')}, plotly "
@@ -221,14 +214,7 @@ def main(argv=None) -> int:
             report(variants, rounds)
             return 0
     except HarnessError as err:
-        logs = "\n".join(f"last lines of {s.root}'s gunicorn log:\n{s.tail(15)}"
-                         for s in servers)
-        print(f"\nFAILED: {err}\n{logs}", file=sys.stderr)
-        return 1
-    finally:
-        for server in servers:
-            server.stop()
-
+        return revision.failed(err, servers)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -515,29 +515,15 @@ def main(argv=None) -> int:
         return 1
     exit_on_signals()
 
-    servers = [Gunicorn(workers=2, threads=4, log_prefix="latency-gunicorn-")]
+    servers: list = []
     try:
         with contextlib.ExitStack() as stack:
-            variants = [Variant("current", servers[0])]
-            if args.baseline:
-                commit = revision.resolve(args.baseline)
-                root = stack.enter_context(revision.checkout(commit))
-                servers.append(Gunicorn(workers=2, threads=4, root=root,
-                                        log_prefix="latency-baseline-"))
-                variants.append(Variant(f"baseline {commit[:7]}", servers[1]))
-            for server in servers:
-                server.start()
+            servers = revision.side_by_side(stack, args.baseline, "latency")
+            variants = [Variant(name, server) for name, server in servers]
             browser = stack.enter_context(chromium.launch())
             return run(variants, browser, n_req, warm_req, n_steps, warm_steps, rounds)
     except HarnessError as err:
-        logs = "\n".join(f"last lines of {s.root}'s gunicorn log:\n{s.tail(15)}"
-                         for s in servers)
-        print(f"\nFAILED: {err}\n{logs}", file=sys.stderr)
-        return 1
-    finally:
-        for server in servers:
-            server.stop()
-
+        return revision.failed(err, servers)
 
 def run(variants: list[Variant], browser, n_req: int, warm_req: int, n_steps: int,
         warm_steps: int, rounds: int) -> int:

@@ -2,18 +2,20 @@
 
 For benchmarks that compare the current code with a baseline in the same run
 (``--baseline REV``): the baseline's own app.py, suspdash/ and gunicorn.conf.py are
-served from there (:class:`suspdash.testing.server.Gunicorn` with ``root=``).
+served from there (:class:`suspdash.testing.server.Gunicorn` with ``root=``), beside the
+current code's server (:func:`side_by_side`).
 """
 
 from __future__ import annotations
 
 import contextlib
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
 from . import HarnessError
-from .server import ROOT
+from .server import ROOT, Gunicorn
 
 
 class RevisionError(HarnessError):
@@ -42,3 +44,29 @@ def checkout(rev: str):
         if archive.wait() or untar.returncode:
             raise RevisionError(f"git archive {commit[:7]} failed: {untar.stderr[-300:]!r}")
         yield Path(tmp)
+
+
+def side_by_side(stack: contextlib.ExitStack, baseline: str | None,
+                 log_prefix: str) -> list[tuple[str, Gunicorn]]:
+    """("current", server) of this checkout and, with ``baseline``, ("baseline <commit>",
+    server) of that revision checked out, each as the image runs it (2 workers × 4
+    threads), started; ``stack`` stops them (and removes the checkout) on leaving."""
+    servers = [("current", Gunicorn(workers=2, threads=4, log_prefix=f"{log_prefix}-gunicorn-"))]
+    stack.callback(servers[0][1].stop)
+    if baseline:
+        commit = resolve(baseline)
+        root = stack.enter_context(checkout(commit))
+        server = Gunicorn(workers=2, threads=4, root=root, log_prefix=f"{log_prefix}-baseline-")
+        stack.callback(server.stop)
+        servers.append((f"baseline {commit[:7]}", server))
+    for _, server in servers:
+        server.start()
+    return servers
+
+
+def failed(err: HarnessError, servers: list[tuple[str, Gunicorn]]) -> int:
+    """Say why a benchmark failed, with the last lines of each server's log; exit status 1."""
+    logs = "\n".join(f"last lines of {s.root}'s gunicorn log:\n{s.tail(15)}"
+                     for _, s in servers)
+    print(f"\nFAILED: {err}\n{logs}", file=sys.stderr)
+    return 1

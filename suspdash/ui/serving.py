@@ -146,18 +146,13 @@ def _scan(body, numbers: bool = True) -> str | None:
     """What Python's json accepts but a browser never sends: deep nesting (later code
     would recurse into it), NaN/Infinity, integers beyond a double. None if clean.
     ``numbers=False``: the depth only (orjson has refused the rest already)."""
-    if not numbers:
-        deep = isinstance(body, (list, dict)) and _deeper_than(body, MAX_BODY_DEPTH)
-        return f"the body nests arrays/objects deeper than {MAX_BODY_DEPTH} levels" \
-            if deep else None
-    stack = [(body, 1)]
-    while stack:   # iterative: the depth is what is being checked
-        value, depth = stack.pop()
+    if isinstance(body, (list, dict)) and _deeper_than(body, MAX_BODY_DEPTH):
+        return f"the body nests arrays/objects deeper than {MAX_BODY_DEPTH} levels"
+    stack = [body] if numbers else []
+    while stack:   # the depth is bounded now: the values, without recursion
+        value = stack.pop()
         if isinstance(value, (list, dict)):
-            if depth > MAX_BODY_DEPTH:
-                return f"the body nests arrays/objects deeper than {MAX_BODY_DEPTH} levels"
-            items = value.values() if isinstance(value, dict) else value
-            stack.extend((v, depth + 1) for v in items)
+            stack.extend(value.values() if isinstance(value, dict) else value)
         elif isinstance(value, float) and not math.isfinite(value):
             return "NaN and Infinity are not JSON numbers"
         elif isinstance(value, int) and not isinstance(value, bool) and abs(value) > _MAX_INT:
