@@ -8,7 +8,7 @@ import flask
 from dash import Dash
 
 from suspdash.ui import direct
-from suspdash.ui.callbacks import MAIN, register
+from suspdash.ui.callbacks import MAIN, STEP, register
 from suspdash.ui.i18n import lang_or_default, tr
 from suspdash.ui.layout import build_layout
 from suspdash.ui.serving import Settings, harden
@@ -26,7 +26,7 @@ class SuspdashApp(Dash):
 
 
 def create_app(settings: Settings | None = None, answer_directly: bool = True) -> Dash:
-    """A fresh app: layout, the callbacks, headers, optional auth and the main callback
+    """A fresh app: layout, the callbacks, headers, optional auth and the main and step callbacks
     answered directly (suspdash/ui/direct.py).
 
     ``settings`` default to the environment (see README "Deploy"); assets/ is
@@ -49,7 +49,8 @@ def create_app(settings: Settings | None = None, answer_directly: bool = True) -
     register(app)
     harden(app, settings)
     if answer_directly:
-        direct.install(app, MAIN)   # after the guard: it answers from the guard's parse
+        for callback in (MAIN, STEP):   # after the guard: they answer from its parse
+            direct.install(app, callback)
     return app
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import base64
 import itertools
+import json
 import math
 from types import SimpleNamespace
 
@@ -22,7 +23,7 @@ from dash.exceptions import PreventUpdate
 from plotly.io.json import to_json_plotly
 
 import suspdash as sd
-from suspdash.ui import ids
+from suspdash.ui import callbacks, ids
 from suspdash.ui.callbacks import _trigger, current_link, read_controls, update
 from suspdash.ui.figures import SWEEP_BA, current_points, display_index, display_step
 from suspdash.ui.format import fmt
@@ -661,3 +662,175 @@ def test_the_locus_sets_its_x_range_and_leaves_the_y_range_to_plotly(curves):
     paths = [path for path, _ in locus_updates(Bundle.of(defaults()).live, curves)]
     assert ("layout", "yaxis", "range") not in paths
     assert (("layout", "xaxis", "range") in paths) == curves
+
+
+# -- the step callback (the sliders) and the main callback (everything else) ---------------
+
+def browser_values(values: list[float], drags=None) -> tuple[dict, dict]:
+    """The sliders' value and drag_value by name, as the callbacks get them."""
+    names = callbacks.SLIDER_ORDER
+    return dict(zip(names, values, strict=True)), dict(zip(names, drags or [None] * 5,
+                                                           strict=True))
+
+
+def wire(value) -> str:
+    """``value`` as JSON, no_update, Patches and components named."""
+    return json.dumps(value, sort_keys=True, default=lambda o: "<no_update>" if o is no_update
+                      else o.to_plotly_json())
+
+
+class Browser:
+    """The controls a page holds, the outputs of each call applied to them."""
+
+    def __init__(self, link: str = DEFAULT_QUERY) -> None:
+        self.values, self.drags = browser_values(list(LAYOUT_VALUES))
+        self.boxes = {n: format_number(v) for n, v in
+                      zip(callbacks.SLIDER_ORDER, (0.3, 300, 1, 1e5, 2), strict=True)}
+        self.Z, self.toggle, self.store, self.link = "29.42", ["on"], None, None
+        self.opened = link
+        self.lang, self.view, self.history = "en", "live", None
+
+    def apply(self, out: dict) -> None:
+        for name, v in out.get("sliders", {}).items():
+            if v is not no_update:
+                self.values[name] = v
+        for name, v in out["boxes"].items():
+            if v is not no_update:
+                self.boxes[name] = v
+        for key, attr in (("store", "store"), ("url", "link"), ("toggle", "toggle"),
+                          ("Z", "Z")):
+            if out.get(key, no_update) is not no_update:
+                setattr(self, attr, out[key])
+
+    def main(self, trigger: str | None, **controls) -> dict:
+        for k, v in controls.items():
+            setattr(self, k, v)
+        out = callbacks.main_call(trigger, self.history, self.values, self.drags, self.Z,
+                                  self.boxes, self.toggle, None, self.lang, self.view, None,
+                                  self.store, self.opened, self.link)
+        self.apply(out)
+        return out
+
+    def step(self, trigger: str) -> dict:
+        out = callbacks.step_call(trigger, self.values, self.drags, self.Z, self.boxes,
+                                  self.toggle, self.lang, self.view, self.store, self.opened,
+                                  self.link)
+        self.apply(out)
+        return out
+
+
+def test_the_step_callback_has_the_sliders_and_boxes_only_and_shares_the_main_outputs():
+    def flat(group):
+        return [o for v in group.values() for o in (flat(v) if isinstance(v, dict) else [v])]
+
+    step_in = {f"{i.component_id}.{i.component_property}" for i in flat(callbacks.STEP_INPUTS)}
+    assert step_in == {f"{sid}.{p}" for sid in ids.SLIDERS.values()
+                       for p in ("value", "drag_value")} | {f"{bid}.value"
+                                                            for bid in ids.BOXES.values()}
+    main_in = {f"{i.component_id}.{i.component_property}" for i in flat(callbacks.INPUTS)}
+    assert not main_in & step_in                       # a key press calls one callback
+    for key, group in callbacks.STEP_OUTPUTS.items():
+        for out, mine in zip(flat({key: callbacks.OUTPUTS[key]}), flat({key: group}),
+                             strict=True):
+            assert (out.component_id, out.component_property) == \
+                (mine.component_id, mine.component_property) and mine.allow_duplicate
+
+
+def test_the_first_render_is_the_main_callback_s():
+    b = Browser()
+    with pytest.raises(PreventUpdate):       # a slider's mount-time sync before it
+        b.step(f"{ids.SLIDER_M}.drag_value")
+    out = b.main(None)
+    assert not isinstance(out["figures"]["locus"], Patch)
+    # the default link leaves the sliders where the layout put them: no step follows
+    assert all(v is no_update for v in out["sliders"].values())
+
+
+@pytest.mark.parametrize("trigger, controls", [
+    (None, {"opened": "?zeta=0.7&m=450&fn=1.4&ba=3.62e6&fin=1.5&Z=40"}),
+    (None, {"opened": "?zeta=abc&m=450&ba=1e99"}),                     # with a message
+    (preset_trigger("Fig. 4-6"), {}),
+    (f"{ids.HISTORY}.data", {"history": {"search": "?zeta=0.5&ba=1e4", "n": 1}}),
+])
+def test_a_slider_the_main_callback_sets_calls_no_step(trigger, controls):
+    """The sliders and boxes it sets call the step callback, which has nothing to do
+    (204): it keeps the call's message and its link."""
+    b = Browser()
+    if trigger is not None:
+        b.main(None)
+    out = b.main(trigger, **controls)
+    moved = [n for n, v in out["sliders"].items() if v is not no_update]
+    assert moved and {n for n, v in out["boxes"].items() if v is not no_update} == set(moved)
+    for name in moved:
+        for changed in (f"{ids.SLIDERS[name]}.value", f"{ids.BOXES[name]}.value"):
+            with pytest.raises(PreventUpdate):
+                b.step(changed)
+        with pytest.raises(PreventUpdate):     # the slider copying value to drag_value
+            b.drags[name] = b.values[name]
+            b.step(f"{ids.SLIDERS[name]}.drag_value")
+
+
+@pytest.mark.parametrize("name, typed, slider", [("ba", "12345", math.log10(12345)),
+                                                 ("m", "450", 450.0)])
+def test_a_typed_value_is_a_step_that_moves_its_slider(name, typed, slider):
+    b = Browser()
+    b.main(None)
+    b.boxes[name] = typed
+    out = b.step(f"{ids.BOXES[name]}.value")
+    assert out["sliders"][name] == pytest.approx(slider, rel=1e-12)
+    assert all(v is no_update for n, v in out["sliders"].items() if n != name)
+    assert out["boxes"][name] is no_update          # it reads what was typed
+    with pytest.raises(PreventUpdate):               # the slider's sync after it
+        b.drags[name] = b.values[name]
+        b.step(f"{ids.SLIDERS[name]}.drag_value")
+
+
+def test_the_toggle_the_step_ticks_calls_the_main_callback_for_nothing():
+    b = Browser()
+    b.main(None)
+    b.main(f"{ids.TOGGLE_CONTROL}.value", toggle=[])      # the regulator off: b/a = 0
+    assert b.store["params"]["ba"] == 0
+    b.values["ba"] = 5.01
+    out = b.step(f"{ids.SLIDER_BA}.value")           # moving b/a turns it on
+    assert out["toggle"] == ["on"] and b.store["params"]["ba"] == 102329
+    with pytest.raises(PreventUpdate):
+        b.main(f"{ids.TOGGLE_CONTROL}.value")
+    out = b.main(f"{ids.TOGGLE_CONTROL}.value", toggle=[])   # unticked by hand: b/a = 0
+    assert b.store["params"]["ba"] == 0 and "ba=0" in out["url"]
+
+
+@pytest.mark.parametrize("name, delta", [("zeta", 0.01), ("ba", 0.01), ("m", -10.0),
+                                         ("f_in", 0.05)])
+def test_a_key_press_through_the_step_callback_is_the_main_callback_s_step(name, delta):
+    b = Browser()
+    b.main(None)
+    b.values[name] = round(b.values[name] + delta, 6)
+    b.drags[name] = b.values[name]
+    trigger = f"{ids.SLIDERS[name]}.value"
+    before = dict(vars(b))
+    out = b.step(trigger)
+    assert set(out) == set(callbacks.STEP_OUTPUTS)
+    full = update(trigger, before["link"], [before["values"][n] for n in callbacks.SLIDER_ORDER],
+                  [before["drags"][n] for n in callbacks.SLIDER_ORDER], before["Z"],
+                  before["toggle"], before["store"], "en", "live", before["boxes"])
+    same = {k: wire(v) for k, v in out.items() if v is not no_update}
+    assert same == {k: wire(full[k]) for k in out if full[k] is not no_update}
+    assert set(same) >= {"url", "figures", "readouts", "store", "alt"}
+    assert all(v is no_update for v in full["sliders"].values())
+    assert all(full[k] is no_update for k in ("Z", "lang", "view", "page_class"))
+    assert f"{'fn' if name == 'f_n' else 'fin' if name == 'f_in' else name}=" in out["url"]
+
+
+def test_a_drag_patches_and_its_release_writes_the_link():
+    b = Browser()
+    b.main(None)
+    link = b.link
+    for v in (5.05, 5.1, 5.15):
+        b.drags["ba"] = v
+        out = b.step(f"{ids.SLIDER_BA}.drag_value")
+        assert out["url"] is no_update and isinstance(out["figures"]["accel"], Patch)
+    b.values["ba"] = 5.15
+    out = b.step(f"{ids.SLIDER_BA}.value")          # the same state, a new link
+    assert out["url"] != link and "ba=1.41254e5" in out["url"]
+    with pytest.raises(PreventUpdate):              # and then nothing is left to do
+        b.step(f"{ids.SLIDER_BA}.value")

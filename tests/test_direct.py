@@ -1,11 +1,12 @@
-"""The main callback answered directly (suspdash/ui/direct.py) gives Dash's own reply.
+"""The live callbacks answered directly (suspdash/ui/direct.py) give Dash's own replies.
 
-Two apps, one answering the main callback directly and one leaving it to Dash's
-dispatch, get the same requests: a browser's session built from their own
+Two apps, one answering the main and the step callback directly and one leaving them to
+Dash's dispatch, get the same requests: a browser's session built from their own
 /_dash-dependencies and /_dash-layout (``suspdash.testing.dash_client.Page``), each
 answer applied to the inputs as the browser applies it. Every answer must be the same:
 the status and, decoded, the same JSON, output for output. The session walks every
-kind of trigger the callback has: a first render from a mangled link, key presses on
+kind of trigger the callbacks have (a browser's body goes to the callback that its
+changed input calls): a first render from a mangled link, key presses on
 every slider, drags, typed (and rejected) values, the regulator toggle, the presets,
 the language, the tabs, presentation mode, Back, and the sliders' mount-time sync
 (PreventUpdate: 204).
@@ -20,7 +21,7 @@ import pytest
 from app import create_app
 from suspdash.testing.dash_client import Page, apply_response, decode
 from suspdash.ui import ids
-from suspdash.ui.callbacks import MAIN
+from suspdash.ui.callbacks import MAIN, STEP
 from suspdash.ui.serving import Settings
 
 HEADERS = {"Content-Type": "application/json", "Accept-Encoding": "gzip, deflate, br, zstd"}
@@ -125,28 +126,44 @@ def test_a_session_gets_dash_s_own_replies(link):
     assert s.compared == 34
 
 
-def test_the_direct_answer_does_not_go_through_dash():
-    """With the lane installed, Dash's own function for the main callback never runs."""
+def _requests(page: Page) -> list[bytes]:
+    """A first render (the main callback) and a key press on ζ after it (the step
+    callback's), as a browser sends them."""
+    values = page.initial("")
+    bodies = [json.dumps(page.body(values, []))]
+    client = create_app(Settings(secret_key="test")).server.test_client()
+    reply = client.post(page.path, data=bodies[0], headers=HEADERS)
+    apply_response(values, json.loads(decode(reply.get_data(),
+                                             reply.headers.get("Content-Encoding"))))
+    values[f"{ids.SLIDER_ZETA}.value"] = values[f"{ids.SLIDER_ZETA}.drag_value"] = 0.31
+    bodies.append(json.dumps(page.body(values, [f"{ids.SLIDER_ZETA}.value"])))
+    return bodies
+
+
+@pytest.mark.parametrize("which", ["main", "step"])
+def test_the_direct_answer_does_not_go_through_dash(which):
+    """With the lane installed, Dash's own function for the callback never runs."""
+    callback, n = (MAIN, 0) if which == "main" else (STEP, 1)
     app = create_app(Settings(secret_key="test"))
-    key = next(k for k, cb in app.callback_map.items() if MAIN.matches(cb))
+    key = next(k for k, cb in app.callback_map.items() if callback.matches(cb))
 
     def refuse(*args, **kwargs):
-        raise AssertionError("Dash's dispatch ran the main callback")
+        raise AssertionError(f"Dash's dispatch ran the {which} callback")
 
     app.callback_map[key]["callback"] = refuse
     client = app.server.test_client()
     page = Page.from_responses(client.get("/").get_data(as_text=True),
                                client.get("/_dash-layout").get_json(),
                                client.get("/_dash-dependencies").get_json())
-    r = client.post(page.path, data=json.dumps(page.body(page.initial(""), [])),
-                    headers={"Content-Type": "application/json"})
+    body = _requests(page)[n]
+    assert json.loads(body)["output"] == key
+    r = client.post(page.path, data=body, headers={"Content-Type": "application/json"})
     assert r.status_code == 200 and ids.READOUTS in r.get_json()["response"]
     # without the lane the same request reaches Dash's (refusing) function
     app2 = create_app(Settings(secret_key="test"), answer_directly=False)
     app2.callback_map[key]["callback"] = refuse
-    r = app2.server.test_client().post(page.path, data=json.dumps(page.body(page.initial(""),
-                                                                             [])),
-                                        headers={"Content-Type": "application/json"})
+    r = app2.server.test_client().post(page.path, data=body,
+                                       headers={"Content-Type": "application/json"})
     assert r.status_code == 500      # Flask answers the refusing function's error
 
 

@@ -207,8 +207,12 @@ def test_a_mangled_link_opens_and_names_every_rejected_parameter(live, search):
     params, messages = parse_query(search)
     lines = [s for s in strings(got[f"{ids.MESSAGE}.children"]) if s in messages]
     assert lines == messages, "the page does not show parse_query's messages"
+    def control(sid: str):
+        """The slider's value after the render (one it has already is not resent)."""
+        return got.get(f"{sid}.value", values[f"{sid}.value"])
+
     for name in ("zeta", "m", "f_n", "f_in"):    # the link's values reach the controls
-        assert got[f"{ids.SLIDERS[name]}.value"] == params[name], name
+        assert control(ids.SLIDERS[name]) == params[name], name
 
     # independently of urlstate: each clearly bad value is named (a missing one takes its
     # default silently), each plain in-range value reaches its control
@@ -225,8 +229,7 @@ def test_a_mangled_link_opens_and_names_every_rejected_parameter(live, search):
                 assert any(m.startswith(p.label + " ") for m in messages), (key, messages)
             elif PLAIN.fullmatch(given_[-1].strip()) and len(given_[-1]) <= 64 and key in (
                     "zeta", "m", "fn", "fin"):
-                sid = ids.SLIDERS[p.name]
-                assert got[f"{sid}.value"] == float(given_[-1]), (key, given_)
+                assert control(ids.SLIDERS[p.name]) == float(given_[-1]), (key, given_)
     for gid in (ids.GRAPH_LOCUS, ids.GRAPH_KAPPA, ids.GRAPH_ACCEL):
         bad = nonfinite(got[f"{gid}.figure"])
         assert not bad, f"{gid}: non-finite values at {bad[:5]}"
@@ -468,8 +471,7 @@ def test_any_value_in_a_well_formed_body_gets_200_or_204(live, data):
     names = list(live.values)
     prop = data.draw(st.sampled_from(names), label="input")
     value = data.draw(json_values | st.floats(-1e300, 1e300), label="value")
-    inputs = [f"{i['id']}.{i['property']}" for i in live.page.spec["inputs"]
-               if not i["id"].startswith("{")]     # a browser names only inputs as changed
+    inputs = live.page.input_names()     # a browser names only inputs as changed
     trigger = data.draw(st.sampled_from(inputs), label="trigger")
     values = dict(live.values, **{f"{ids.VIEW_STORE}.data": live.store, prop: value})
     status, _, raw = live.post(live.page.body(values, [trigger]))

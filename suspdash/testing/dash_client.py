@@ -257,6 +257,18 @@ def matches(cid, pattern: dict) -> bool:
         v in (["ALL"], ["MATCH"], ["ALLSMALLER"]) or cid[k] == v for k, v in pattern.items())
 
 
+def _names(specs: list) -> list[str]:
+    return [f"{i['id']}.{i['property']}" for i in specs]
+
+
+def _outputs(spec: dict) -> list[dict]:
+    """The outputs of a /_dash-dependencies entry as the browser sends them."""
+    out = spec.get("output", "")
+    parts = out[2:-2].split("...") if out.startswith("..") else [out]
+    return [dict(zip(("id", "property"), p.rsplit(".", 1), strict=True)) for p in parts
+            if "." in p]     # a callback without outputs is named by a hash
+
+
 def _item(cid, prop: str, value) -> dict:
     item = {"id": cid, "property": prop}
     if value is not UNSET:
@@ -273,26 +285,38 @@ def config(html: str) -> dict:
 
 @dataclass(frozen=True)
 class Page:
-    """What a browser knows after opening the page: the slider callback and the components.
+    """What a browser knows after opening the page: the main and the step callback, and
+    the components.
 
-    ``spec``: the callback's entry of /_dash-dependencies; ``props``: component id →
-    its props in /_dash-layout; ``end_id``: the signed page token of ``_dash-config``.
+    ``spec``: the main callback's entry of /_dash-dependencies (the first render, and
+    every control but the sliders); ``step``: the step callback's (the sliders' value and
+    drag_value), or None where the main callback takes the sliders too (older
+    revisions); ``props``: component id → its props in /_dash-layout; ``end_id``: the
+    signed page token of ``_dash-config``.
     """
 
     spec: dict
     props: dict
     end_id: str | None
+    step: dict | None = None
 
     @classmethod
     def from_responses(cls, html: str, layout, deps) -> Page:
         """From the bodies of ``GET /``, ``/_dash-layout`` and ``/_dash-dependencies``."""
         end_id = config(html).get("end_id")
-        wanted = {f"{sid}.drag_value" for sid in ids.SLIDERS.values()}
+        drags = {f"{sid}.drag_value" for sid in ids.SLIDERS.values()}
+        main = step = None
         for spec in deps:
-            names = {f"{i['id']}.{i['property']}" for i in spec.get("inputs", [])}
-            if wanted <= names:
-                return cls(spec, components(layout), end_id)
-        raise ProtocolError("no callback in /_dash-dependencies takes the sliders' drag_value")
+            if drags <= set(_names(spec.get("inputs", []))):
+                step = spec
+            # the main callback owns the readouts (the step callback shares them: "@…")
+            if {"id": ids.READOUTS, "property": "children"} in _outputs(spec):
+                main = spec
+        if step is None:
+            raise ProtocolError("no callback in /_dash-dependencies takes the sliders' "
+                                "drag_value")
+        main = main or step
+        return cls(main, components(layout), end_id, None if step is main else step)
 
     @property
     def path(self) -> str:
@@ -300,22 +324,38 @@ class Page:
             return UPDATE_PATH
         return f"{UPDATE_PATH}?endId={self.end_id}"   # urlsafe already (signed token)
 
-    def outputs(self) -> list[dict]:
-        out = self.spec["output"]
-        parts = out[2:-2].split("...") if out.startswith("..") else [out]
-        return [dict(zip(("id", "property"), p.rsplit(".", 1), strict=True)) for p in parts]
+    @property
+    def specs(self) -> list[dict]:
+        return [self.spec] if self.step is None else [self.spec, self.step]
+
+    def spec_for(self, changed: list[str]) -> dict:
+        """The callback that the browser calls when ``changed`` changed: the step
+        callback for the sliders' props, else the main callback."""
+        if self.step is not None and changed and \
+                set(changed) <= set(_names(self.step.get("inputs", []))):
+            return self.step
+        return self.spec
+
+    def input_names(self) -> list[str]:
+        """'id.prop' of every input a browser may name as changed (no pattern ids)."""
+        return [n for spec in self.specs for n in _names(spec.get("inputs", []))
+                if not n.startswith("{")]
+
+    def outputs(self, spec: dict | None = None) -> list[dict]:
+        return _outputs(spec or self.spec)
 
     def initial(self, search: str) -> dict:
         """'id.prop' → value the browser starts with (UNSET: none yet)."""
         values = {}
-        for item in self.spec.get("inputs", []) + self.spec.get("state", []):
-            sid, prop = item["id"], item["property"]
-            if sid.startswith("{"):
-                continue
-            if (sid, prop) == (ids.URL, "search"):
-                values[f"{sid}.{prop}"] = search
-            else:
-                values[f"{sid}.{prop}"] = self.props.get(sid, {}).get(prop, UNSET)
+        for spec in self.specs:
+            for item in spec.get("inputs", []) + spec.get("state", []):
+                sid, prop = item["id"], item["property"]
+                if sid.startswith("{"):
+                    continue
+                if (sid, prop) == (ids.URL, "search"):
+                    values[f"{sid}.{prop}"] = search
+                else:
+                    values[f"{sid}.{prop}"] = self.props.get(sid, {}).get(prop, UNSET)
         return values
 
     def _items(self, specs: list, values: dict) -> list:
@@ -331,11 +371,13 @@ class Page:
         return items
 
     def body(self, values: dict, changed: list[str]) -> dict:
-        """The request body Dash's renderer sends, with the inputs holding ``values``."""
-        return {"output": self.spec["output"], "outputs": self.outputs(),
-                "inputs": self._items(self.spec["inputs"], values),
+        """The request body Dash's renderer sends, with the inputs holding ``values``, to
+        the callback that ``changed`` calls (:meth:`spec_for`)."""
+        spec = self.spec_for(changed)
+        return {"output": spec["output"], "outputs": self.outputs(spec),
+                "inputs": self._items(spec["inputs"], values),
                 "changedPropIds": list(changed), "parsedChangedPropsIds": list(changed),
-                "state": self._items(self.spec.get("state", []), values)}
+                "state": self._items(spec.get("state", []), values)}
 
     def slider_ranges(self) -> dict:
         """slider id → (min, max, step) from the layout."""

@@ -1,5 +1,11 @@
 """The callbacks: resolve the state from the inputs → results → figures (full, then Patch).
 
+Two callbacks share the live outputs: the step callback (:func:`step_call`) takes the
+five sliders only, so a key press or a drag sends and applies little; the main callback
+(:func:`main_call`) takes every other control (the link, Back, the number boxes, Z, the
+toggle, the presets, the language, the tabs, presentation mode) and reads the sliders as
+states. Both resolve and produce the state the same way (:func:`resolve`, :func:`produce`).
+
 State lives in the browser (the URL and a small dcc.Store), never in this
 process, so any number of gunicorn workers can answer any request. Inputs and
 outputs are named (Dash's dictionary signatures): :data:`INPUTS`, :data:`OUTPUTS`.
@@ -109,20 +115,26 @@ OUTPUTS = {
     "alt": {name: Output(ids.graph_box(gid), "aria-label")
             for name, gid in zip(LIVE_GRAPHS, GRAPHS, strict=True)},
 }
-#: The main callback's inputs, by name.
+#: The main callback's inputs, by name. The sliders and their number boxes are the step
+#: callback's (:data:`STEP_INPUTS`): a key press sends the few values a step needs.
 INPUTS = {
     "history": Input(ids.HISTORY, "data"),
-    "values": {name: Input(sid, "value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
-                                                               strict=True)},
-    "drags": {name: Input(sid, "drag_value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
-                                                                  strict=True)},
     "Z": Input(ids.INPUT_Z, "value"),
-    "boxes": {name: Input(ids.BOXES[name], "value") for name in SLIDER_ORDER},
     "toggle": Input(ids.TOGGLE_CONTROL, "value"),
     "presets": Input({"type": ids.PRESET, "index": ALL}, "n_clicks"),
     "lang": Input(ids.LANG_SWITCH, "value"),
     "view": Input(ids.TABS, "value"),
     "present": Input(ids.PRESENT_BUTTON, "n_clicks"),
+}
+#: The sliders and their boxes, by name: the step callback's inputs and the main
+#: callback's states. (A box is the step's: the step writes it, and a callback's own
+#: outputs do not call it again.)
+SLIDER_VALUES = {
+    "values": {name: Input(sid, "value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
+                                                               strict=True)},
+    "drags": {name: Input(sid, "drag_value") for name, sid in zip(SLIDER_ORDER, SLIDER_IDS,
+                                                                  strict=True)},
+    "boxes": {name: Input(ids.BOXES[name], "value") for name in SLIDER_ORDER},
 }
 
 
@@ -579,9 +591,16 @@ def page_href(opened_href, link) -> str | None:
     return urlunsplit((parts.scheme, parts.netloc, parts.path, link[1:], ""))
 
 
+def _states(group):
+    """``group`` (nested dictionaries of Input) as States."""
+    if isinstance(group, dict):
+        return {k: _states(v) for k, v in group.items()}
+    return State(group.component_id, group.component_property)
+
+
 #: The main callback's states, by name.
-STATES = {"store": State(ids.VIEW_STORE, "data"), "opened": State(ids.URL, "search"),
-          "link": State(ids.LINK, "data")}
+STATES = {**_states(SLIDER_VALUES), "store": State(ids.VIEW_STORE, "data"),
+          "opened": State(ids.URL, "search"), "link": State(ids.LINK, "data")}
 
 
 def current_link(trigger, history, opened, link, store) -> tuple[str | None, object]:
@@ -595,18 +614,91 @@ def current_link(trigger, history, opened, link, store) -> tuple[str | None, obj
 def main_call(trigger, history, values, drags, Z, boxes, toggle, presets, lang, view,
               present, store, opened, link) -> dict:
     """The main callback, from its trigger and its named inputs and states (Dash's
-    dispatch and :mod:`.direct` both call it)."""
+    dispatch and :mod:`.direct` both call it).
+
+    A slider or box it would set to the value it has is left alone: setting one calls
+    the step callback (:func:`step_call`). The toggle the step callback ticks (b/a moved
+    from 0) calls this one with nothing to do: PreventUpdate.
+    """
     trigger, search = current_link(trigger, history, opened, link, store)
-    return update(trigger, search, [values[n] for n in SLIDER_ORDER],
-                  [drags[n] for n in SLIDER_ORDER], Z, toggle, store, lang, view, boxes)
+    step = resolve(trigger, search, [values[n] for n in SLIDER_ORDER],
+                   [drags[n] for n in SLIDER_ORDER], Z, toggle, store, lang, view, boxes)
+    if trigger == ids.TOGGLE_CONTROL + ".value" and _settled(step):
+        raise PreventUpdate
+    out = produce(step)
+    for group, now in (("sliders", values), ("boxes", boxes)):
+        out[group] = {n: no_update if v == now.get(n) else v for n, v in out[group].items()}
+    return out
+
+
+def _settled(step: Step) -> bool:
+    """Whether a call finds the state the store and the link hold already (no message)."""
+    return isinstance(step.store, dict) and not step.messages and \
+        step.params == _before(step.store) and _query(step, step.params) == step.search
+
+
+# -- the step callback: a slider moved -----------------------------------------------------
+
+#: What a slider step can change: the main callback's outputs but the controls it copies
+#: from a link, the language, the tab and the page's style.
+def _duplicate(group):
+    """``group`` (nested dictionaries of Output) shared with the main callback."""
+    if isinstance(group, dict):
+        return {k: _duplicate(v) for k, v in group.items()}
+    return Output(group.component_id, group.component_property, allow_duplicate=True)
+
+
+#: What a step can change: the main callback's outputs but Z, the language, the tab and
+#: the page's style (which only a link, a preset or a click sets). A typed value moves
+#: its slider.
+STEP_OUTPUTS = {k: _duplicate(OUTPUTS[k]) for k in
+                ("url", "sliders", "boxes", "toggle", "figures", "readouts", "message", "ba_label",
+                 "store", "tab_stores", "alt")}
+STEP_INPUTS = SLIDER_VALUES
+STEP_STATES = {"Z": State(ids.INPUT_Z, "value"),
+               "toggle": State(ids.TOGGLE_CONTROL, "value"),
+               "lang": State(ids.LANG_SWITCH, "value"), "view": State(ids.TABS, "value"),
+               "store": State(ids.VIEW_STORE, "data"), "opened": State(ids.URL, "search"),
+               "link": State(ids.LINK, "data")}
+
+
+def step_call(trigger, values, drags, Z, boxes, toggle, lang, view, store, opened,
+              link) -> dict:
+    """The step callback: a slider's value or drag_value changed (a key press, a drag, a
+    release, the sweep) or a value was typed in a slider's box, or the main callback set
+    one of them.
+
+    Its inputs are the five sliders and their boxes only, so the browser sends and
+    applies little per step. The first render is the main callback's (no store yet:
+    PreventUpdate), and so is a control set to the state that the store and the link
+    hold already (a link, a preset, Back): PreventUpdate, which keeps that call's
+    message.
+    """
+    if not isinstance(store, dict):
+        raise PreventUpdate
+    trigger, search = current_link(trigger, None, opened, link, store)
+    step = resolve(trigger, search, [values[n] for n in SLIDER_ORDER],
+                   [drags[n] for n in SLIDER_ORDER], Z, toggle, store, lang, view, boxes)
+    if _settled(step):     # (a drag's release has the state, not its link: it writes it)
+        raise PreventUpdate
+    out = produce(step)
+    for group, now in (("sliders", values), ("boxes", boxes)):
+        out[group] = {n: no_update if v == now.get(n) else v for n, v in out[group].items()}
+    return {k: out[k] for k in STEP_OUTPUTS}
 
 
 def _register_main(app) -> None:
     @app.callback(output=OUTPUTS, inputs=INPUTS, state=STATES)
-    def on_change(history, values, drags, Z, boxes, toggle, presets, lang, view, present,
+    def on_change(history, Z, toggle, presets, lang, view, present, values, drags, boxes,
                   store, opened, link):
         return main_call(_trigger(callback_context), history, values, drags, Z, boxes,
                          toggle, presets, lang, view, present, store, opened, link)
+
+    @app.callback(output=STEP_OUTPUTS, inputs=STEP_INPUTS, state=STEP_STATES,
+                  prevent_initial_call=True)
+    def on_step(values, drags, boxes, Z, toggle, lang, view, store, opened, link):
+        return step_call(_trigger(callback_context), values, drags, Z, boxes, toggle, lang,
+                         view, store, opened, link)
 
 
 def _register_language(app) -> None:
@@ -742,9 +834,28 @@ def _trigger(ctx) -> str | None:
     return trigger_of([t.get("prop_id") for t in ctx.triggered], values)
 
 
-#: The main callback as :mod:`.direct` answers it (app.py installs it after the guard).
+#: The main and the step callback as :mod:`.direct` answers them (app.py installs them
+#: after the guard).
 MAIN = Direct(OUTPUTS, INPUTS, STATES, main_call, trigger_of)
+STEP = Direct(STEP_OUTPUTS, STEP_INPUTS, STEP_STATES, step_call, trigger_of)
 
-__all__ = ["INPUTS", "MAIN", "OUTPUTS", "STATES", "Step", "current_link", "main_call",
-           "params_from_store", "produce", "read_controls", "register", "resolve", "translate",
-           "trigger_of", "update"]
+__all__ = [
+    "INPUTS",
+    "MAIN",
+    "OUTPUTS",
+    "STATES",
+    "STEP",
+    "STEP_OUTPUTS",
+    "Step",
+    "current_link",
+    "main_call",
+    "params_from_store",
+    "produce",
+    "read_controls",
+    "register",
+    "resolve",
+    "step_call",
+    "translate",
+    "trigger_of",
+    "update",
+]

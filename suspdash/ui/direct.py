@@ -1,7 +1,8 @@
-"""The main callback's requests answered in one pass: one parse, one serialisation.
+"""The live callbacks' requests answered in one pass: one parse, one serialisation.
 
-The main callback is registered with Dash as usual (its /_dash-dependencies entry and
-everything the browser does with it are Dash's). Its POSTs, once the request guard
+The main and the step callback are registered with Dash as usual (their
+/_dash-dependencies entries and everything the browser does with them are Dash's). Their
+POSTs, once the request guard
 (:func:`.serving.harden`) has parsed and checked them, are answered here instead of by
 Dash's generic dispatch, with the reply Dash would give: the same outputs, the same JSON
 (tests/test_direct.py compares both, request by request). What this leaves out is
