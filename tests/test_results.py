@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import ast
 import collections
+import dataclasses
 import hashlib
 import inspect
 from pathlib import Path
@@ -32,8 +33,9 @@ COMPUTING = {name for name in sd.__all__ if inspect.isfunction(getattr(sd, name)
 LIVE = {"regulate": 2, "response_grid": 1, "half_sine_response": 2, "response_metrics": 2,
         "critical_ba": 1, "half_sine_force": 1}
 #: A b/a step with the passive system and pulse unchanged: the passive part is memoised
-#: (results._passive), so only the regulated loop and both metrics (J at the new b/a).
-LIVE_BA_STEP = {"half_sine_response": 1, "response_metrics": 2}
+#: (results._passive) with its metrics (J linear in b/a), so only the regulated loop and
+#: its metrics.
+LIVE_BA_STEP = {"half_sine_response": 1, "response_metrics": 1}
 PAPER = {"regulate": 6 + 4, "critical_ba": 1, "regulate_zeta": 1, "response_grid": 6,
          "half_sine_response": 9, "response_metrics": 9}
 EQUATIONS = {"regulate": 3, "critical_ba": 1}
@@ -125,10 +127,39 @@ def test_the_memoised_passive_part_is_what_a_fresh_computation_gives():
             getattr(sd.half_sine_response(s, 3.16228e5, 2.0, 29.42, t), name))
     np.testing.assert_array_equal(step.sweep.poles, sweep.poles)
     assert step.critical_ba == sd.critical_ba(s)
-    assert step.m_uncontrolled == sd.response_metrics(
-        sd.half_sine_response(s, 0.0, 2.0, 29.42, t), ba=3.16228e5)
+    fresh = sd.response_metrics(sd.half_sine_response(s, 0.0, 2.0, 29.42, t), ba=3.16228e5)
+    # J of the passive response is priced at b/a = 1 and scaled: the same to rounding
+    assert dataclasses.replace(step.m_uncontrolled, cost=fresh.cost) == fresh
+    assert step.m_uncontrolled.cost == pytest.approx(fresh.cost, rel=1e-14, abs=0)
+    for ba in (0.0, 1.0, 7.3, 1e10):
+        m = Bundle.of(dict(defaults(), ba=ba)).live.m_uncontrolled
+        assert m.cost == pytest.approx(sd.response_metrics(step.uncontrolled, ba=ba).cost,
+                                       rel=1e-14, abs=0)
     with pytest.raises(ValueError, match="read-only"):
         step.uncontrolled.acceleration[0] = 1.0
+
+
+@pytest.mark.parametrize("p", [defaults(), dict(defaults(), zeta=0.05, f_n=5.0, f_in=0.25),
+                               dict(defaults(), m=2000.0, f_in=10.0), dict(defaults(), ba=0.0)])
+def test_the_drawn_tail_is_memoised_with_the_passive_part(p):
+    """display_tail's memo (shared by every b/a of one passive part) gives what the
+    drawing functions give computed afresh, and so the same decimation step."""
+    from suspdash.ui import figures
+
+    results._passive.cache_clear()
+    for ba in (p["ba"], 3.16228e5, 1e9, 0.0):
+        res = Bundle.of(dict(p, ba=ba)).live
+        t, tau = res.controlled.t, res.controlled.tau
+        for step in (4, 2, 1):
+            idx, passive_error = figures.display_tail(res, step)
+            np.testing.assert_array_equal(idx, figures.display_index(t, tau, step))
+            assert passive_error == figures._drawn_error(t, res.uncontrolled.acceleration, idx)
+            assert not idx.flags.writeable
+        fresh = next((step for step in (4, 2) if all(
+            figures._drawn_error(t, r.acceleration, figures.display_index(t, tau, step))
+            <= figures.DISPLAY_TOL for r in (res.controlled, res.uncontrolled))), 1)
+        assert figures.display_step(res) == fresh
+    assert res.passive_memo is Bundle.of(dict(p, ba=7.0)).live.passive_memo
 
 
 def test_each_tab_runs_its_part_once(calls):

@@ -37,8 +37,8 @@ from .results import SWEEP_BA, LiveResults
 
 __all__ = ["LOG_SWEEP", "SWEEP_BA", "accel_base", "accel_updates", "apply_updates",
            "critical_point", "current_hover", "current_mark", "current_points",
-           "display_index", "display_step", "drawable", "force_samples", "kappa_base",
-           "kappa_range", "kappa_updates", "locus_base", "locus_updates"]
+           "display_index", "display_step", "display_tail", "drawable", "force_samples",
+           "kappa_base", "kappa_range", "kappa_updates", "locus_base", "locus_updates"]
 
 LOG_SWEEP = np.log10(SWEEP_BA)
 
@@ -350,15 +350,28 @@ def display_index(t: np.ndarray, tau: float, step: int = 1) -> np.ndarray:
     return np.concatenate([np.arange(head), tail])
 
 
+def display_tail(res: LiveResults, step: int) -> tuple[np.ndarray, float]:
+    """:func:`display_index` of the live grid for ``step`` and the passive waveform's drawn
+    error there, memoised with the passive part (a b/a step has the same grid)."""
+    hit = res.passive_memo.get(("tail", step))
+    if hit is None:
+        t = res.uncontrolled.t
+        idx = display_index(t, res.uncontrolled.tau, step)
+        idx.flags.writeable = False
+        hit = idx, _drawn_error(t, res.uncontrolled.acceleration, idx)
+        res.passive_memo[("tail", step)] = hit
+    return hit
+
+
 def display_step(res: LiveResults) -> int:
     """The coarsest tail step (4, 2 or 1) at which both waveforms, drawn through the kept
     samples, stay within DISPLAY_TOL of their peak: most states keep every fourth tail
     sample (a third of the bytes), a fast oscillation in a long window keeps them all."""
-    t, tau = res.controlled.t, res.controlled.tau
+    t = res.controlled.t
     for step in (4, 2):
-        idx = display_index(t, tau, step)
-        if all(_drawn_error(t, r.acceleration, idx) <= DISPLAY_TOL
-               for r in (res.controlled, res.uncontrolled)):
+        idx, passive_error = display_tail(res, step)
+        if passive_error <= DISPLAY_TOL and \
+                _drawn_error(t, res.controlled.acceleration, idx) <= DISPLAY_TOL:
             return step
     return 1
 
@@ -385,7 +398,7 @@ def accel_updates(res: LiveResults, passive: bool, lang: str = "en", step: int |
     ``step`` (default :func:`display_step`) changed."""
     step = display_step(res) if step is None else step
     ctrl, unc = res.controlled, res.uncontrolled
-    shown = display_index(ctrl.t, ctrl.tau, step)
+    shown = display_tail(res, step)[0]
     out = [(("data", 1, "y"), pack(ctrl.acceleration[shown])),
            (("data", 1, "name"), tr(lang, "with_regulator" if res.params.ba > 0
                                     else "with_regulator_off"))]

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields, replace
 from functools import cached_property, lru_cache
 
 import numpy as np
@@ -146,6 +146,8 @@ class LiveResults:
     m_uncontrolled: ResponseMetrics
     force_t: np.ndarray          #: the force trace's times: 101 over the pulse, the end [s]
     force: np.ndarray            #: the half-sine force there (4·1) [N]
+    #: a memo of the passive part, shared by every b/a of it (figures.display_tail)
+    passive_memo: dict = field(default_factory=dict, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -159,6 +161,8 @@ class _Passive:
     critical_pole: float | None
     force_t: np.ndarray
     force: np.ndarray
+    m_unit: ResponseMetrics      #: the passive response's metrics, J at b/a = 1 kg²
+    memo: dict = field(default_factory=dict, compare=False, repr=False)
 
 
 def _frozen(*arrays: np.ndarray) -> None:
@@ -183,7 +187,15 @@ def _passive(s: Suspension, f_in: float, Z: float) -> _Passive:
     _frozen(t, tf, force, unc.t, unc.force, unc.control, unc.displacement, unc.velocity,
             unc.acceleration)
     return _Passive(sweep, t, unc, crit,
-                    float(regulate(s, crit).omega_q) if on_locus else None, tf, force)
+                    float(regulate(s, crit).omega_q) if on_locus else None, tf, force,
+                    response_metrics(unc, ba=1.0))
+
+
+def _passive_metrics(base: _Passive, ba: float) -> ResponseMetrics:
+    """The passive response's metrics with J priced at ``ba`` [kg²] (2·4): with u = 0,
+    J = ∫ b·y₂² dt = (b/a)·a·∫ y₂² dt is linear in b/a (a = 1), the rest does not depend
+    on it."""
+    return replace(base.m_unit, cost=ba * base.m_unit.cost)
 
 
 def _live(p: Params) -> LiveResults:
@@ -195,8 +207,8 @@ def _live(p: Params) -> LiveResults:
         params=p, suspension=s, sweep=base.sweep, reg=ctrl.regulator, passive=unc.regulator,
         critical_ba=base.critical_ba, critical_pole=base.critical_pole,
         controlled=ctrl, uncontrolled=unc,
-        m_controlled=response_metrics(ctrl), m_uncontrolled=response_metrics(unc, ba=p.ba),
-        force_t=base.force_t, force=base.force)
+        m_controlled=response_metrics(ctrl), m_uncontrolled=_passive_metrics(base, p.ba),
+        force_t=base.force_t, force=base.force, passive_memo=base.memo)
 
 
 # -- the paper's figures --------------------------------------------------------------------
