@@ -30,9 +30,9 @@ run: $(STAMP)            ## Dash's own server on http://127.0.0.1:8050
 serve: $(STAMP)          ## the production server: the image's command, on 127.0.0.1:8050
 	$(BIN)/gunicorn --config gunicorn.conf.py --no-control-socket app:server
 
-test: $(STAMP) $(SYSTEM_STAMP)  ## lint, then the whole suite (browser and server tests included)
+test: $(STAMP) $(SYSTEM_STAMP)  ## lint, then the whole suite (browser and server tests included, 2 processes)
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2
 
 test-fast: $(STAMP)      ## lint, then every test that starts no browser and no server (2 processes)
 	$(BIN)/ruff check .
