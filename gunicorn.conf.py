@@ -94,3 +94,67 @@ if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK):
 limit_request_line = 8190
 limit_request_fields = 100
 limit_request_field_size = 8190
+
+
+def _hold_headers(self, send_headers):
+    """gunicorn's send_headers, its bytes kept for the body's first write."""
+    if self.headers_sent:
+        return
+    sock, held = self.sock, []
+    self.sock = type("Held", (), {"sendall": staticmethod(held.append)})()
+    try:
+        send_headers(self)
+    finally:
+        self.sock = sock
+    self.suspdash_head = b"".join(held)
+
+
+def _flush(self, data=b""):
+    from gunicorn import util
+
+    head, self.suspdash_head = getattr(self, "suspdash_head", b""), b""
+    if head or data:
+        util.write(self.sock, head + data)
+
+
+def _whole_responses() -> None:
+    """Write a response's head together with its first body bytes, in one sendall.
+
+    gunicorn writes the head, then the body. A replica killed between the two leaves
+    nginx with a head it has already passed on to the browser and no body: a request it
+    can no longer send to another replica ("upstream prematurely closed connection while
+    reading upstream"), which the user sees fail. In one write on loopback (a callback
+    reply is 1–60 kB) nginx gets all of it or nothing, and nothing it passes on
+    (deploy/nginx.conf, proxy_next_upstream). tests/test_gunicorn_wire.py checks the bytes.
+    """
+    from gunicorn import util
+    from gunicorn.http import wsgi
+
+    cls = wsgi.Response
+    if getattr(cls, "suspdash_whole", False):
+        return
+    send_headers, close, sendfile = cls.send_headers, cls.close, cls.sendfile
+
+    def emit_body(self, data):
+        if self.chunked:
+            _flush(self)
+            util.write(self.sock, data, True)
+        else:
+            _flush(self, data)
+
+    def close_whole(self):
+        _hold_headers(self, send_headers)
+        _flush(self)
+        close(self)
+
+    def sendfile_whole(self, respiter):
+        _hold_headers(self, send_headers)
+        _flush(self)
+        return sendfile(self, respiter)
+
+    cls.send_headers = lambda self: _hold_headers(self, send_headers)
+    cls._emit_body, cls.close, cls.sendfile = emit_body, close_whole, sendfile_whole
+    cls.suspdash_whole = True
+
+
+_whole_responses()

@@ -98,6 +98,12 @@ def print_run(run: ScaleRun, load_before: str) -> dict:
           f"generator {pct['client']:.0f}, other processes {100 * others / cpu['seconds']:.0f} "
           f"(of {100 * (os.cpu_count() or 1)}); per request: servers {per['servers']:.1f} ms, "
           f"nginx {per['nginx']:.2f} ms")
+    for r in run.retried()[:5]:   # when, what: a connection cut under it
+        print(f"    resent: a {r.kind} request sent at t = {r.t0 - run.t0:.2f} s")
+    cut = [x for x in run.nginx_errors.splitlines()     # not passed on (so cut) by nginx
+           if "[error]" in x and "response header" not in x and "to upstream" not in x]
+    for line in cut[:5]:
+        print(f"    nginx: {line[:400]}")
     for f in run.failures[:5]:
         print(f"    user failure: {f}")
     for line in [x for x in run.nginx_errors.splitlines() if "[emerg]" in x or "[alert]" in x][:5]:
