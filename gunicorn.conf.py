@@ -24,6 +24,9 @@ from __future__ import annotations
 import os
 import sys
 
+from gunicorn import util
+from gunicorn.http import wsgi
+
 _LEVELS = ("debug", "info", "warning", "error", "critical")
 
 
@@ -96,22 +99,29 @@ limit_request_fields = 100
 limit_request_field_size = 8190
 
 
+class _Held:
+    """A socket that keeps what is sent to it."""
+
+    def __init__(self) -> None:
+        self.parts: list[bytes] = []
+
+    def sendall(self, data) -> None:
+        self.parts.append(data)
+
+
 def _hold_headers(self, send_headers):
     """gunicorn's send_headers, its bytes kept for the body's first write."""
     if self.headers_sent:
         return
-    sock, held = self.sock, []
-    self.sock = type("Held", (), {"sendall": staticmethod(held.append)})()
+    sock, self.sock = self.sock, _Held()
     try:
         send_headers(self)
+        self.suspdash_head = b"".join(self.sock.parts)
     finally:
         self.sock = sock
-    self.suspdash_head = b"".join(held)
 
 
 def _flush(self, data=b""):
-    from gunicorn import util
-
     head, self.suspdash_head = getattr(self, "suspdash_head", b""), b""
     if head or data:
         util.write(self.sock, head + data)
@@ -127,9 +137,6 @@ def _whole_responses() -> None:
     reply is 1–60 kB) nginx gets all of it or nothing, and nothing it passes on
     (deploy/nginx.conf, proxy_next_upstream). tests/test_gunicorn_wire.py checks the bytes.
     """
-    from gunicorn import util
-    from gunicorn.http import wsgi
-
     cls = wsgi.Response
     if getattr(cls, "suspdash_whole", False):
         return

@@ -1,10 +1,11 @@
 """The callbacks: resolve the state from the inputs → results → figures (full, then Patch).
 
 Two callbacks share the live outputs: the step callback (:func:`step_call`) takes the
-five sliders only, so a key press or a drag sends and applies little; the main callback
-(:func:`main_call`) takes every other control (the link, Back, the number boxes, Z, the
-toggle, the presets, the language, the tabs, presentation mode) and reads the sliders as
-states. Both resolve and produce the state the same way (:func:`resolve`, :func:`produce`).
+five sliders and their number boxes only, so a key press or a drag sends and applies
+little; the main callback (:func:`main_call`) takes every other control (the link, Back,
+Z, the toggle, the presets, the language, the tabs, presentation mode) and reads the
+sliders and boxes as states. Both resolve and produce the state the same way
+(:func:`resolve`, :func:`produce`).
 
 State lives in the browser (the URL and a small dcc.Store), never in this
 process, so any number of gunicorn workers can answer any request. Inputs and
@@ -620,11 +621,23 @@ def main_call(trigger, history, values, drags, Z, boxes, toggle, presets, lang, 
     the step callback (:func:`step_call`). The toggle the step callback ticks (b/a moved
     from 0) calls this one with nothing to do: PreventUpdate.
     """
-    trigger, search = current_link(trigger, history, opened, link, store)
-    step = resolve(trigger, search, [values[n] for n in SLIDER_ORDER],
-                   [drags[n] for n in SLIDER_ORDER], Z, toggle, store, lang, view, boxes)
-    if trigger == ids.TOGGLE_CONTROL + ".value" and _settled(step):
+    step = _resolve_call(trigger, history, values, drags, Z, boxes, toggle, lang, view,
+                         store, opened, link)
+    if step.trigger == ids.TOGGLE_CONTROL + ".value" and _settled(step):
         raise PreventUpdate
+    return _produce_call(step, values, boxes)
+
+
+def _resolve_call(trigger, history, values, drags, Z, boxes, toggle, lang, view, store,
+                  opened, link) -> Step:
+    """:func:`resolve` from a callback's named inputs and states."""
+    trigger, search = current_link(trigger, history, opened, link, store)
+    return resolve(trigger, search, [values[n] for n in SLIDER_ORDER],
+                   [drags[n] for n in SLIDER_ORDER], Z, toggle, store, lang, view, boxes)
+
+
+def _produce_call(step: Step, values: dict, boxes: dict) -> dict:
+    """:func:`produce`, a slider or box left alone where it has the value already."""
     out = produce(step)
     for group, now in (("sliders", values), ("boxes", boxes)):
         out[group] = {n: no_update if v == now.get(n) else v for n, v in out[group].items()}
@@ -639,8 +652,6 @@ def _settled(step: Step) -> bool:
 
 # -- the step callback: a slider moved -----------------------------------------------------
 
-#: What a slider step can change: the main callback's outputs but the controls it copies
-#: from a link, the language, the tab and the page's style.
 def _duplicate(group):
     """``group`` (nested dictionaries of Output) shared with the main callback."""
     if isinstance(group, dict):
@@ -676,14 +687,11 @@ def step_call(trigger, values, drags, Z, boxes, toggle, lang, view, store, opene
     """
     if not isinstance(store, dict):
         raise PreventUpdate
-    trigger, search = current_link(trigger, None, opened, link, store)
-    step = resolve(trigger, search, [values[n] for n in SLIDER_ORDER],
-                   [drags[n] for n in SLIDER_ORDER], Z, toggle, store, lang, view, boxes)
+    step = _resolve_call(trigger, None, values, drags, Z, boxes, toggle, lang, view, store,
+                         opened, link)
     if _settled(step):     # (a drag's release has the state, not its link: it writes it)
         raise PreventUpdate
-    out = produce(step)
-    for group, now in (("sliders", values), ("boxes", boxes)):
-        out[group] = {n: no_update if v == now.get(n) else v for n, v in out[group].items()}
+    out = _produce_call(step, values, boxes)
     return {k: out[k] for k in STEP_OUTPUTS}
 
 
