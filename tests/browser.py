@@ -303,6 +303,28 @@ def readout_cells(pg) -> dict[str, list[str]]:
     }""")
 
 
+def readouts_html(pg) -> str:
+    """The live readout tables as drawn (assets/readouts.js), written as
+    ``suspdash.ui.export._component_html`` writes html components: tag, then class,
+    scope and id, text escaped as html.escape escapes it."""
+    return pg.evaluate("""() => {
+      const esc = (t) => t.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;')
+        .replace(/"/g, '&quot;').replace(/'/g, '&#x27;');
+      const ser = (n) => {
+        if (n.nodeType === Node.TEXT_NODE) return esc(n.data);
+        if (n.nodeType !== Node.ELEMENT_NODE) return '';
+        let attrs = '';
+        for (const name of ['class', 'scope', 'id']) {
+          const v = n.getAttribute(name);
+          if (v !== null) attrs += ` ${name}="${esc(v)}"`;
+        }
+        const tag = n.tagName.toLowerCase();
+        return `<${tag}${attrs}>${Array.from(n.childNodes).map(ser).join('')}</${tag}>`;
+      };
+      return Array.from(document.getElementById('readouts').childNodes).map(ser).join('');
+    }""")
+
+
 def slider_thumb(pg, slider_id: str):
     return pg.locator(f"#{slider_id} [role=slider]")
 

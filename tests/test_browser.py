@@ -21,7 +21,10 @@ import pytest
 from playwright.sync_api import expect
 
 import suspdash as sd
+from suspdash.ui.export import _component_html
 from suspdash.ui.format import fmt
+from suspdash.ui.readouts import readouts
+from suspdash.ui.results import Bundle
 from suspdash.ui.urlstate import PRESETS, defaults, encode_query, parse_query
 from tests.browser import (
     GRAPHS,
@@ -32,6 +35,7 @@ from tests.browser import (
     fingerprint,
     open_app,
     readout_cells,
+    readouts_html,
     rejected_lines,
     search,
     slider_thumb,
@@ -153,6 +157,8 @@ def check_readouts(pg, p: dict) -> None:
         assert rows[key][0] == value, f"readout {key}: {rows[key][0]!r}, core gives {value!r}"
     cells = readout_cells(pg)
     assert cells["peak |ẋ₂|"][:2] == [fmt(mc.peak_acceleration), fmt(mu.peak_acceleration)]
+    # the tables drawn in the page are the elements the report writes, text for text
+    assert readouts_html(pg) == _component_html(readouts(Bundle.of(p).live, "en"))
     assert cells["stroke, peak |x₁|"][:2] == [fmt(1e3 * mc.peak_stroke),
                                               fmt(1e3 * mu.peak_stroke)]
 

@@ -13,8 +13,10 @@ import numpy as np
 import pytest
 from playwright.sync_api import expect
 
-from suspdash.ui.export import read_csv
+from suspdash.ui.export import _component_html, read_csv
 from suspdash.ui.i18n import tr
+from suspdash.ui.readouts import readouts
+from suspdash.ui.results import Bundle
 from suspdash.ui.urlstate import defaults, encode_query, parse_query
 from tests.browser import (
     GRAPHS,
@@ -23,6 +25,7 @@ from tests.browser import (
     fingerprint,
     open_app,
     readout_cells,
+    readouts_html,
     search,
     slider_value,
     traces,
@@ -160,6 +163,8 @@ def test_switching_language_translates_every_visible_string_and_keeps_every_numb
                                  for c in cells.values()]
     assert row_numbers(readout_cells(page)) == row_numbers(en_cells)
     assert len(en_cells) >= 15
+    assert readouts_html(page) == _component_html(
+        readouts(Bundle.of(parse_query(LINK)[0]).live, "ja"))
     # the other tabs, in Japanese
     for tab in ("tab_paper", "tab_equations", "tab_design"):
         show_tab(page, tab.replace("_", "-"), tr("ja", tab))

@@ -27,6 +27,7 @@ from suspdash.ui import callbacks, ids
 from suspdash.ui.callbacks import _trigger, current_link, read_controls, update
 from suspdash.ui.figures import SWEEP_BA, current_points, display_index, display_step
 from suspdash.ui.format import fmt
+from suspdash.ui.i18n import tr
 from suspdash.ui.results import Bundle
 from suspdash.ui.urlstate import PRESETS, defaults, encode_query, format_number, parse_query
 
@@ -469,57 +470,35 @@ def test_most_states_draw_a_quarter_of_the_tail():
 
 
 @pytest.mark.parametrize("lang", ["en", "ja"])
-def test_readout_patches_rewrite_every_value_cell(lang):
-    """Applied to the first render's tables, the Patch of a later state gives exactly that
-    state's tables."""
-    import copy
-    first = update(None, DEFAULT_QUERY + ("&lang=ja" if lang == "ja" else ""), LAYOUT_VALUES,
-                   NO_DRAG, 29.42, ["on"], None)
-    p = {"zeta": 0.0, "m": 1200.0, "f_n": 2.5, "ba": 1e9, "f_in": 4.0, "Z": -5.0}
-    out = update("url.search", encode_query(p, lang=lang), LAYOUT_VALUES, NO_DRAG, 29.42, ["on"],
-                 first["store"], lang)
-    patch = out["readouts"]
-    assert isinstance(patch, Patch)
-    tables = copy.deepcopy(to_json_plotly_tree(first["readouts"]))
-    for op in patch.to_plotly_json()["operations"]:
-        node = tables
-        for key in op["location"][:-1]:
-            node = node[key]
-        node[op["location"][-1]] = op["params"]["value"]
-    from suspdash.ui.readouts import readouts
-    assert tables == to_json_plotly_tree(readouts(Bundle.of(p).live, lang))
-
-
-@pytest.mark.parametrize("lang", ["en", "ja"])
-def test_a_b_a_step_s_readout_patch_leaves_only_unchanged_cells_out(lang):
-    """A chain of b/a steps (with a ζ step between) patches the tables to exactly each
-    state's own: the passive column and the critical b/a, left out of a b/a step's
-    Patch, are what they would be."""
-    import copy
-
-    from suspdash.ui.readouts import PASSIVE_CELLS, readouts
+def test_the_readouts_are_each_state_s_own_tables(lang):
+    """A first render, a link, b/a steps and a ζ step: each sends the whole readout data
+    of the state its store names, and its k₁ and passive peak are the core's."""
+    from suspdash.ui.readouts import readout_data
     out = update(None, DEFAULT_QUERY + ("&lang=ja" if lang == "ja" else ""), LAYOUT_VALUES,
                  NO_DRAG, 29.42, ["on"], None)
-    tables = copy.deepcopy(to_json_plotly_tree(out["readouts"]))
-    for sid, values in (("slider-ba", [0.3, 300, 1, 6.5, 2]), ("slider-ba", [0.3, 300, 1, 2.0, 2]),
-                        ("slider-zeta", [0.9, 300, 1, 2.0, 2]),
-                        ("slider-ba", [0.9, 300, 1, 9.0, 2])):
-        out = update(f"{sid}.value", out["url"], values, NO_DRAG, 29.42, ["on"], out["store"],
-                     lang)
-        ops = out["readouts"].to_plotly_json()["operations"]
-        assert len(ops) == (25 if sid == "slider-zeta" else 25 - len(PASSIVE_CELLS))  # of 25
-        for op in ops:
-            node = tables
-            for key in op["location"][:-1]:
-                node = node[key]
-            node[op["location"][-1]] = op["params"]["value"]
-        p = dict(out["store"]["params"])
-        assert tables == to_json_plotly_tree(readouts(Bundle.of(p).live, lang))
-
-
-def to_json_plotly_tree(components):
-    import json
-    return json.loads(to_json_plotly(components))
+    p = {"zeta": 0.0, "m": 1200.0, "f_n": 2.5, "ba": 1e9, "f_in": 4.0, "Z": -5.0}
+    steps = [("url.search", None), ("slider-ba", [0.3, 300, 1, 6.5, 2]),
+             ("slider-ba", [0.3, 300, 1, 2.0, 2]), ("slider-zeta", [0.9, 300, 1, 2.0, 2]),
+             ("slider-ba", [0.9, 300, 1, 9.0, 2])]
+    seen = [out["readouts"]]
+    for sid, values in steps:
+        if values is None:
+            out = update(sid, encode_query(p, lang=lang), LAYOUT_VALUES, NO_DRAG, 29.42,
+                         ["on"], out["store"], lang)
+        else:
+            out = update(f"{sid}.value", out["url"], values, NO_DRAG, 29.42, ["on"],
+                         out["store"], lang)
+        params = dict(out["store"]["params"])
+        res = Bundle.of(params).live
+        assert out["readouts"] == readout_data(res, lang)
+        rows = {r[0]: r[1] for t in out["readouts"] for r in t["rows"]}
+        s = sd.Suspension(params["m"], params["f_n"], params["zeta"])
+        assert rows["k₁ (3·2)"] == [fmt(float(sd.regulate(s, params["ba"]).k1))]
+        passive = sd.response_metrics(sd.half_sine_response(
+            s, 0.0, params["f_in"], params["Z"], res.uncontrolled.t)).peak_acceleration
+        assert rows[tr(lang, "ro_peak_acc")][1] == fmt(passive)
+        seen.append(out["readouts"])
+    assert len({json.dumps(d) for d in seen}) == len(seen)     # every state its own
 
 
 def test_slider_moves_keep_the_design_settings_in_the_link():

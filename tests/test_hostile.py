@@ -91,7 +91,7 @@ class Live:
     def assert_serves(self) -> None:
         status, _, raw = self.post(self.slider_body())
         assert status == 200, f"a correct request got {status}: {raw[:300]!r}"
-        assert f"{ids.READOUTS}.children" in outputs(raw)
+        assert f"{ids.READOUTS}.data" in outputs(raw)
 
 
 @pytest.fixture(scope="module")
@@ -203,7 +203,7 @@ def test_a_mangled_link_opens_and_names_every_rejected_parameter(live, search):
     oracle = update(f"{ids.URL}.search", search, sliders, [None] * 5,
                     values[f"{ids.INPUT_Z}.value"], values[f"{ids.TOGGLE_CONTROL}.value"], None)
     assert got[f"{ids.MESSAGE}.children"] == as_json(oracle["message"])
-    assert got[f"{ids.READOUTS}.children"] == as_json(oracle["readouts"])
+    assert got[f"{ids.READOUTS}.data"] == as_json(oracle["readouts"])
     params, messages = parse_query(search)
     lines = [s for s in strings(got[f"{ids.MESSAGE}.children"]) if s in messages]
     assert lines == messages, "the page does not show parse_query's messages"
@@ -233,7 +233,7 @@ def test_a_mangled_link_opens_and_names_every_rejected_parameter(live, search):
     for gid in (ids.GRAPH_LOCUS, ids.GRAPH_KAPPA, ids.GRAPH_ACCEL):
         bad = nonfinite(got[f"{gid}.figure"])
         assert not bad, f"{gid}: non-finite values at {bad[:5]}"
-    text = " ".join(strings(got[f"{ids.READOUTS}.children"]))
+    text = " ".join(strings(got[f"{ids.READOUTS}.data"]))
     assert not re.search(r"\b(nan|inf|infinity)\b", text, re.I), text
 
 
@@ -352,7 +352,7 @@ def test_a_malformed_callback_request_gets_4xx_and_the_server_goes_on(live, data
     status, _, raw = live.post(body, headers, path)
     assert_clean_refusal(status, raw, f"{headers} {body[:200]!r}")
     if status == 200:            # still a usable request (e.g. a plain gzip body)
-        assert f"{ids.READOUTS}.children" in outputs(raw)
+        assert f"{ids.READOUTS}.data" in outputs(raw)
     live.assert_serves()
 
 

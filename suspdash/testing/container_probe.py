@@ -36,11 +36,9 @@ from suspdash import Suspension, regulate
 from suspdash.testing.dash_client import (
     UPDATE_PATH,
     Page,
-    apply_patch,
     apply_response,
     basic_auth,
     config,
-    dicts,
     fetch,
     post_oversized,
 )
@@ -87,23 +85,17 @@ def number(text: str) -> float:
     return float(m.group(1).replace("−", "-")) * 10.0 ** int(exp)
 
 
-def rows(tree) -> dict:
-    """label -> first value cell of every table row in a component tree."""
-    out = {}
-    for node in dicts(tree):
-        if node.get("type") == "Tr":
-            cells = node["props"]["children"]
-            label = cells[0]["props"]["children"]
-            if len(cells) > 1 and isinstance(cells[1]["props"].get("children"), str):
-                out[label] = cells[1]["props"]["children"]
-    return out
+def rows(data) -> dict:
+    """label -> first value cell of every row of the readout tables' data (the
+    ``readouts`` component's ``data``: tables of [label, value cells, unit] rows)."""
+    return {row[0]: row[1][0] for table in data for row in table["rows"] if row[1]}
 
 
 def compare(p: Probe, resp: dict, m, f_n, zeta, ba, what: str, base=None) -> None:
-    """The readouts of a reply (a tree on the first render, later a Patch of its value
-    cells, applied to ``base``) and the b/a label against suspdash.regulate."""
+    """The readouts of a reply (their whole data, each time) and the b/a label against
+    suspdash.regulate; ``base``: the first render's readouts, when this is a later step."""
     r = regulate(Suspension(m=m, f_n=f_n, zeta=zeta), ba=ba)
-    table = rows(apply_patch(base, resp["readouts"]["children"]))
+    table = rows(resp["readouts"]["data"])
     shown = {k.split(" ")[0]: v for k, v in table.items()}
     for name, expected in (("k₁", r.k1), ("k₂", r.k2), ("f_q", r.f_q), ("ζ_q", r.zeta_q)):
         got = number(shown[name])
@@ -189,7 +181,7 @@ def check_container(p: Probe) -> None:
     s, first = call([], {})      # the first render: no input changed
     if p.ok(s == 200, f"initial callback (page load): {s}"):
         compare(p, first["response"], m0, fn0, zeta0, ba0, "defaults")
-        base = first["response"]["readouts"]["children"]
+        base = first["response"]["readouts"]["data"]
         apply_response(values, first)   # the link, the view store: as the browser keeps them
         s, resp = call(["slider-m.value"], {"slider-m.value": 1200})
         if p.ok(s == 200, f"slider m → 1200 kg: {s}"):

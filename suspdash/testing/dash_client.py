@@ -309,8 +309,10 @@ class Page:
         for spec in deps:
             if drags <= set(_names(spec.get("inputs", []))):
                 step = spec
-            # the main callback owns the readouts (the step callback shares them: "@…")
-            if {"id": ids.READOUTS, "property": "children"} in _outputs(spec):
+            # the main callback owns the readouts (the step callback shares them: "@…"):
+            # their data, or their children in revisions before the readout component
+            if any({"id": ids.READOUTS, "property": prop} in _outputs(spec)
+                   for prop in ("data", "children")):
                 main = spec
         if step is None:
             raise ProtocolError("no callback in /_dash-dependencies takes the sliders' "

@@ -66,7 +66,7 @@ from .layout import (
     wk_options,
 )
 from .paper import paper_figures
-from .readouts import fmt, readout_updates, readouts
+from .readouts import fmt, readout_data
 from .results import Bundle, DesignSettings
 from .urlstate import (
     BY_NAME,
@@ -101,7 +101,7 @@ OUTPUTS = {
     "figures": {"locus": Output(ids.GRAPH_LOCUS, "figure"),
                 "kappa": Output(ids.GRAPH_KAPPA, "figure"),
                 "accel": Output(ids.GRAPH_ACCEL, "figure")},
-    "readouts": Output(ids.READOUTS, "children"),
+    "readouts": Output(ids.READOUTS, "data"),
     "message": Output(ids.MESSAGE, "children"),
     "ba_label": Output(ids.BA_VALUE, "children"),
     "store": Output(ids.VIEW_STORE, "data"),
@@ -419,9 +419,7 @@ def produce(step: Step) -> dict:
         "url": query if from_link or (step.write_url and query != step.search) else no_update,
         **_controls(step, before),
         "figures": figs,
-        "readouts": readouts(res, lang) if first
-        else apply_updates(Patch(), readout_updates(res, lang,
-                                                    passive=store.get("grid") != grid_key)),
+        "readouts": readout_data(res, lang),
         "message": _message(step.messages, lang)
         if step.messages or first or store.get("msg", True) else no_update,
         "ba_label": ba_label(step.params["ba"], lang)

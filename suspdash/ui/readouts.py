@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 from dash import html
+from dash.development.base_component import Component
 
 from .format import fmt, fmt_pole
 from .i18n import tr
@@ -65,43 +66,59 @@ def _rows(res: LiveResults, lang: str) -> tuple[list, list]:
     return reg_rows, cmp_rows
 
 
-def readouts(res: LiveResults, lang: str = "en") -> list:
-    """Regulator values and the controlled-vs-passive comparison tables, in ``lang``."""
+def readout_data(res: LiveResults, lang: str = "en") -> list[dict]:
+    """The two readout tables as data: what :class:`ReadoutTables` draws in the page and
+    :func:`readouts` builds as components (the report). Per table its id, caption, column
+    heads (or None) and rows of [label, value cells, unit]."""
     reg_rows, cmp_rows = _rows(res, lang)
+    head = ["", tr(lang, "ro_regulated"), tr(lang, "ro_passive"), tr(lang, "ro_change"), ""]
     return [
-        html.Table(className="readout-table", id="readout-regulator", children=[
-            html.Caption(tr(lang, "ro_regulator")),
-            html.Tbody([_row(label, unit, *cells) for label, unit, cells in reg_rows])]),
-        html.Table(className="readout-table", id="readout-compare", children=[
-            html.Caption(tr(lang, "ro_response")),
-            html.Thead(html.Tr([html.Th(""), html.Th(tr(lang, "ro_regulated")),
-                                html.Th(tr(lang, "ro_passive")), html.Th(tr(lang, "ro_change")),
-                                html.Th("")])),
-            html.Tbody([_row(label, unit, *cells) for label, unit, cells in cmp_rows])]),
+        {"id": "readout-regulator", "caption": tr(lang, "ro_regulator"), "head": None,
+         "rows": [[label, cells, unit] for label, unit, cells in reg_rows]},
+        {"id": "readout-compare", "caption": tr(lang, "ro_response"), "head": head,
+         "rows": [[label, cells, unit] for label, unit, cells in cmp_rows]},
     ]
 
 
-#: The cells a b/a step leaves as they are: (table, row, cell) of the critical b/a and
-#: of the passive column (they follow m, f_n, ζ, f_in and Z only).
-PASSIVE_CELLS = frozenset({(0, 9, 0)} | {(1, i, 1) for i in range(5)})
-
-
-def readout_updates(res: LiveResults, lang: str = "en",
-                    passive: bool = True) -> list[tuple[tuple, str]]:
-    """(location, text) of the value cells of :func:`readouts`, for a ``dash.Patch``;
-    without :data:`PASSIVE_CELLS` when ``passive`` is False (the passive system and
-    the pulse are unchanged, so those cells already say what they would).
-
-    The tables' shape depends on the language only, so after the first render a change
-    resends the values (about half the bytes, and React touches only the text). The
-    locations follow :func:`readouts`: table → Tbody (after Caption, and Thead in the
-    second) → row → value cell (after the row's label).
-    """
+def tables(data: list[dict]) -> list:
+    """:func:`readout_data` as Dash html components, the elements assets/readouts.js
+    draws from the same data."""
     out = []
-    for table, (rows, body) in enumerate(zip(_rows(res, lang), (1, 2), strict=True)):
-        for i, (_, _, cells) in enumerate(rows):
-            for j, text in enumerate(cells):
-                if passive or (table, i, j) not in PASSIVE_CELLS:
-                    out.append(((table, "props", "children", body, "props", "children", i,
-                                 "props", "children", 1 + j, "props", "children"), text))
+    for t in data:
+        body = html.Tbody([_row(label, unit, *cells) for label, cells, unit in t["rows"]])
+        parts = [html.Caption(t["caption"])]
+        if t["head"] is not None:
+            parts.append(html.Thead(html.Tr([html.Th(c) for c in t["head"]])))
+        out.append(html.Table(className="readout-table", id=t["id"], children=[*parts, body]))
     return out
+
+
+def readouts(res: LiveResults, lang: str = "en") -> list:
+    """Regulator values and the controlled-vs-passive comparison tables, in ``lang``, as
+    components (the report's static HTML)."""
+    return tables(readout_data(res, lang))
+
+
+class ReadoutTables(Component):
+    """The live readout tables, one Dash component (drawn by assets/readouts.js).
+
+    ``data`` is :func:`readout_data`. As html components the two tables were 83 Dash
+    components, and every store update of a step (each output, each callback's state)
+    runs a selector of each mounted component: about 10 ms of the browser's work per b/a
+    step (Dash's renderer and React, docs/operations.md). Drawn from one prop they are one
+    component, with the same elements (table, caption, thead, th scope=row, td).
+    """
+
+    _namespace = "suspdash_components"
+    _type = "ReadoutTables"
+    _base_nodes: tuple = ()
+    _children_props: tuple = ()
+
+    def __init__(self, id: str, className: str | None = None,
+                 data: list | None = None) -> None:
+        self._prop_names = ["id", "className", "data"]
+        self._valid_wildcard_attributes = []
+        self.available_properties = list(self._prop_names)
+        self.available_wildcard_properties = []
+        props = {"id": id, "className": className, "data": data}
+        super().__init__(**{k: v for k, v in props.items() if v is not None})
