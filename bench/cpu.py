@@ -111,6 +111,16 @@ class Stepper(User):
             raise Failure(f"a {sid} step got {sample.error or sample.status}")
 
 
+def cpu_while(server: Gunicorn, threads: list[threading.Thread]) -> float:
+    """The server's CPU seconds while ``threads`` (the users) run, started here."""
+    cpu0 = server.cpu_seconds()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    return server.cpu_seconds() - cpu0
+
+
 def batch(variant: Variant, label: str, sid: str, clients: int, masses) -> None:
     """:data:`PRESSES` key presses on ``sid`` from each of ``clients`` users, each with
     the next mass of ``masses`` in its link; the CPU they cost the server."""
@@ -134,18 +144,13 @@ def batch(variant: Variant, label: str, sid: str, clients: int, masses) -> None:
     threads = [threading.Thread(target=press, args=(u, o, c), daemon=True)
                for u, o, c in zip(users, opened, counts, strict=True)]
     time.sleep(0.2)                      # the opens' own work is done
-    cpu0 = variant.server.cpu_seconds()
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    cpu1 = variant.server.cpu_seconds()
+    seconds = cpu_while(variant.server, threads)
     for u in users:
         u.client.close()
     if errors:
         raise Failure(f"{variant.name}, {label}: {errors[0]}")
     cell = variant.cells[label]
-    cell.cpu.append(cpu1 - cpu0)
+    cell.cpu.append(seconds)
     cell.requests.append(sum(counts))
     cell.wire += [s.wire for u, c in zip(users, counts, strict=True) for s in u.samples[-c:]]
 

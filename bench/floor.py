@@ -131,16 +131,11 @@ def bare_batch(s: Server, label: str, sid: str, clients: int, masses) -> None:
 
     threads = [threading.Thread(target=press, args=(next(masses),), daemon=True)
                for _ in range(clients)]
-    cpu0 = s.server.cpu_seconds()
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    cpu1 = s.server.cpu_seconds()
+    seconds = cpu.cpu_while(s.server, threads)
     if errors:
         raise cpu.Failure(errors[0])
     cell = s.cpu.setdefault(label, cpu.Cell())
-    cell.cpu.append(cpu1 - cpu0)
+    cell.cpu.append(seconds)
     cell.requests.append(clients * cpu.PRESSES)
 
 
