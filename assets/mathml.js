@@ -15,8 +15,10 @@
     (parts || []).forEach(function (p) {
       if (typeof p === "string") { li.appendChild(document.createTextNode(p)); return; }
       // each equation in a box of its own, which scrolls sideways when wider than the line
+      // (focusable: a keyboard scrolls it too)
       var box = document.createElement("span");
       box.className = "m";
+      box.tabIndex = 0;
       box.appendChild(node(p));
       li.appendChild(box);
     });

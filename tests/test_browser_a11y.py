@@ -1,5 +1,6 @@
-"""WCAG 2.1 AA in a real headless Chromium: axe-core finds nothing on any view, language or
-screen size; <html lang> and every control's name follow the language; each plot says its
+"""WCAG 2.1 AA in a real headless Chromium: axe-core's check (:func:`axe_violations`,
+run by test_browser_tabs.py on every view at each screen size, in both languages);
+<html lang> and every control's name follow the language; each plot says its
 key numbers in words; the whole page works from the keyboard with a visible focus.
 
 axe-core is the one bundled with axe-playwright-python, injected into pages of a browser
@@ -9,10 +10,10 @@ checks only; every other test here runs under the app's real CSP.
 
 from __future__ import annotations
 
-import contextlib
 from pathlib import Path
 
 import pytest
+from playwright.sync_api import expect
 
 import suspdash as sd
 from suspdash.ui import ids
@@ -21,24 +22,19 @@ from suspdash.ui.i18n import LANG_NAMES, tr
 from suspdash.ui.results import Bundle, DesignSettings
 from suspdash.ui.urlstate import PRESETS, encode_query, parse_query
 from tests.browser import (
-    _PENDING_JS,
-    TIMEOUT_MS,
     assert_console_clean,
     open_app,
-    recorded_page,
     search,
     slider_thumb,
     wait_for_drawn,
     wait_for_idle,
     wait_for_search,
     wait_for_search_change,
-    wait_for_view,
 )
 
 pytestmark = [pytest.mark.browser]
 
 WCAG_AA = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
-SIZES = {"desktop": {"width": 1280, "height": 720}, "phone": {"width": 390, "height": 844}}
 VIEWS = ("live", "paper", "equations", "design")
 LINK = "?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10"
 DESIGN_GRAPHS = {"locus": "graph-design-locus", "accel": "graph-design-accel",
@@ -51,23 +47,6 @@ def _axe_script() -> str:
     return (Path(axe_playwright_python.__file__).parent / "axe.min.js").read_text("utf-8")
 
 
-@pytest.fixture(scope="module")
-def axe_contexts(browser):
-    """One context per screen size, with the page's CSP bypassed so axe can be injected."""
-    contexts = {}
-    try:
-        for name, viewport in SIZES.items():
-            ctx = browser.new_context(viewport=viewport, bypass_csp=True)
-            ctx.set_default_timeout(TIMEOUT_MS)
-            ctx.add_init_script(_PENDING_JS)
-            contexts[name] = ctx
-        yield contexts
-    finally:
-        for ctx in contexts.values():
-            with contextlib.suppress(Exception):
-                ctx.close()
-
-
 def axe_violations(pg) -> list[dict]:
     """axe-core's WCAG 2.1 A/AA violations on the page as it is now."""
     pg.add_script_tag(content=_axe_script())
@@ -75,27 +54,6 @@ def axe_violations(pg) -> list[dict]:
                          " resultTypes: ['violations']})", WCAG_AA)
     return [{"id": v["id"], "impact": v["impact"], "help": v["help"],
              "nodes": [n["target"] for n in v["nodes"]]} for v in result["violations"]]
-
-
-# Every view in both languages and on both screens, each view once per language and once
-# per screen (a pairwise cover of view × language × screen): the language changes every
-# name and <html lang>, the screen the layout (the phone's fixed b/a bar, its hidden
-# toolbars); colours and roles are the same in each combination.
-AXE_CASES = [("live", "en", "desktop"), ("live", "ja", "phone"),
-             ("paper", "ja", "desktop"), ("paper", "en", "phone"),
-             ("equations", "en", "desktop"), ("equations", "ja", "phone"),
-             ("design", "ja", "desktop"), ("design", "en", "phone")]
-
-
-@pytest.mark.parametrize(("view", "lang", "size"), AXE_CASES)
-def test_axe_finds_no_wcag_aa_violation(axe_contexts, live_server, view, lang, size):
-    with recorded_page(axe_contexts[size]) as pg:
-        pg.goto(f"{live_server}/?view={view}&lang={lang}")
-        wait_for_view(pg, view)
-        assert pg.evaluate("document.documentElement.lang") == lang
-        violations = axe_violations(pg)
-        assert not violations, violations
-        assert_console_clean(pg)
 
 
 # ------------------------------------------------------------------ language and names
@@ -119,7 +77,7 @@ def check_names(pg, lang: str) -> None:
     """Every control of the live tab is found by its role and its name in ``lang``."""
     for sid, key in SLIDER_NAMES.items():
         thumb = pg.get_by_role("slider", name=tr(lang, key))
-        assert thumb.count() == 1, (sid, lang)
+        expect(thumb, f"{sid} named in {lang}").to_have_count(1)   # a11y.js names it
         assert thumb.get_attribute("aria-valuenow") == slider_thumb(pg, sid) \
             .get_attribute("aria-valuenow")
         # its number box (a text box: what is typed reaches the app as typed)

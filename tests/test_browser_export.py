@@ -6,7 +6,6 @@ languages (MathML too), and no visible text writes ẍ₂ or m/s^1.75."""
 from __future__ import annotations
 
 import json
-import re
 import zipfile
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -25,9 +24,7 @@ from tests.browser import (
     assert_console_clean,
     recorded_page,
     search,
-    show_view,
     slider_value,
-    visible_text,
     wait_for_drawn,
     wait_for_idle,
     wait_for_view,
@@ -247,31 +244,3 @@ def test_the_report_draws_its_equations_as_mathml(browser_context, tmp_path, lan
                 assert seen["scrolling"] > 0          # the long ones, in their own box
         assert_console_clean(pg)
 
-
-JERK_OR_CARET = re.compile(r"ẍ|s\^1\.75")
-
-
-def test_no_visible_text_writes_jerk_for_acceleration_or_a_caret_in_the_vdv_unit(
-        page, live_server):
-    """Every tab, with the errata open, in English, then (the language switched on the
-    same page) in Japanese."""
-    seen = []
-    page.goto(live_server + "/")
-    wait_for_view(page, "live")
-    for lang in ("en", "ja"):
-        if lang == "ja":
-            page.locator("#lang-switch input[value=ja]").check()
-            page.wait_for_function("() => document.documentElement.lang === 'ja'")
-            wait_for_idle(page)
-        for view in ("live", "paper", "equations", "design"):
-            if not (lang == "en" and view == "live"):
-                show_view(page, view)
-            if page.locator("#errata-list li").first.is_hidden():
-                page.locator("#errata summary").click()       # the errata too
-            texts = visible_text(page)
-            bad = [t for t in texts if JERK_OR_CARET.search(t)]
-            assert not bad, (lang, view, bad)
-            seen += texts
-    joined = " ".join(seen)
-    assert "|ẋ₂/f|" in joined and "m/s¹·⁷⁵" in joined     # the Design tab's, as written
-    assert_console_clean(page)

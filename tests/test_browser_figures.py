@@ -1,6 +1,6 @@
-"""Every figure is readable on 1280×720 and 1024×768 screens and on a 390×844 phone, in
-both languages: measured in headless Chromium on each tab (live, paper, Design) and in
-presentation mode.
+"""What makes a figure readable, measured in headless Chromium: :data:`_GEOMETRY_JS` and
+:func:`check_locus_aspect`, which test_browser_tabs.py applies to every tab at each screen
+size, in both languages; here the locus at the extremes of its shape.
 
 For every graph: its title, subtitle, legend, axis titles and annotations lie inside the
 graph's own SVG; the title and subtitle stay off the plot areas; the title is drawn whole
@@ -8,9 +8,7 @@ graph's own SVG; the title and subtitle stay off the plot areas; the title is dr
 title; tick labels on a log axis stay apart; and the Design tab's pulse-spectrum axis
 spans a handful of decades, not its zeros' seventeen. The locus keeps equal scales over
 the x range the server chose, with every branch in view, at each size.
-One page load per case checks all graphs of that tab.
 """
-
 from __future__ import annotations
 
 import pytest
@@ -112,32 +110,6 @@ def open_tab(pg, base: str, tab: str, lang: str) -> tuple[str, ...]:
     wait_for_drawn(pg, graphs, min_x=10)
     wait_for_idle(pg)
     return graphs
-
-
-# Every tab at every size, and each tab and each size in both languages (a pairwise
-# cover of tab × size × language, the language alternating): the size sets the plot's
-# box (two columns at 1280 px, one wide column at 1024 px, the phone's at 390 px,
-# presentation's three across), the language how wide each title and legend entry is.
-FIT_CASES = [(tab, size, "ja" if (i + j) % 2 == 0 else "en")
-             for i, tab in enumerate(TABS) for j, size in enumerate(SIZES)]
-
-
-@pytest.mark.parametrize(("tab", "size", "lang"), FIT_CASES)
-def test_every_figure_fits_its_box(browser_context, live_server, tab, size, lang):
-    width, height = SIZES[size]
-    with recorded_page(browser_context) as pg:
-        pg.set_viewport_size({"width": width, "height": height})
-        graphs = open_tab(pg, live_server, tab, lang)
-        found = pg.evaluate(_GEOMETRY_JS, list(graphs))
-        problems = [f"{g['id']}: {p}" for g in found for p in g["problems"]]
-        assert not problems, f"{tab} tab at {size} ({lang}):\n" + "\n".join(problems)
-        if tab == "design":
-            lo, hi = next(g for g in found if g["id"] == "graph-design-frequency"
-                          )["logRanges"]["yaxis2"]
-            assert 3 <= hi - lo <= MAX_SPECTRUM_DECADES, (lo, hi)
-        if ids.GRAPH_LOCUS in graphs:     # the same page: the locus at this size's box
-            check_locus_aspect(pg, f"{tab} tab at {size}")
-        assert_console_clean(pg)
 
 
 _LOCUS_JS = """

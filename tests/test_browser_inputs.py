@@ -157,45 +157,47 @@ CASES = [  # (box, its parameter, typed, the kept value as written, as the box r
 
 # Each case once, in one language or the other; each language gets a ζ and a Z case
 # (a box with its slider, one without), and Japanese the empty value, whose name
-# ("(empty)") is the one translated word the message quotes.
-REJECTED_CASES = [(*CASES[0], "ja"), (*CASES[1], "en"), (*CASES[2], "ja"),
-                  (*CASES[3], "en"), (*CASES[4], "en"), (*CASES[5], "ja")]
+# ("(empty)") is the one translated word the message quotes. The cases of a language run
+# in turn on one page, each on a parameter of its own (what one case moves, the next one
+# keeps).
+REJECTED_CASES = {"ja": [CASES[0], CASES[2], CASES[5]], "en": [CASES[1], CASES[3], CASES[4]]}
 
 
-@pytest.mark.parametrize(("box", "name", "typed", "kept", "readback", "lang"), REJECTED_CASES)
-def test_a_rejected_value_says_what_was_typed_and_moves_no_control(
-        page, live_server, lang, box, name, typed, kept, readback):
+@pytest.mark.parametrize("lang", REJECTED_CASES)
+def test_a_rejected_value_says_what_was_typed_and_moves_no_control(page, live_server, lang):
     open_app(page, live_server, "?lang=ja" if lang == "ja" else "")
     wait_for_idle(page)
-    link = search(page)
-    thumb = slider_thumb(page, ids.SLIDER_BA)
-    page.locator("#" + box).scroll_into_view_if_needed()    # where the user types
-    where = thumb.bounding_box()
-    commit(page, box, typed)
-    (line,) = rejected_lines(page)
-    shown = f"'{typed}'" if typed else tr(lang, "empty_value")
-    allowed = BY_NAME[name].allowed(lang)
-    assert line.startswith(BY_NAME[name].label + " = " + shown), line
-    assert allowed in line and kept in line, line
-    assert tr(lang, "msg_keep", value=kept) in line, line      # in the language shown
-    assert not FORBIDDEN.search(body_text(page)), body_text(page)
-    # nothing moved under the pointer, nothing changed behind the message
-    after = thumb.bounding_box()
-    assert abs(after["y"] - where["y"]) <= 2 and abs(after["x"] - where["x"]) <= 2
-    assert search(page) == link
-    expect(page.locator("#" + box)).to_have_value(readback)   # the box reads it back
-    # the control still works: its slider's arrow key (or the box again)
-    if name != "Z":
-        slider_thumb(page, ids.SLIDERS[name]).focus()
-        page.keyboard.press("ArrowRight")
-        page.wait_for_function("(q) => location.search !== q", arg=link)
-    else:
-        commit(page, box, "20")
-        wait_for_search(page, encode_query({**defaults(), "Z": 20.0})
-                        + ("&lang=ja" if lang == "ja" else ""))
-    wait_for_idle(page)
-    expect(page.locator("#message")).to_have_text("")        # an accepted step clears it
-    assert not FORBIDDEN.search(body_text(page))
+    for box, name, typed, kept, readback in REJECTED_CASES[lang]:
+        case = (box, typed)
+        link = search(page)
+        thumb = slider_thumb(page, ids.SLIDER_BA)
+        page.locator("#" + box).scroll_into_view_if_needed()    # where the user types
+        where = thumb.bounding_box()
+        commit(page, box, typed)
+        (line,) = rejected_lines(page)
+        shown = f"'{typed}'" if typed else tr(lang, "empty_value")
+        allowed = BY_NAME[name].allowed(lang)
+        assert line.startswith(BY_NAME[name].label + " = " + shown), (case, line)
+        assert allowed in line and kept in line, (case, line)
+        assert tr(lang, "msg_keep", value=kept) in line, (case, line)   # in the language shown
+        assert not FORBIDDEN.search(body_text(page)), (case, body_text(page))
+        # nothing moved under the pointer, nothing changed behind the message
+        after = thumb.bounding_box()
+        assert abs(after["y"] - where["y"]) <= 2 and abs(after["x"] - where["x"]) <= 2, case
+        assert search(page) == link, case
+        expect(page.locator("#" + box)).to_have_value(readback)   # the box reads it back
+        # the control still works: its slider's arrow key (or the box again)
+        if name != "Z":
+            slider_thumb(page, ids.SLIDERS[name]).focus()
+            page.keyboard.press("ArrowRight")
+            page.wait_for_function("(q) => location.search !== q", arg=link)
+        else:
+            commit(page, box, "20")
+            wait_for_search(page, encode_query({**parse_query(link)[0], "Z": 20.0})
+                            + ("&lang=ja" if lang == "ja" else ""))
+        wait_for_idle(page)
+        expect(page.locator("#message")).to_have_text("")        # an accepted step clears it
+        assert not FORBIDDEN.search(body_text(page)), case
     assert_console_clean(page)
 
 

@@ -2,9 +2,10 @@
 
 Projector: at 1024×768 and 1280×720 the b/a slider and the three live plots are on one
 screen without scrolling, in large type; `present=1` in the link opens it, the button
-turns it on and off and the link follows. Phone (390×844): nothing wider than the screen
-on any tab, the b/a slider stays on screen while each plot is in view, a swipe over a plot
-scrolls the page and leaves its axes alone, and every touch target is ≥ 24×24 px.
+turns it on and off and the link follows. Phone (390×844; every tab's width:
+test_browser_tabs.py): the b/a slider stays on screen while each plot is in view, a swipe
+over a plot scrolls the page and leaves its axes alone, and every touch target is ≥ 24×24
+px.
 """
 
 from __future__ import annotations
@@ -121,22 +122,6 @@ def test_the_button_turns_presentation_mode_on_and_off_and_the_link_keeps_it(
         wait_for_idle(pg)
         assert "present" not in pg.get_attribute("#" + ids.PAGE, "class").split()
         assert max(font_sizes(pg, ids.GRAPH_ACCEL, ".xtick text")) < min(large)
-        assert_console_clean(pg)
-
-
-# The phone, where the width is tight, in both languages; each desktop layout (one
-# column at 1024 px, two at 1280 px) once, the narrower with the wider CJK text. Each tab
-# in turn on one page: the width does not depend on how a tab was reached.
-@pytest.mark.parametrize(("width", "height", "lang"), [(390, 844, "en"), (390, 844, "ja"),
-                                                       (1024, 768, "ja"), (1280, 720, "en")])
-def test_nothing_is_wider_than_the_screen(browser, live_server, width, height, lang):
-    with screen(browser, width, height, touch=width < 500) as pg:
-        open_view(pg, f"{live_server}/{LINK}&lang={lang}", VIEWS[0])
-        for view in VIEWS:
-            if view != VIEWS[0]:
-                show_view(pg, view)
-            extent = pg.evaluate("document.documentElement.scrollWidth")
-            assert extent <= width, (view, extent)
         assert_console_clean(pg)
 
 

@@ -55,16 +55,18 @@ def touch_drag(pg, cdp, decades_per_move: float) -> None:
     cdp.send("Input.dispatchTouchEvent", {"type": "touchEnd", "touchPoints": []})
 
 
-@pytest.mark.parametrize("link", ["?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42",
-                                  "?zeta=0&m=300&fn=1&ba=1e5&fin=2&Z=29.42"],
+# Ten drags where a class drags (the family's path), four on the server's: its drags differ
+# from the family's only in who draws each move.
+@pytest.mark.parametrize(("link", "drags"), [("?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42", 10),
+                                             ("?zeta=0&m=300&fn=1&ba=1e5&fin=2&Z=29.42", 4)],
                          ids=["family", "server"])
-def test_a_touch_drag_ends_with_everything_on_one_ba(browser, live_server, link):
+def test_a_touch_drag_ends_with_everything_on_one_ba(browser, live_server, link, drags):
     with clocked_page(browser, PHONE, has_touch=True, is_mobile=True) as page:
         open_app(page, live_server, link)
         page.clock.run_for(1000)          # the page at rest: the family asked for
         wait_for_idle(page)
         cdp = page.context.new_cdp_session(page)
-        for drag in range(10):
+        for drag in range(drags):
             # alternately up and down, by a step that is no whole number of slider steps
             touch_drag(page, cdp, (0.13 if drag % 2 == 0 else -0.11) * (1 + drag % 3))
             page.clock.run_for(500)

@@ -253,7 +253,8 @@ def _design_tab() -> list:
         html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["accel"], empty)]),
         html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["weighted"], empty)]),
         html.Div(className="panel wide", children=[
-            html.Div(id=ids.DESIGN_READOUTS, className="readouts")]),
+            # focusable: on a phone the table scrolls sideways, from the keyboard too
+            html.Div(id=ids.DESIGN_READOUTS, className="readouts", tabIndex=0)]),
     ])]
 
 

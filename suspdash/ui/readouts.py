@@ -116,7 +116,8 @@ def readouts(res: LiveResults, lang: str = "en") -> list:
 def live_tables() -> list:
     """The live tab's readouts: the store the server writes :func:`readout_data` to and
     the container the tables are drawn in (see :func:`register`)."""
-    return [dcc.Store(id=ids.READOUTS), html.Div(id=ids.READOUT_TABLES, className="readouts")]
+    return [dcc.Store(id=ids.READOUTS), html.Div(id=ids.READOUT_TABLES, className="readouts",
+                                                tabIndex=0)]   # it may scroll sideways
 
 
 def register(app) -> None:

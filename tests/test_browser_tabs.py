@@ -1,0 +1,216 @@
+"""Every tab, and presentation mode, on each screen a class meets, in both languages, in
+headless Chromium: one page per screen visits them all as a user does (a tab's click,
+the presentation button) and checks on each
+
+- that nothing is cut off or reached only by scrolling the page sideways: every element's
+  box lies inside the screen's width, read element by element (a page whose overflow is
+  hidden keeps its scroll width at the screen's while its panels are cut); only a formula
+  or a table may be wider, in a box of its own that scrolls;
+- that a choice's button sits on the line of its label, and a tab's label wraps only
+  between words;
+- that every figure is readable (:data:`tests.test_browser_figures._GEOMETRY_JS`: title,
+  legend, axis titles inside the graph and apart; the locus at equal scales);
+- that axe-core finds no WCAG 2.1 AA violation, on a pairwise cover (:data:`AXE_ON`; axe
+  needs the page's CSP bypassed, so these pages run without it; every other test runs
+  under it);
+- that no visible text writes jerk's ẍ for the acceleration or a caret in a unit.
+
+The screens: the phone (390×844), where width is tightest, in both languages; each desktop
+layout (one column at 1024×768, two at 1280×720) once, the narrower with the wider CJK
+text. A tab's layout does not depend on how it was reached, so one page visits them all.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import re
+
+import pytest
+
+from harness.chromium import GRAPHS
+from suspdash.ui import ids
+from tests.browser import (
+    _PENDING_JS,
+    TIMEOUT_MS,
+    assert_console_clean,
+    recorded_page,
+    show_view,
+    visible_text,
+    wait_for_drawn,
+    wait_for_idle,
+    wait_for_view,
+)
+from tests.test_browser_a11y import axe_violations
+from tests.test_browser_figures import _GEOMETRY_JS, MAX_SPECTRUM_DECADES, check_locus_aspect
+
+pytestmark = [pytest.mark.browser]
+
+#: Jerk's ẍ written for the acceleration ẋ₂, or a caret in a unit (m/s^1.75).
+JERK_OR_CARET = re.compile(r"ẍ|s\^1\.75")
+LINK = "?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42"
+SCREENS = [(390, 844, "en"), (390, 844, "ja"), (1024, 768, "ja"), (1280, 720, "en")]
+#: Where axe-core runs (it takes seconds a view): each view once per language and once on
+#: a phone and on a desktop screen (a pairwise cover of view × language × screen): the
+#: language changes every name and <html lang>, the screen the layout; colours and roles
+#: are the same in each combination.
+AXE_ON = {(390, "en"): {"paper", "design", "present"}, (390, "ja"): {"live", "equations"},
+          (1024, "ja"): {"paper", "design", "present"}, (1280, "en"): {"live", "equations"}}
+#: Each tab's graphs (presentation mode shows the live ones).
+TAB_GRAPHS = {
+    "live": GRAPHS,
+    "paper": tuple(ids.paper_graph(k) for k in ids.PAPER_KEYS),
+    "equations": (),
+    "design": tuple(ids.GRAPH_DESIGN[k] for k in ("locus", "frequency", "accel", "weighted")),
+    "present": GRAPHS,
+}
+
+# Every shown element outside the screen's width, or cut by an ancestor that hides its
+# overflow; a formula or a table may be wider, inside a box of its own that scrolls
+# sideways and is itself on the screen. A plot's SVG is the figure checks'.
+_CUT_OFF_JS = """
+(width) => {
+  const OWN_SCROLL = 'mjx-container, math, table';
+  const problems = [];
+  const name = (el) => el.tagName.toLowerCase() + (el.id ? '#' + el.id : '')
+    + (typeof el.className === 'string' && el.className
+       ? '.' + el.className.trim().split(/\\s+/).join('.') : '');
+  const shown = (el, r) => {
+    if (r.width < 2 || r.height < 2) return false;      // none, or visually hidden text
+    const st = getComputedStyle(el);
+    return st.visibility !== 'hidden' && st.display !== 'none';
+  };
+  for (const el of document.body.querySelectorAll('*')) {
+    // a plot's SVG, its toolbar, MathJax's MathML for screen readers (hidden on purpose)
+    if (el.closest('svg, .modebar-container, mjx-assistive-mml')) continue;
+    const r = el.getBoundingClientRect();
+    if (!shown(el, r)) continue;
+    let clip = null;
+    for (let a = el.parentElement; a && a !== document.body; a = a.parentElement) {
+      if (getComputedStyle(a).overflowX !== 'visible') { clip = a; break; }
+    }
+    if (clip) {
+      const c = clip.getBoundingClientRect();
+      const scrolls = /auto|scroll/.test(getComputedStyle(clip).overflowX);
+      if (scrolls && el.closest(OWN_SCROLL) && clip.contains(el.closest(OWN_SCROLL))
+          && c.left >= -0.5 && c.right <= width + 0.5) continue;   // a wide formula/table
+      // a line cut short with an ellipsis says so
+      if (!scrolls && getComputedStyle(clip).textOverflow === 'ellipsis'
+          && c.left >= -0.5 && c.right <= width + 0.5) continue;
+      if (!scrolls && (r.left < c.left - 1 || r.right > c.right + 1)) {
+        problems.push(`${name(el)} [${r.left.toFixed(0)}, ${r.right.toFixed(0)}] is cut by `
+                      + `${name(clip)} [${c.left.toFixed(0)}, ${c.right.toFixed(0)}]`);
+        continue;
+      }
+    }
+    if (r.left < -0.5 || r.right > width + 0.5)
+      problems.push(`${name(el)} [${r.left.toFixed(0)}, ${r.right.toFixed(0)}] leaves the `
+                    + `screen's width ${width}`);
+  }
+  return problems;
+}
+"""
+
+# Each shown radio button and checkbox beside its label's text, on one line.
+_CHOICES_JS = """
+() => Array.from(document.querySelectorAll('label input[type=radio], label input[type=checkbox]'))
+  .filter((i) => i.getBoundingClientRect().width > 0)
+  .map((i) => {
+    const r = i.getBoundingClientRect();
+    const range = document.createRange();
+    range.selectNodeContents(i.closest('label'));
+    const text = Array.from(range.getClientRects()).filter((t) => t.width > 0
+      && (t.right <= r.left + 1 || t.left >= r.right - 1));
+    const mid = (r.top + r.bottom) / 2;
+    const beside = text.some((t) => t.top <= mid && mid <= t.bottom);
+    return beside ? null : `${i.closest('label').innerText.trim()}: its button is not on the `
+      + `line of its label`;
+  }).filter((p) => p)
+"""
+
+
+# A tab's label written without spaces (a Japanese word) on one line: it may wrap between
+# words only.
+_TAB_LABELS_JS = """
+() => Array.from(document.querySelectorAll('[role=tab]')).map((tab) => {
+  const label = tab.innerText.trim();
+  if (/\\s/.test(label)) return null;
+  const range = document.createRange();
+  range.selectNodeContents(tab);
+  const tops = new Set(Array.from(range.getClientRects()).filter((r) => r.width > 0)
+    .map((r) => Math.round(r.top)));
+  return tops.size > 1 ? `the tab "${label}" wraps inside its word` : null;
+}).filter((p) => p)
+"""
+
+
+@contextlib.contextmanager
+def axe_screen(browser, width: int, height: int):
+    """A page of its own size (a touch screen on the phone), its CSP bypassed for axe."""
+    touch = width < 500
+    context = browser.new_context(viewport={"width": width, "height": height},
+                                  has_touch=touch, is_mobile=touch, bypass_csp=True)
+    context.set_default_timeout(TIMEOUT_MS)
+    context.add_init_script(_PENDING_JS)
+    try:
+        with recorded_page(context) as pg:
+            yield pg
+    finally:
+        context.close()
+
+
+def check_tab(pg, tab: str, width: int, axe: bool) -> tuple[list[str], list[str]]:
+    """What is wrong on the tab shown (with axe-core's findings if ``axe``), and its
+    visible text."""
+    problems = [*pg.evaluate(_CUT_OFF_JS, width), *pg.evaluate(_CHOICES_JS),
+                *pg.evaluate(_TAB_LABELS_JS)]
+    graphs = TAB_GRAPHS[tab]
+    if graphs:
+        found = pg.evaluate(_GEOMETRY_JS, list(graphs))
+        problems += [f"{g['id']}: {p}" for g in found for p in g["problems"]]
+        if tab == "design":
+            lo, hi = next(g for g in found if g["id"] == ids.GRAPH_DESIGN["frequency"]
+                          )["logRanges"]["yaxis2"]
+            if not 3 <= hi - lo <= MAX_SPECTRUM_DECADES:
+                problems.append(f"the pulse spectrum spans {hi - lo:.1f} decades")
+        if ids.GRAPH_LOCUS in graphs:
+            try:
+                check_locus_aspect(pg, tab)
+            except AssertionError as e:
+                problems.append(str(e))
+    if axe:
+        problems += [f"axe: {v['id']} ({v['impact']}): {v['help']} at {v['nodes']}"
+                     for v in axe_violations(pg)]
+    texts = visible_text(pg)
+    problems += [f"writes {t!r}" for t in texts if JERK_OR_CARET.search(t)]
+    return problems, texts
+
+
+@pytest.mark.parametrize(("width", "height", "lang"), SCREENS)
+def test_every_tab_fits_the_screen_reads_whole_and_meets_wcag_aa(
+        browser, live_server, width, height, lang):
+    problems, seen = [], []
+    with axe_screen(browser, width, height) as pg:
+        pg.goto(f"{live_server}/{LINK}&lang={lang}")
+        wait_for_view(pg, "live")
+        wait_for_drawn(pg, GRAPHS, min_x=10)
+        assert pg.evaluate("document.documentElement.lang") == lang
+        if pg.locator("#errata-list li").first.is_hidden():
+            pg.locator("#errata summary").click()           # the errata open too
+        for tab in ("live", "paper", "equations", "design", "present"):
+            if tab == "present":
+                show_view(pg, "live")
+                pg.locator("#" + ids.PRESENT_BUTTON).click()
+                pg.wait_for_function("(id) => document.getElementById(id)"
+                                     ".classList.contains('present')", arg=ids.PAGE)
+                wait_for_drawn(pg, GRAPHS, min_x=10)
+            elif tab != "live":
+                show_view(pg, tab)
+                wait_for_drawn(pg, TAB_GRAPHS[tab]) if TAB_GRAPHS[tab] else wait_for_idle(pg)
+            found, texts = check_tab(pg, tab, width, tab in AXE_ON[width, lang])
+            problems += [f"{tab}: {p}" for p in found]
+            seen += texts
+        assert_console_clean(pg)
+    assert not problems, f"{width}×{height} ({lang}):\n" + "\n".join(problems)
+    if lang == "en":      # the Design tab's units, as written
+        joined = " ".join(seen)
+        assert "|ẋ₂/f|" in joined and "m/s¹·⁷⁵" in joined
