@@ -24,6 +24,29 @@
       window.dash_clientside.set_props(box.id, {children: []});
     }
   });
+  // All parameters, opened over the plots, close with Esc (the focus back on the button
+  // that opened them) or a click outside them.
+  function closeControls() {
+    var panel = document.getElementById("controls");
+    if (!panel || !panel.classList.contains("expanded")) return false;
+    var set = window.dash_clientside && window.dash_clientside.set_props;
+    if (!set) return false;
+    set("controls", {className: "panel controls"});
+    set("more-controls", {"aria-expanded": "false"});
+    set("more-controls-bar", {"aria-expanded": "false"});
+    return true;
+  }
+  document.addEventListener("keydown", function (event) {
+    if (event.key !== "Escape" || !closeControls()) return;
+    var opener = ["more-controls-bar", "more-controls"].map(function (id) {
+      return document.getElementById(id);
+    }).filter(function (el) { return el && el.offsetParent !== null; })[0];
+    if (opener) opener.focus();
+  });
+  document.addEventListener("click", function (event) {
+    var panel = document.getElementById("controls");
+    if (panel && event.target instanceof Node && !panel.contains(event.target)) closeControls();
+  });
   window.suspdashLink = function (query) {
     if (typeof query !== "string") return;
     if (!written) {          // the first render completes the link it was opened with
@@ -78,10 +101,12 @@ window.dash_clientside = Object.assign({}, window.dash_clientside, {
         document.exitFullscreen().catch(function () {});
       }
     },
-    // Presentation mode: the other sliders open over the plots, and close again.
-    moreControls: function (nClicks, className) {
+    // All parameters (presentation mode's button, the phone's in the b/a bar): they open
+    // over the plots, and close again (also by Esc or a click outside, below).
+    moreControls: function (nClicks, barClicks, className) {
       var open = !(className || "").split(" ").includes("expanded");
-      return [open ? "panel controls expanded" : "panel controls", open ? "true" : "false"];
+      var expanded = open ? "true" : "false";
+      return [open ? "panel controls expanded" : "panel controls", expanded, expanded];
     }
   }
 });

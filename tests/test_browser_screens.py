@@ -20,11 +20,14 @@ from tests.browser import (
     _PENDING_JS,
     TIMEOUT_MS,
     assert_console_clean,
+    fingerprint,
     recorded_page,
     search,
     show_view,
+    slider_thumb,
     wait_for_first_render,
     wait_for_idle,
+    wait_for_plots_change,
     wait_for_search,
     wait_for_search_change,
     wait_for_view,
@@ -137,8 +140,46 @@ def test_on_a_phone_the_ba_slider_stays_on_screen_beside_each_plot(browser, live
             assert visible >= 0.5 * graph["h"], (g, graph, thumb)   # the plot is in view
         # and it works there: a key press moves b/a, the link follows
         pg.locator(f"#{ids.SLIDER_BA} [role=slider]").press("ArrowRight")
-        assert "ba=1.25893e5" in wait_for_search_change(pg, LINK)
+        moved = wait_for_search_change(pg, LINK)
+        assert "ba=1.25893e5" in moved
+        wait_for_idle(pg)
+        # every other parameter: in a sheet over the lower half, the plot in view above it
+        more, sheet = pg.locator("#" + ids.MORE_CONTROLS_BAR), pg.locator("#" + ids.CONTROLS)
+        zeta = slider_thumb(pg, ids.SLIDER_ZETA)
+        pg.evaluate("(id) => document.getElementById(id).scrollIntoView({block: 'start'})",
+                    ids.graph_box(ids.GRAPH_ACCEL))
+        more.tap()
+        expect(more).to_have_attribute("aria-expanded", "true")
+        expect(zeta).to_be_visible()
+        zeta.scroll_into_view_if_needed()
+        top, graph = box(pg, "#" + ids.CONTROLS)["y"], box(pg, "#" + ids.graph_box(ids.GRAPH_ACCEL))
+        thumb, bar = box(pg, f"#{ids.SLIDER_ZETA} [role=slider]"), box(pg, "#" + ids.BA_CONTROL)
+        assert top <= thumb["y"] and thumb["b"] <= bar["y"], (top, thumb, bar)
+        assert min(graph["b"], top) - max(graph["y"], 0) >= 300, (graph, top)
+        before = fingerprint(pg, (ids.GRAPH_ACCEL,))
+        zeta.press("ArrowRight")                       # ζ moves the plot in view
+        wait_for_search_change(pg, moved)
+        wait_for_plots_change(pg, before, (ids.GRAPH_ACCEL,))
+        expect(more).to_have_attribute("aria-expanded", "true")
+        pg.keyboard.press("Escape")                    # closed by Esc, the focus back
+        expect(more).to_have_attribute("aria-expanded", "false")
+        expect(more).to_be_focused()
+        assert "expanded" not in (sheet.get_attribute("class") or "")
+        more.tap()
+        expect(more).to_have_attribute("aria-expanded", "true")
+        pg.touchscreen.tap(195, 40)                    # closed by a tap on the plot above
+        expect(more).to_have_attribute("aria-expanded", "false")
         assert_console_clean(pg)
+        # a teacher's presentation link on the phone: the header two short lines, the
+        # locus on the first half of the screen
+        with recorded_page(pg.context) as shown:
+            shown.goto(f"{live_server}/{LINK}&present=1")
+            wait_for_first_render(shown)
+            wait_for_idle(shown)
+            header, locus = box(shown, ".header"), box(shown, "#" + ids.GRAPH_LOCUS)
+            assert header["h"] <= 90, header
+            assert locus["y"] < 844 / 2, locus
+            assert_console_clean(shown)
 
 
 def test_a_swipe_over_a_plot_scrolls_the_page_and_leaves_its_axes(browser, live_server):

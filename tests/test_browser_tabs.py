@@ -6,8 +6,8 @@ the presentation button) and checks on each
   box lies inside the screen's width, read element by element (a page whose overflow is
   hidden keeps its scroll width at the screen's while its panels are cut); only a formula
   or a table may be wider, in a box of its own that scrolls;
-- that a choice's button sits on the line of its label, and a tab's label wraps only
-  between words;
+- that a choice's button sits on the line of its label, a tab's label wraps only between
+  words, and a text box shows its whole text (b/a's box its longest slider value);
 - that every figure is readable (:data:`tests.test_browser_figures._GEOMETRY_JS`: title,
   legend, axis titles inside the graph and apart; the locus at equal scales);
 - that axe-core finds no WCAG 2.1 AA violation, on a pairwise cover (:data:`AXE_ON`; axe
@@ -47,7 +47,8 @@ pytestmark = [pytest.mark.browser]
 
 #: Jerk's ẍ written for the acceleration ẋ₂, or a caret in a unit (m/s^1.75).
 JERK_OR_CARET = re.compile(r"ẍ|s\^1\.75")
-LINK = "?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42"
+#: b/a at a slider position whose box text is as long as any (9 characters)
+LINK = "?zeta=0.3&m=300&fn=1&ba=5.01187e6&fin=2&Z=29.42"
 SCREENS = [(390, 844, "en"), (390, 844, "ja"), (1024, 768, "ja"), (1280, 720, "en")]
 #: Where axe-core runs (it takes seconds a view): each view once per language and once on
 #: a phone and on a desktop screen (a pairwise cover of view × language × screen): the
@@ -90,6 +91,7 @@ _CUT_OFF_JS = """
     }
     if (clip) {
       const c = clip.getBoundingClientRect();
+      if (c.width < 2 || c.height < 2) continue;      // text for screen readers only
       const scrolls = /auto|scroll/.test(getComputedStyle(clip).overflowX);
       if (scrolls && el.closest(OWN_SCROLL) && clip.contains(el.closest(OWN_SCROLL))
           && c.left >= -0.5 && c.right <= width + 0.5) continue;   // a wide formula/table
@@ -128,11 +130,20 @@ _CHOICES_JS = """
 """
 
 
+# Each shown text box wide enough for its whole text.
+_BOXES_JS = """
+() => Array.from(document.querySelectorAll('input[type=text]'))
+  .filter((i) => i.getBoundingClientRect().width > 0 && i.scrollWidth > i.clientWidth + 1)
+  .map((i) => `the box #${i.id} (${i.clientWidth} px) cuts its text "${i.value}" `
+              + `(${i.scrollWidth} px)`)
+"""
+
 # A tab's label written without spaces (a Japanese word) on one line: it may wrap between
 # words only.
 _TAB_LABELS_JS = """
 () => Array.from(document.querySelectorAll('[role=tab]')).map((tab) => {
   const label = tab.innerText.trim();
+  if (tab.scrollWidth > tab.clientWidth + 1) return `the tab "${label}" is wider than its tab`;
   if (/\\s/.test(label)) return null;
   const range = document.createRange();
   range.selectNodeContents(tab);
@@ -162,7 +173,7 @@ def check_tab(pg, tab: str, width: int, axe: bool) -> tuple[list[str], list[str]
     """What is wrong on the tab shown (with axe-core's findings if ``axe``), and its
     visible text."""
     problems = [*pg.evaluate(_CUT_OFF_JS, width), *pg.evaluate(_CHOICES_JS),
-                *pg.evaluate(_TAB_LABELS_JS)]
+                *pg.evaluate(_TAB_LABELS_JS), *pg.evaluate(_BOXES_JS)]
     graphs = TAB_GRAPHS[tab]
     if graphs:
         found = pg.evaluate(_GEOMETRY_JS, list(graphs))

@@ -1,13 +1,15 @@
 """Touch drags of the b/a slider on a phone (390×844, Chromium's touch events by CDP).
 
-When the finger lifts, the slider's thumb (its aria value), its tooltip, the b/a box and
-label, the link and every plot show one b/a, the core's: on the b/a family's path
+When the finger lifts, the slider's thumb (its aria value), the b/a box and label, the
+link and every plot show one b/a, the core's, and the thumb's tooltip is gone (it would
+cover ▶ Play): on the b/a family's path
 (drawn in the browser) and on the server's (ζ = 0, where no family is sent).
 """
 
 from __future__ import annotations
 
 import pytest
+from playwright.sync_api import expect
 
 from suspdash.ui import ids
 from suspdash.ui.format import fmt
@@ -35,6 +37,14 @@ _AGREE_JS = """
   const q = new URLSearchParams(location.search).get('ba');
   return !!t && !!q && Math.abs(Math.log10(+q) - +t.getAttribute('aria-valuenow')) < 1e-5;
 }
+"""
+
+
+# What a tap at the middle of the element lands on is the element.
+_TAPPED_JS = """
+(id) => { const r = document.getElementById(id).getBoundingClientRect();
+  const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+  return !!hit && !!hit.closest('#' + id); }
 """
 
 
@@ -80,8 +90,10 @@ def test_a_touch_drag_ends_with_everything_on_one_ba(browser, live_server, link,
             assert parse_query(f"?ba={box}")[0]["ba"] == params["ba"], (drag, box)
             label = page.locator("#" + ids.BA_VALUE).inner_text()
             assert fmt(params["ba"]) in label, (drag, label)
+            # the finger lifted, the tooltip is gone: nothing covers ▶ Play below the thumb
             tooltip = page.locator("#" + ids.SLIDER_BA + " .dash-slider-tooltip")
-            if tooltip.count() and tooltip.first.is_visible():
-                assert tooltip.first.inner_text().startswith(fmt(params["ba"])), drag
+            expect(tooltip).to_be_hidden()
+            assert tooltip.first.text_content().startswith(fmt(params["ba"])), drag
+            assert page.evaluate(_TAPPED_JS, ids.SWEEP_BUTTON), drag
             check_all(page, params)
         assert_console_clean(page)

@@ -424,8 +424,9 @@ def _register_clientside(app) -> None:
     app.clientside_callback(
         ClientsideFunction("suspdash", "moreControls"),
         Output(ids.CONTROLS, "className"), Output(ids.MORE_CONTROLS, "aria-expanded"),
-        Input(ids.MORE_CONTROLS, "n_clicks"), State(ids.CONTROLS, "className"),
-        prevent_initial_call=True)
+        Output(ids.MORE_CONTROLS_BAR, "aria-expanded"),
+        Input(ids.MORE_CONTROLS, "n_clicks"), Input(ids.MORE_CONTROLS_BAR, "n_clicks"),
+        State(ids.CONTROLS, "className"), prevent_initial_call=True)
 
 
 def register(app) -> None:

@@ -55,7 +55,7 @@ _LIVE: dict[str, tuple[str, str]] = {
                       "大きな文字で b/a スライダと三つのグラフを一画面に、全画面で表示します。"
                       "リンクにも残ります"),
     "more_controls": ("All parameters", "すべてのパラメータ"),
-    "to_controls": ("All parameters ↓", "すべてのパラメータ ↓"),
+    "more_controls_bar": ("All parameters", "すべてのパラメータ"),   # the phone's b/a bar
     "parameters": ("Parameters", "パラメータ"),
     "presets": ("Presets: the paper's Table 4-1", "プリセット: 論文の表 4-1"),
     "defaults": ("Defaults", "初期値"),

@@ -78,6 +78,7 @@ GRAPH_DESIGN = {"locus": "graph-design-locus", "accel": "graph-design-accel",
 PAGE = "page"
 PRESENT_BUTTON = "present-button"
 MORE_CONTROLS = "more-controls"      # presentation mode: the other sliders, one tap away
+MORE_CONTROLS_BAR = "more-controls-bar"   # the same from the phone's b/a bar
 CONTROLS = "controls"
 BA_CONTROL = "control-ba"
 

@@ -106,7 +106,10 @@ def _slider(name: str, sid: str, lo: float, hi: float, step: float, marks: dict)
             number_box(box, format_number(d[name])),
         ]),
         *([_sweep_controls(),
-           html.A(text("to_controls"), href="#" + ids.CONTROLS, className="to-controls")]
+           # the phone's: every parameter in a sheet over the lower half, a plot above
+           html.Button(text("more_controls_bar"), id=ids.MORE_CONTROLS_BAR, n_clicks=0,
+                       className="more-controls-bar",
+                       **{"aria-expanded": "false", "aria-controls": ids.CONTROLS})]
           if is_ba else []),
     ])
 
