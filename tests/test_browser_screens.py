@@ -103,6 +103,16 @@ def test_presentation_mode_puts_the_slider_and_the_plots_on_one_screen(
         expect(more).to_have_attribute("aria-expanded", "true")
         more.click()
         expect(zeta).to_be_hidden()
+        more.click()                                   # and by Esc, the focus back
+        expect(zeta).to_be_visible()
+        pg.keyboard.press("Escape")
+        expect(zeta).to_be_hidden()
+        expect(more).to_be_focused()
+        more.click()                                   # and by a click outside them
+        expect(zeta).to_be_visible()
+        pg.locator("#" + ids.GRAPH_ACCEL).click(position={"x": 20, "y": 20})
+        expect(zeta).to_be_hidden()
+        expect(more).to_have_attribute("aria-expanded", "false")
         assert_console_clean(pg)
 
 
