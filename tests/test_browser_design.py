@@ -115,11 +115,12 @@ def test_the_frequency_plot_marks_f_in_and_shows_wk_on_request(page, live_server
     x0 = page.evaluate("() => document.querySelector('#graph-design-frequency .js-plotly-plot')"
                        "._fullLayout.shapes[0].x0")
     assert x0 == P["f_in"]
-    # a bad requirement is named, the default used
+    # a bad requirement is named, the last accepted kept and read back into its box
     page.locator("#input-ts").fill("0")
     page.locator("#input-ts").press("Enter")
-    expect(page.locator("#design-message")).to_contain_text("T_s = ")
-    expect(page.locator("#design-message")).to_contain_text("0.05 to 60 s")
+    expect(page.locator("#design-message")).to_contain_text("T_s = '0'")
+    expect(page.locator("#design-message")).to_contain_text("0.05 to 60 s; keeping 1.5 s")
+    expect(page.locator("#input-ts")).to_have_value("1.5")
     assert_console_clean(page)
 
 

@@ -18,6 +18,7 @@ from suspdash.ui import i18n, ids
 from suspdash.ui.callbacks import DESIGN_GRAPHS, design_outputs
 from suspdash.ui.design import BAND_KEYS
 from suspdash.ui.figures import SWEEP_BA
+from suspdash.ui.format import fmt
 from suspdash.ui.results import DESIGN_SAMPLES as SAMPLES
 from suspdash.ui.results import FREQS
 from suspdash.ui.serving import Settings
@@ -93,7 +94,6 @@ def test_the_waveforms_and_the_weighted_ones_are_the_cores():
     cm = sd.comfort_metrics(grid, chosen.acceleration)
     np.testing.assert_array_equal(decode(figs["weighted"]["data"][-1]["y"]), f32(cm.weighted))
     text = str(readouts)
-    from suspdash.ui.format import fmt
     for value in (cm.a_w, cm.vdv, cm.mtvv, cm.crest_factor):
         assert fmt(value) in text
     assert i18n.tr("en", BAND_KEYS[cm.bands[0]]) in text
@@ -120,14 +120,16 @@ def test_the_frequency_response_is_the_cores(wk):
 
 @pytest.mark.parametrize(("field", "value"), [("sigma", -1.0), ("sigma", "x"), ("zeta_min", 2),
                                               ("t_s", 0.0), ("t_s", math.nan), ("t_s", None)])
-def test_a_bad_design_input_is_named_and_replaced_by_its_default(field, value):
-    kw = {"form": "stroke", "sigma": 1.0, "zeta_min": 0.5, "t_s": 1.5}
+def test_a_bad_design_input_is_named_and_the_links_setting_kept(field, value):
+    kw = {"form": "stroke", "sigma": 2.0, "zeta_min": 0.6, "t_s": 3.0}
     kw[field] = value
-    figs, _, message, disabled = run(**kw)
+    figs, _, message, disabled, url, _ = run(
+        **kw, search=QUERY + "&cost=stroke&sigma=2&zmin=0.6&ts=3", full=True)
     text = str(message)
-    label = {"sigma": "σ", "zeta_min": "ζ_min", "t_s": "T_s"}[field]
-    assert f"{label} = " in text and "rejected" in text and "default" in text
-    assert disabled is False
+    label, kept = {"sigma": ("σ", "2"), "zeta_min": ("ζ_min", "0.6"),
+                   "t_s": ("T_s", "3 s")}[field]
+    assert f"{label} = " in text and "rejected" in text and f"; keeping {kept}" in text, text
+    assert disabled is False and url is no_update
     assert all(figs[k]["data"] for k in DESIGN_GRAPHS)
 
 
@@ -235,3 +237,62 @@ def test_the_tab_is_drawn_once_per_change(client):
     calls = page.set(ids.DESIGN_FORM, value="paper")
     assert [c.status for c in design_calls(calls)] == [200]
     assert page[f"{ids.SLIDER_STROKE}.disabled"] is True
+
+
+# -- a rejected setting in the page -----------------------------------------------------------
+
+ACCEPTED = QUERY + "&view=design&cost=stroke&sigma=2&zmin=0.6&ts=3"
+DESIGN_MESSAGE = f"{ids.DESIGN_MESSAGE}.children"
+
+
+def message_lines(message) -> list[str]:
+    if not message:
+        return []
+    _head, ul, _close = message
+    return [li["props"]["children"] for li in ul["props"]["children"]]
+
+
+def requirements(figure) -> tuple[float, float]:
+    """(ζ_min, T_s) as the locus draws them: the wedge's ray at cos θ = ζ_min and the
+    settling line at Re λ = −4.6/T_s."""
+    shapes = figure["layout"]["shapes"]
+    rect = next(s for s in shapes if s["type"] == "rect")
+    ray = next(s for s in shapes if s["type"] == "line" and s["y1"] > 0 and s["x0"] == 0)
+    return -ray["x1"] / math.hypot(ray["x1"], ray["y1"]), -4.6 / rect["x0"]
+
+
+@pytest.mark.parametrize(("box", "typed", "line"), [
+    (ids.INPUT_ZETA_MIN, "abc",
+     "ζ_min = 'abc' rejected: allowed 0 to 1 (dimensionless); keeping 0.6"),
+    (ids.INPUT_ZETA_MIN, "1.5",
+     "ζ_min = '1.5' rejected: allowed 0 to 1 (dimensionless); keeping 0.6"),
+    (ids.INPUT_TS, "abc", "T_s = 'abc' rejected: allowed 0.05 to 60 s; keeping 3 s"),
+    (ids.INPUT_TS, "0", "T_s = '0' rejected: allowed 0.05 to 60 s; keeping 3 s"),
+    (ids.INPUT_STROKE, "9", "σ = '9' rejected: allowed 0 to 4 (dimensionless); keeping 2"),
+])
+def test_a_rejected_design_box_keeps_the_last_accepted_value(client, box, typed, line):
+    """As a main parameter box does: the message quotes what was typed and names the
+    parameter, its range and unit and the value kept; the plots, the readouts and the
+    link keep the last accepted settings, and the box reads them back."""
+    page = DashPage(client, ACCEPTED)
+    shown = page[DESIGN_FIGURE]
+    page.set(box, value=typed)
+    assert message_lines(page[DESIGN_MESSAGE]) == [line]
+    assert page[f"{box}.value"] == {ids.INPUT_ZETA_MIN: "0.6", ids.INPUT_TS: "3",
+                                    ids.INPUT_STROKE: "2"}[box]
+    assert page[f"{ids.SLIDER_STROKE}.value"] == 2.0
+    assert page[f"{ids.LINK}.data"] == ACCEPTED
+    locus = page[DESIGN_FIGURE]
+    assert requirements(locus) == pytest.approx((0.6, 3.0))
+    chosen = sd.lq_regulate(S, SWEEP_BA, form="stroke", stroke=2.0)       # σ = 2 kept
+    blue = [t for t in locus["data"] if t.get("line", {}).get("color") == "#0072B2"]
+    for i, branch in enumerate(blue):
+        np.testing.assert_array_equal(decode(branch["x"]), f32(chosen.poles[:, i].real))
+    assert locus == shown
+    now = sd.lq_regulate(S, P["ba"], form="stroke", stroke=2.0)
+    assert f"'{fmt(float(now.k1))}'" in str(page[f"{ids.DESIGN_READOUTS}.children"])
+    # the next change of another setting still computes with the kept ones
+    page.set(ids.CHECK_WK, value=[])
+    assert page[f"{ids.LINK}.data"] == ACCEPTED + "&wk=0"
+    assert requirements(page[DESIGN_FIGURE]) == pytest.approx((0.6, 3.0))
+    assert message_lines(page[DESIGN_MESSAGE]) == []

@@ -251,11 +251,12 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
     from_link = trigger in (None, ids.DESIGN_STORE)
     if from_link:
         design, messages = parse_design(search, lang)
-    else:
+    else:     # a rejected value keeps the link's, the last accepted
         typed_sigma = trigger == ids.INPUT_STROKE
         design, messages = check_design(
             {"form": form, "sigma": sigma_box if typed_sigma else sigma, "zeta_min": zeta_min,
-             "t_s": t_s, "wk": isinstance(wk, list) and "on" in wk}, lang)
+             "t_s": t_s, "wk": isinstance(wk, list) and "on" in wk}, lang,
+            parse_design(search)[0])
     bundle = Bundle.of(params, DesignSettings.of(design))
     view = design_view(bundle, lang)
     url_out = no_update
@@ -268,9 +269,11 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
                 **{k: format_number(design[src]) for k, src in
                    (("sigma_box", "sigma"), ("zeta_min", "zeta_min"), ("t_s", "t_s"))},
                 "wk": ["on"] if design["wk"] else []}
-    if not from_link:     # keep what the user typed (a rejected value stays visible)
-        moved = {ids.SLIDER_STROKE: ("sigma_box",),
-                 ids.INPUT_STROKE: ("sigma", "sigma_box")}.get(trigger, ())
+    if not from_link:
+        # the control used and what follows it: a box reads back the value taken (the
+        # one kept, when its text was rejected: the message quotes the text)
+        moved = {ids.SLIDER_STROKE: ("sigma_box",), ids.INPUT_STROKE: ("sigma", "sigma_box"),
+                 ids.INPUT_ZETA_MIN: ("zeta_min",), ids.INPUT_TS: ("t_s",)}.get(trigger, ())
         controls = {k: v if k in moved else no_update for k, v in controls.items()}
     return {"figures": {k: getattr(view, k) for k in DESIGN_GRAPHS},
             "alt": design_alts(bundle.design, lang),

@@ -227,22 +227,28 @@ def design_fields(design: dict) -> list[tuple[str, str]]:
     return out
 
 
-def check_design(raw: dict, lang: str = "en") -> tuple[dict, list[str]]:
-    """The Design settings with every unusable value replaced by its default, and a
-    message (in ``lang``) naming each: ``raw`` holds form, sigma, zeta_min, t_s, wk."""
-    out, messages = dict(DESIGN_DEFAULTS), []
+def check_design(raw: dict, lang: str = "en", kept: dict | None = None) -> tuple[dict, list[str]]:
+    """The Design settings with every unusable value replaced, and a message (in ``lang``)
+    naming each: ``raw`` holds form, sigma, zeta_min, t_s, wk.
+
+    A rejected value keeps its setting in ``kept`` (the last accepted settings: a control's
+    value rejected leaves the state as it was), or without one takes its default (a link).
+    """
+    base = dict(DESIGN_DEFAULTS if kept is None else kept)
+    out, messages = dict(base), []
     form = raw.get("form", DESIGN_FORMS[0])
     if form in DESIGN_FORMS:
         out["form"] = form
     else:
         shown = repr(form) if not isinstance(form, str) else f"'{form[:MAX_VALUE_CHARS]}'"
         messages.append(tr(lang, "msg_choice", key="cost", shown=shown,
-                           allowed=", ".join(DESIGN_FORMS), fallback=DESIGN_FORMS[0]))
+                           allowed=", ".join(DESIGN_FORMS), fallback=base["form"]))
     for p in DESIGN_PARAMS:
         x, msg = _checked(p, raw.get(p.name, p.default), lang)
         if msg:
-            fallback = f"{fmt(p.default)} {p.unit}".rstrip()
-            messages.append(msg + tr(lang, "msg_default", fallback=fallback))
+            value = f"{fmt(base[p.name])} {p.unit}".rstrip()
+            messages.append(msg + (tr(lang, "msg_default", fallback=value) if kept is None
+                                   else tr(lang, "msg_keep", value=value)))
         else:
             out[p.name] = x
     wk = raw.get("wk", True)
@@ -252,7 +258,7 @@ def check_design(raw: dict, lang: str = "en") -> tuple[dict, list[str]]:
         out["wk"] = wk == "1"
     else:
         messages.append(tr(lang, "msg_choice", key="wk", shown=repr(wk)[:MAX_VALUE_CHARS],
-                           allowed="0, 1", fallback="1"))
+                           allowed="0, 1", fallback="1" if base["wk"] else "0"))
     return out, messages
 
 
