@@ -18,6 +18,7 @@ from tests.browser import (
     assert_close,
     assert_console_clean,
     fingerprint,
+    show_view,
     traces,
     wait_for_drawn,
     wait_for_idle,
@@ -147,4 +148,37 @@ def test_the_design_settings_live_in_the_link(page, live_server):
     wait_for_idle(page)
     assert_close(blue(page, "graph-design-locus")[0].x, chosen.poles[:, 0].real,
                  "Re λ after Back", RTOL)
+    assert_console_clean(page)
+
+
+def apart(a: dict, b: dict) -> bool:
+    """Whether two bounding boxes share no pixel."""
+    return a["y"] + a["height"] <= b["y"] or b["y"] + b["height"] <= a["y"] or \
+        a["x"] + a["width"] <= b["x"] or b["x"] + b["width"] <= a["x"]
+
+
+def test_a_design_message_and_a_main_message_are_both_shown(page, live_server):
+    """A rejected parameter and a rejected Design setting at once: both messages on
+    screen, one below the other, neither covering the other."""
+    page.goto(live_server + "/" + LINK.replace("fn=1.3", "fn=abc"))
+    drawn(page)
+    wait_for_idle(page)
+    main, design = page.locator("#message"), page.locator("#design-message")
+    expect(main).to_contain_text("f_n = 'abc' rejected")
+    page.locator("#input-zeta-min").fill("abc")
+    page.locator("#input-zeta-min").press("Enter")
+    expect(design).to_contain_text("ζ_min = 'abc' rejected")
+    expect(main).to_contain_text("f_n = 'abc' rejected")
+    boxes = [main.bounding_box(), design.bounding_box()]
+    assert all(b and b["width"] > 0 and b["height"] > 0 for b in boxes), boxes
+    assert apart(*boxes), boxes
+    view = page.viewport_size
+    assert all(b["y"] >= 0 and b["y"] + b["height"] <= view["height"] for b in boxes), boxes
+    # closing one leaves the other
+    main.locator(".message-close").click()
+    expect(main).to_have_text("")
+    expect(design).to_contain_text("ζ_min = 'abc' rejected")
+    # the Design tab's message goes with its tab
+    show_view(page, "live")
+    expect(design).to_be_hidden()
     assert_console_clean(page)

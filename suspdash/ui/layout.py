@@ -244,7 +244,6 @@ def _design_tab() -> list:
             number_box(ids.INPUT_TS, format_number(d["t_s"]))]),
         dcc.Checklist(id=ids.CHECK_WK, options=wk_options("en"),
                       value=["on"] if d["wk"] else [], className="toggle"),
-        html.Div(id=ids.DESIGN_MESSAGE, className="message", role="alert"),
     ])
     return [html.Div(className="plots design", children=[
         controls,
@@ -281,6 +280,15 @@ def _errata() -> html.Details:
         html.P(text("errata_intro")),
         dcc.Store(id=ids.ERRATA_STORE, data=errata_items("en")),
         html.Ul(id=ids.ERRATA_LIST, className="errata-list"),
+    ])
+
+
+def _messages() -> html.Div:
+    """The one place for messages: the main one (the parameters and the link) and the
+    Design tab's, one below the other (assets/style.css), neither covering the other."""
+    return html.Div(className="messages", children=[
+        html.Div(id=ids.MESSAGE, className="message", role="alert", **{"aria-live": "polite"}),
+        html.Div(id=ids.DESIGN_MESSAGE, className="message", role="alert"),
     ])
 
 
@@ -323,7 +331,7 @@ def build_layout() -> html.Div:
                                         for code, name in LANG_NAMES.items()]),
             ]),
         ]),
-        html.Div(id=ids.MESSAGE, className="message", role="alert", **{"aria-live": "polite"}),
+        _messages(),
         class_panel(),
         html.Main(className="layout", children=[_controls(), html.Div(className="views",
                                                                       children=[tabs])]),
