@@ -173,6 +173,19 @@ def test_first_render_of_a_complete_link_keeps_it(client):
         {"zeta": "0.5", "m": "400", "f_n": "1.5", "ba": "1e6", "f_in": "3"}
 
 
+@pytest.mark.parametrize("view", ["live", "design"])
+def test_a_links_rejected_design_setting_is_named_with_its_parameters(client, view):
+    """The link is read once, as it is opened: a Design setting it holds that is not
+    allowed is named with the parameters that are not (on any tab), and dropped."""
+    link = DEFAULT_QUERY.replace("fn=1", "fn=abc") + f"&view={view}&zmin=abc&ts=3"
+    page = open_page(client, link)
+    lines = message_lines(page[MESSAGE]) + message_lines(page[f"{ids.DESIGN_MESSAGE}.children"])
+    assert [line.split(" = ")[0] for line in lines] == ["f_n", "ζ_min"], lines
+    assert lines[1] == "ζ_min = 'abc' rejected: allowed 0 to 1 (dimensionless); " \
+        "using the default 0.5"
+    assert page[LINK] == DEFAULT_QUERY + ("&view=design" if view == "design" else "") + "&ts=3"
+
+
 def test_opening_the_default_link_moves_no_control(client):
     """The default link leaves the controls where the layout put them: one request, and
     no control set (no second update follows)."""

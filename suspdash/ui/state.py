@@ -296,6 +296,9 @@ def _from_link(trigger: Trigger, page: Page, search: Search) -> Step:
     choices, _ = parse_choices(search)
     params, messages = parse_query(search, choices["lang"])
     messages += parse_choices(search, choices["lang"])[1]
+    # the Design settings too: the link written back drops what they reject, so the
+    # Design tab never reads it
+    messages += parse_design(search, choices["lang"])[1]
     page = replace(page, link=search)      # the Design settings come from this link
     return Step(trigger, page, params, choices["lang"], choices["view"],
                 choices["present"] == "1", tuple(messages), set_controls=True,
