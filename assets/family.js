@@ -55,6 +55,7 @@
     set("ba-value", {children: family.label[k]});
     set("input-ba", {value: family.box[k]});
     if (store.msg) set("message", {children: []});
+    if (store.notice) set("notice", {children: []});      // a preset's: until the next step
     if (!drag && typeof link === "string") {    // a drag writes the link on release
       set("link-store", {data: link.replace(/([?&]ba=)[^&]*/,
                                             "$1" + encodeURIComponent(family.box[k]))});
@@ -64,7 +65,7 @@
     }
     var params = Object.assign({}, store.params, {ba: family.ba[k]});
     set("view-store", {data: Object.assign({}, store, {
-      params: params, x: x, grid: "family", msg: false, dragged: drag})});
+      params: params, x: x, grid: "family", msg: false, notice: false, dragged: drag})});
   }
 
   // A family is asked for once the state asking for it has stayed this long [ms].

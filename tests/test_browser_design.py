@@ -157,28 +157,52 @@ def apart(a: dict, b: dict) -> bool:
         a["x"] + a["width"] <= b["x"] or b["x"] + b["width"] <= a["x"]
 
 
-def test_a_design_message_and_a_main_message_are_both_shown(page, live_server):
+def test_the_messages_and_a_presets_notice_stack_none_covering_another(page, live_server):
     """A rejected parameter and a rejected Design setting at once: both messages on
-    screen, one below the other, neither covering the other."""
+    screen, one below the other. A preset's notice (no error: announced politely, in
+    other colours) with a Design message: the same; each closes on its own."""
     page.goto(live_server + "/" + LINK.replace("fn=1.3", "fn=abc"))
     drawn(page)
     wait_for_idle(page)
     main, design = page.locator("#message"), page.locator("#design-message")
+    notice = page.locator("#notice")
     expect(main).to_contain_text("f_n = 'abc' rejected")
     page.locator("#input-zeta-min").fill("abc")
     page.locator("#input-zeta-min").press("Enter")
     expect(design).to_contain_text("ζ_min = 'abc' rejected")
     expect(main).to_contain_text("f_n = 'abc' rejected")
-    boxes = [main.bounding_box(), design.bounding_box()]
-    assert all(b and b["width"] > 0 and b["height"] > 0 for b in boxes), boxes
-    assert apart(*boxes), boxes
-    view = page.viewport_size
-    assert all(b["y"] >= 0 and b["y"] + b["height"] <= view["height"] for b in boxes), boxes
-    # closing one leaves the other
-    main.locator(".message-close").click()
+    assert_apart_on_screen(page, main, design)
+    # a preset: its notice says what else it set; then a Design message below it
+    before = fingerprint(page, GRAPHS)
+    page.get_by_role("button", name="Fig. 4-5", exact=True).click()
+    expect(notice).to_contain_text("Fig. 4-5 also set ζ = 0.3 (was 0.45), m = 300 kg (was "
+                                   "420 kg)")
+    assert notice.get_attribute("role") == "status"            # announced, politely
+    assert notice.get_attribute("aria-live") == "polite"
     expect(main).to_have_text("")
-    expect(design).to_contain_text("ζ_min = 'abc' rejected")
+    wait_for_plots_change(page, before, graphs=GRAPHS)     # the Design tab redrawn
+    wait_for_idle(page)
+    page.locator("#input-ts").fill("-1")
+    page.locator("#input-ts").press("Enter")
+    expect(design).to_contain_text("T_s = '-1' rejected")
+    expect(notice).to_contain_text("m = 300 kg (was 420 kg)")
+    assert_apart_on_screen(page, notice, design)
+    colour = "(e) => getComputedStyle(e).borderTopColor"
+    assert notice.evaluate(colour) != design.evaluate(colour)
+    # closing one leaves the other
+    notice.locator(".message-close").click()
+    expect(notice).to_be_hidden()
+    expect(design).to_contain_text("T_s = '-1' rejected")
     # the Design tab's message goes with its tab
     show_view(page, "live")
     expect(design).to_be_hidden()
     assert_console_clean(page)
+
+
+def assert_apart_on_screen(pg, *shown) -> None:
+    """Each of ``shown`` on screen, in full, and no two sharing a pixel."""
+    boxes = [s.bounding_box() for s in shown]
+    assert all(b and b["width"] > 0 and b["height"] > 0 for b in boxes), boxes
+    view = pg.viewport_size
+    assert all(b["y"] >= 0 and b["y"] + b["height"] <= view["height"] for b in boxes), boxes
+    assert all(apart(a, b) for i, a in enumerate(boxes) for b in boxes[i + 1:]), boxes

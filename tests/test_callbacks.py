@@ -16,6 +16,7 @@ import copy
 import itertools
 import json
 import math
+import re
 
 import numpy as np
 import plotly.graph_objects as go
@@ -205,7 +206,8 @@ def test_store_keys(client):
     key = [300.0, 1.0, 0.3, 2.0, 29.42, "en", False]    # the b/a family's
     assert store == {"curves": [300.0, 1.0, 0.3], "grid": [300.0, 1.0, 0.3, 2.0, 29.42, 4],
                      "lang": "en", "params": defaults(), "present": False, "msg": False,
-                     "x": 5.0, "fkey": key, "family": key, "dragged": False}
+                     "x": 5.0, "fkey": key, "family": key, "dragged": False,
+                     "notice": False}
 
 
 def test_a_step_resends_only_what_it_changed(client):
@@ -328,7 +330,8 @@ def test_back_sets_the_controls_and_the_link_store(client):
     assert out[STORE] == {"curves": [1200.0, 2.5, 0.7],
                           "grid": [1200.0, 2.5, 0.7, 4.0, -5.0, step],
                           "lang": "en", "params": p, "present": False, "msg": False,
-                          "x": 8.0, "fkey": key, "family": key, "dragged": False}
+                          "x": 8.0, "fkey": key, "family": key, "dragged": False,
+                          "notice": False}
 
 
 def test_back_to_a_link_with_the_regulator_off_unticks_the_toggle(client):
@@ -415,6 +418,61 @@ def test_fig_4_5_plots_the_passive_response_twice(client):
     np.testing.assert_allclose(decode(accel[("data", 1, "y")]), passive.acceleration,
                                rtol=1e-6, atol=1e-6 * np.max(np.abs(passive.acceleration)))
     assert current_points(locus[("layout", "shapes")]) == []   # no current-b/a marker
+
+
+NOTICE = f"{ids.NOTICE}.children"
+
+
+def words(component) -> str:
+    """The text a component as sent (JSON) shows, but its buttons' (a close button)."""
+    if isinstance(component, str):
+        return component
+    if isinstance(component, list):
+        return "".join(words(c) for c in component)
+    if isinstance(component, dict) and component.get("type") != "Button":
+        return words(component.get("props", {}).get("children"))
+    return ""
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_a_figure_preset_says_what_else_of_table_4_1_it_set(client, lang):
+    """A paper-figure preset sets Table 4-1's m, f_n, ζ and Z with its b/a and f_in, and
+    says which of those it changed: the parameter, the unit, the old and the new value,
+    in the language shown, as a notice (no error). The next step takes it away."""
+    page = open_page(client, DEFAULT_QUERY + ("&lang=ja" if lang == "ja" else ""))
+    page.set(ids.BOXES["m"], value="250")
+    assert page[STORE]["params"]["m"] == 250.0 and words(page[NOTICE]) == ""
+    page.click(preset("Fig. 4-5"))
+    assert page[STORE]["params"] == PRESETS["Fig. 4-5"]
+    said = words(page[NOTICE])
+    if lang == "en":
+        assert said == "Fig. 4-5 also set m = 300 kg (was 250 kg)."
+    else:
+        assert "図 4-5" in said and "m = 300 kg" in said and "250 kg" in said, said
+        assert not english_words(said), said
+    assert message_lines(page[MESSAGE]) == []
+    page.set(ids.SLIDER_ZETA, value=0.4)
+    assert words(page[NOTICE]) == ""
+
+
+def english_words(text: str) -> set[str]:
+    return set(re.findall(r"[A-Za-z]{3,}", text)) - {"Fig"}
+
+
+def test_a_preset_names_each_parameter_it_changed_and_nothing_else(client):
+    page = open_page(client, "?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10")
+    page.click(preset("Fig. 4-6"))
+    assert words(page[NOTICE]) == ("Fig. 4-6 also set ζ = 0.3 (was 0.5), m = 300 kg (was "
+                                   "400 kg), f_n = 1 Hz (was 1.5 Hz), Z = 29.42 N (was 10 N).")
+    # what a figure varies (b/a, f_in) is its own: pressed with the rest of Table 4-1
+    # already set, it says nothing extra (nor Back, nor the defaults, which reset all)
+    for name in ("Fig. 4-5", "Fig. 4-7", "Fig. 4-7"):
+        page.click(preset(name))
+        assert words(page[NOTICE]) == "", name
+    page.set(ids.HISTORY, data={"search": "?zeta=0.5&m=400&fn=1.5&ba=1e6&fin=3&Z=10", "n": 99})
+    assert words(page[NOTICE]) == ""
+    page.click(preset("defaults"))
+    assert words(page[NOTICE]) == "" and page[STORE]["params"] == defaults()
 
 
 def test_defaults_resets_the_design_settings_and_a_figure_preset_keeps_them(client):

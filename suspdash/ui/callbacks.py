@@ -175,10 +175,12 @@ def _register_live(app) -> None:
 
 def preset_apply(component_id, link, history) -> dict:
     """The history store's new value for a click on preset button ``component_id``: the
-    preset's link, to apply as Back/Forward does."""
+    preset's link, to apply as Back/Forward does, and the preset's name (a paper figure
+    says what else it set)."""
     n = history.get("n") if isinstance(history, dict) else None
     n = n + 1 if isinstance(n, int) and not isinstance(n, bool) and abs(n) < 2**31 else 1
-    return {"search": preset_link(preset_name(component_id), link), "n": n}
+    name = preset_name(component_id)
+    return {"search": preset_link(name, link), "n": n, "preset": name}
 
 
 

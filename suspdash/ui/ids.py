@@ -17,6 +17,7 @@ BA_VALUE = "ba-value"
 READOUTS = "readouts"          # dcc.Store: the live readout tables' data (readouts.py)
 READOUT_TABLES = "readout-tables"   # where they are drawn from it (assets/readouts.js)
 MESSAGE = "message"
+NOTICE = "notice"              # what else a preset set (no error: a polite notice)
 VIEW_STORE = "view-store"
 BA_STEP = "ba-step"            # {value, drag, n}: a b/a step the browser hands to the server
 FAMILY = "family-store"        # the b/a family of the state shown (suspdash/ui/family.py)

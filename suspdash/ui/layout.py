@@ -284,11 +284,14 @@ def _errata() -> html.Details:
 
 
 def _messages() -> html.Div:
-    """The one place for messages: the main one (the parameters and the link) and the
-    Design tab's, one below the other (assets/style.css), neither covering the other."""
+    """The one place for messages: the main one (the parameters and the link), the
+    Design tab's and a preset's notice, one below the other (assets/style.css), none
+    covering another."""
     return html.Div(className="messages", children=[
         html.Div(id=ids.MESSAGE, className="message", role="alert", **{"aria-live": "polite"}),
         html.Div(id=ids.DESIGN_MESSAGE, className="message", role="alert"),
+        html.Div(id=ids.NOTICE, className="message notice", role="status",
+                 **{"aria-live": "polite"}),
     ])
 
 

@@ -32,7 +32,7 @@ from .results import Bundle
 from .state import SLIDER_ORDER, Controls, Step, ba_label, ba_to_exponent
 from .urlstate import defaults, format_number, validate
 
-__all__ = ["TAB_VIEWS", "Update", "live_update", "message", "tab_stores"]
+__all__ = ["TAB_VIEWS", "Update", "live_update", "message", "notice", "tab_stores"]
 
 #: The views whose tab has a store of its own (see :func:`tab_stores`).
 TAB_VIEWS = ("paper", "equations", "design")
@@ -59,6 +59,16 @@ def message(messages, lang: str = "en") -> list:
     return [html.Strong(tr(lang, "msg_head")), html.Ul([html.Li(m) for m in messages]),
             html.Button("×", className="message-close", type="button",
                         title=tr(lang, "msg_close"), **{"aria-label": tr(lang, "msg_close")})]
+
+
+def notice(notes, lang: str = "en") -> list:
+    """The notice box's content: what else a step set (no error), and a close button."""
+    if not notes:
+        return []
+    return [html.Span(" ".join(notes)),
+            html.Button("×", className="message-close", type="button",
+                        title=tr(lang, "notice_close"),
+                        **{"aria-label": tr(lang, "notice_close")})]
 
 
 def _unchanged() -> dict:
@@ -158,7 +168,7 @@ def live_update(step: Step, controls: Controls) -> Update:
     fkey = family_key(params, step.lang, step.present)
     requested = (store or {}).get("family")
     store_out = {"curves": curves_key, "grid": grid_key, "lang": step.lang, "params": params,
-                 "present": step.present, "msg": bool(messages),
+                 "present": step.present, "msg": bool(messages), "notice": bool(step.notes),
                  # the b/a slider's position for this state, and the family it draws from
                  "x": ba_to_exponent(params["ba"]), "fkey": fkey, "family": requested,
                  # a drag move: its release still has the link to write
@@ -172,6 +182,10 @@ def live_update(step: Step, controls: Controls) -> Update:
         sets[ids.FAMILY_REQUEST] = {"data": {"params": params, "lang": step.lang,
                                              "present": step.present}}
         store_out["family"] = fkey
+    if step.notes:         # until the next step
+        sets[ids.NOTICE] = {"children": notice(step.notes, step.lang)}
+    elif (store or {}).get("notice"):
+        sets[ids.NOTICE] = {"children": []}
     if first or step.set_controls or before.get("ba") != params["ba"]:
         sets[ids.BA_VALUE] = {"children": ba_label(params["ba"], step.lang)}
     if step.from_link:     # the link says which language and tab

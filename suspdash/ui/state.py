@@ -24,10 +24,13 @@ from .i18n import LANGS, tr
 from .urlstate import (
     BY_NAME,
     CHOICES,
+    PARAMS,
+    PRESET_VARIES,
     PRESETS,
     Search,
     defaults,
     encode_query,
+    format_number,
     parse_choices,
     parse_design,
     parse_query,
@@ -48,6 +51,7 @@ __all__ = [
     "ba_to_exponent",
     "live_trigger",
     "preset_link",
+    "preset_notes",
     "read_controls",
     "resolve",
 ]
@@ -239,6 +243,7 @@ class Step:
     from_link: bool = False       # the first render or Back/Forward: the link rules
     keep_design: bool = True      # the link keeps the Design tab's settings
     boxes: dict = field(default_factory=dict)   # the number boxes' text, by name
+    notes: tuple = ()             # a notice, not an error: what else a preset set
 
     def query(self) -> str:
         """The link of this state."""
@@ -339,7 +344,9 @@ def resolve(trigger: Trigger, controls: Controls, page: Page, opened, apply,
         return _from_link(Trigger("first"), page, Search(opened if isinstance(opened, str)
                                                          else ""))
     if trigger.kind == "link":
-        return _from_link(trigger, page, _link_of(apply))
+        step = _from_link(trigger, page, _link_of(apply))
+        name = apply.get("preset") if isinstance(apply, dict) else None
+        return replace(step, notes=preset_notes(name, page.before(), step.params, step.lang))
     choices, _ = parse_choices(page.link)
     present = choices["present"] == "1"
     if trigger.kind == "view":
@@ -372,3 +379,28 @@ def preset_link(name: str, link) -> str:
     params = dict(PRESETS[name]) if name in PRESETS else defaults()
     design = parse_design(search)[0] if name in PRESETS else None
     return encode_query(params, design, **choices)
+
+
+def preset_notes(name, before: dict, params: dict, lang: str = "en") -> tuple[str, ...]:
+    """What the paper-figure preset ``name`` set besides what its figure varies
+    (:data:`.urlstate.PRESET_VARIES`): each parameter of ``params`` that differs from
+    ``before`` (the state shown), with its unit, new and old value, in one sentence;
+    none when nothing else changed (or ``name`` is no figure: the defaults reset all)."""
+    if not isinstance(name, str) or name not in PRESETS:
+        return ()
+    changes = []
+    for p in PARAMS:
+        old, _ = validate(p.name, before.get(p.name))   # the store comes from the browser
+        new = params[p.name]
+        if p.name in PRESET_VARIES or old is None or old == new:
+            continue
+        # shown as the page shows numbers, unless that reads the same for both
+        text = fmt if fmt(old) != fmt(new) else format_number
+        changes.append(tr(lang, "notice_change", label=p.label,
+                          value=f"{text(new)} {p.unit}".rstrip(),
+                          before=f"{text(old)} {p.unit}".rstrip()))
+    if not changes:
+        return ()
+    preset = tr(lang, "preset_name", fig=name.removeprefix("Fig. "))
+    return (tr(lang, "notice_preset", preset=preset,
+               changes=tr(lang, "notice_sep").join(changes)),)

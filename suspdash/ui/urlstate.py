@@ -24,6 +24,7 @@ __all__ = [
     "DESIGN_PARAMS",
     "PARAMS",
     "PRESETS",
+    "PRESET_VARIES",
     "Param",
     "Search",
     "check_design",
@@ -72,6 +73,9 @@ PARAMS: tuple[Param, ...] = (
 )
 BY_NAME = {p.name: p for p in PARAMS}
 
+#: What Table 4-1 varies from one figure to the next; a preset sets the rest as well
+#: (m = 300 kg, f_n = 1 Hz, ζ = 0.3, Z = 29.42 N), and says so when it changes one.
+PRESET_VARIES = ("ba", "f_in")
 #: The cases of the paper's Table 4-1 (m = 300 kg, f_n = 1 Hz, ζ = 0.3, Z = 29.42 N).
 PRESETS: dict[str, dict[str, float]] = {
     f"Fig. {fig}": {"zeta": 0.3, "m": 300.0, "f_n": 1.0, "ba": ba, "f_in": f_in, "Z": 29.42}
