@@ -63,6 +63,7 @@
     if (!(Array.isArray(toggle) && toggle.indexOf("on") >= 0)) {
       set("toggle-control", {value: ["on"]});   // b/a moved: the regulator is on
     }
+    if (store.params.ba === 0) set("control-ba", {"data-off": null});   // its thumb too
     var params = Object.assign({}, store.params, {ba: family.ba[k]});
     set("view-store", {data: Object.assign({}, store, {
       params: params, x: x, grid: "family", msg: false, notice: false, dragged: drag})});

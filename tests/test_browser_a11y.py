@@ -13,12 +13,14 @@ import contextlib
 from pathlib import Path
 
 import pytest
+from playwright.sync_api import expect
 
 import suspdash as sd
 from suspdash.ui import ids
 from suspdash.ui.format import fmt, fmt_pole
 from suspdash.ui.i18n import LANG_NAMES, tr
 from suspdash.ui.results import Bundle, DesignSettings
+from suspdash.ui.state import ba_from_exponent
 from suspdash.ui.urlstate import PRESETS, encode_query, parse_query
 from tests.browser import (
     _PENDING_JS,
@@ -34,6 +36,7 @@ from tests.browser import (
     wait_for_search_change,
     wait_for_view,
 )
+from tests.test_browser_family import record, wait_for_family
 
 pytestmark = [pytest.mark.browser]
 
@@ -157,6 +160,45 @@ def test_html_lang_title_and_every_controls_name_follow_the_language(page, live_
     switch_language(page, "ja")
     assert page.title() == tr("ja", "page_title") and "lang=ja" in search(page)
     check_names(page, "ja")                      # switched to, as well as opened in
+    assert_console_clean(page)
+
+
+def test_the_ba_slider_says_when_the_regulator_is_off(page, live_server):
+    """At b/a = 0 (Fig. 4-5, or the toggle off) 0 is not on the b/a slider (10⁰…10¹⁰ kg²):
+    its thumb, where it stays, is hollow and says so in the page's language, as its
+    label does; a key press (drawn from the b/a family) turns the regulator on at the
+    thumb's value, and all agree."""
+    calls = record(page)
+    open_app(page, live_server)
+    wait_for_family(page, calls)       # Fig. 4-5 has the same family: b/a is drawn from it
+    thumb = page.get_by_role("slider", name=tr("en", "what_ba"))
+    label = page.locator("#" + ids.BA_VALUE)
+    toggle = page.get_by_role("checkbox", name=tr("en", "toggle").strip())
+    white = "rgb(255, 255, 255)"
+    page.get_by_role("button", name=tr("en", "preset_name", fig="4-5"), exact=True).click()
+    expect(label).to_have_text("= 0 kg² (regulator off)")
+    expect(thumb).to_have_attribute("aria-valuetext", "0 kg² (regulator off)")
+    expect(toggle).not_to_be_checked()
+    expect(thumb).to_have_css("background-color", white)    # visibly not in use
+    wait_for_idle(page)
+    before = search(page)
+    calls.clear()
+    thumb.focus()
+    page.keyboard.press("ArrowRight")
+    ba = parse_query(wait_for_search_change(page, before))[0]["ba"]
+    assert ba == ba_from_exponent(5.1)        # the thumb stayed at 10⁵; one step on
+    expect(toggle).to_be_checked()
+    expect(label).to_have_text(f"= {fmt(ba)} kg²")
+    expect(thumb).to_have_attribute("aria-valuetext", f"{fmt(ba)} kg²")
+    expect(thumb).not_to_have_css("background-color", white)
+    wait_for_idle(page)
+    assert not [c for c in calls if c["status"] == 200], calls     # drawn in the browser
+    # the toggle off, in Japanese: the same, in Japanese
+    switch_language(page, "ja")
+    page.get_by_role("checkbox", name=tr("ja", "toggle").strip()).uncheck()
+    expect(label).to_have_text("= 0 kg² (レギュレータ オフ)")
+    expect(page.get_by_role("slider", name=tr("ja", "what_ba"))).to_have_attribute(
+        "aria-valuetext", "0 kg² (レギュレータ オフ)")
     assert_console_clean(page)
 
 

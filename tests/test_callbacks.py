@@ -715,6 +715,19 @@ def test_typing_a_ba_turns_the_regulator_on(client):
     assert out[TOGGLE] == ["on"] and parse_query(out[LINK])[0]["ba"] == 1e6
 
 
+def test_typing_a_ba_of_0_turns_the_regulator_off_and_it_stays_off(client):
+    """0 is not on the b/a slider: a typed 0 is the toggle off (the slider stays where it
+    is, for the regulator on again), and the next step keeps it."""
+    page = open_page(client)
+    out = sent(page.set(ids.BOXES["ba"], value="0"))
+    assert out[TOGGLE] == [] and out[BA_LABEL] == "= 0 kg² (regulator off)"
+    assert page[SLIDERS["ba"]] == 5.0
+    page.set(ids.SLIDER_ZETA, value=0.4)
+    assert page[STORE]["params"]["ba"] == 0.0 and page[TOGGLE] == []
+    page.set(ids.TOGGLE_CONTROL, value=["on"])         # on again at the slider's b/a
+    assert page[STORE]["params"]["ba"] == 1e5 and page[BA_LABEL] == "= 1×10⁵ kg²"
+
+
 @pytest.mark.parametrize(("box", "typed", "kept", "allowed"), [
     ("ba", "3,62e6", "1×10⁵ kg²", "0 (no control) or 1 to 1×10¹⁰ kg²"),
     ("ba", "", "1×10⁵ kg²", "0 (no control) or 1 to 1×10¹⁰ kg²"),

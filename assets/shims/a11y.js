@@ -5,7 +5,8 @@
 // Dash's own components for each condition on a plain page, to drop the part Dash fixes):
 // - sliders(): a slider's thumb has no name: named by the slider's
 //   <label id="<slider>-label"> (the <label for> of the number box beside it); the b/a
-//   thumb also says its value in kg² (aria-valuetext);
+//   thumb also says its value in kg² (aria-valuetext), or at b/a = 0, which is not on
+//   the slider, the text the server puts in its control's data-off (the regulator off);
 // - optionLists(): RadioItems and Checklist render role=listbox with role=option labels
 //   around native inputs (an interactive role holding a focusable control): they become
 //   a radiogroup / group of plain labelled inputs, named by <label for=<id>>;
@@ -28,8 +29,11 @@
       box.querySelectorAll("[role=slider], input").forEach(function (el) {
         if (label) set(el, "aria-labelledby", label.id);
         var now = el.getAttribute("aria-valuenow");
-        if (box.id === "slider-ba" && now !== null && window.dccFunctions &&
-            window.dccFunctions.pow10) {
+        var off = box.id === "slider-ba" && box.closest("[data-off]");
+        if (off) {
+          set(el, "aria-valuetext", off.getAttribute("data-off"));
+        } else if (box.id === "slider-ba" && now !== null && window.dccFunctions &&
+                   window.dccFunctions.pow10) {
           set(el, "aria-valuetext", window.dccFunctions.pow10(parseFloat(now)));
         }
       });
@@ -104,7 +108,7 @@
     new MutationObserver(onChange).observe(document.body, {
       childList: true, subtree: true, attributes: true,
       // no "class": Plotly changes classes all the time; a tab selected swaps the content
-      attributeFilter: ["aria-valuenow", "aria-selected", "role"]
+      attributeFilter: ["aria-valuenow", "aria-selected", "role", "data-off"]
     });
   }
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);

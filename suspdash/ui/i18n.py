@@ -74,7 +74,7 @@ _LIVE: dict[str, tuple[str, str]] = {
     "what_Z": ("half-sine force amplitude", "正弦半波の力の振幅"),
     "toggle": (" regulator on (off = b/a = 0, the passive system)",
                " レギュレータ オン (オフ = b/a = 0, 原系)"),
-    "ba_off": ("= 0 kg² (regulator off)", "= 0 kg² (レギュレータ オフ)"),
+    "ba_off": ("0 kg² (regulator off)", "0 kg² (レギュレータ オフ)"),
     "preset_name": ("Fig. {fig}", "図 {fig}"),
     "preset_title": ("b/a = {ba}, f_in = {f_in} Hz (m = 300 kg, f_n = 1 Hz, ζ = 0.3, "
                      "Z = 29.42 N)",

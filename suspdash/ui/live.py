@@ -29,7 +29,7 @@ from .figures import (
 from .i18n import tr
 from .readouts import readout_data
 from .results import Bundle
-from .state import SLIDER_ORDER, Controls, Step, ba_label, ba_to_exponent
+from .state import SLIDER_ORDER, Controls, Step, ba_label, ba_off_text, ba_to_exponent
 from .urlstate import defaults, format_number, validate
 
 __all__ = ["TAB_VIEWS", "Update", "live_update", "message", "notice", "tab_stores"]
@@ -111,8 +111,8 @@ def _controls(step: Step, params: dict, controls: Controls, before: dict) -> dic
     """The controls this update moves (id → props), each only where it differs from what
     the browser has: a link or a preset sets them all; a slider's box follows it; a typed
     value moves its slider and the box reads back what the app took; b/a moved from 0
-    turns the regulator on. (The boxes are the live callback's outputs, the rest is set:
-    see :func:`live_update`.)"""
+    turns the regulator on, a typed 0 turns it off. (The boxes are the live callback's
+    outputs, the rest is set: see :func:`live_update`.)"""
     want: dict = {}
     if step.set_controls:
         for name in SLIDER_ORDER:
@@ -129,6 +129,8 @@ def _controls(step: Step, params: dict, controls: Controls, before: dict) -> dic
             want[ids.BOXES[t.name]] = {"value": format_number(params[t.name])}
         elif t.kind == "box":
             want[ids.BOXES[t.name]] = {"value": format_number(params[t.name])}
+            if t.name == "ba" and params["ba"] == 0:     # 0 is not on the slider
+                want[ids.TOGGLE_CONTROL] = {"value": []}
             if validate(t.name, controls.boxes[t.name])[0] is not None and \
                     not (t.name == "ba" and params["ba"] == 0):
                 want[ids.SLIDERS[t.name]] = {
@@ -188,6 +190,8 @@ def live_update(step: Step, controls: Controls) -> Update:
         sets[ids.NOTICE] = {"children": []}
     if first or step.set_controls or before.get("ba") != params["ba"]:
         sets[ids.BA_VALUE] = {"children": ba_label(params["ba"], step.lang)}
+        # the thumb, where it stays, is marked off and says so (assets/shims/a11y.js)
+        sets[ids.BA_CONTROL] = {"data-off": ba_off_text(params["ba"], step.lang)}
     if step.from_link:     # the link says which language and tab
         if page.lang != step.lang:
             sets[ids.LANG_SWITCH] = {"value": step.lang}

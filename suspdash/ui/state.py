@@ -48,6 +48,7 @@ __all__ = [
     "UnknownTrigger",
     "ba_from_exponent",
     "ba_label",
+    "ba_off_text",
     "ba_to_exponent",
     "live_trigger",
     "preset_link",
@@ -88,7 +89,13 @@ def ba_to_exponent(ba: float) -> float:
 
 def ba_label(ba: float, lang: str = "en") -> str:
     """The text beside the b/a slider."""
-    return tr(lang, "ba_off") if ba == 0 else f"= {fmt(ba)} kg²"
+    return f"= {tr(lang, 'ba_off')}" if ba == 0 else f"= {fmt(ba)} kg²"
+
+
+def ba_off_text(ba: float, lang: str = "en") -> str | None:
+    """What the b/a slider's thumb says at b/a = 0, which is not on the slider (10⁰…10¹⁰
+    kg²): the regulator is off; None for a b/a on it."""
+    return tr(lang, "ba_off") if ba == 0 else None
 
 
 def _ba_from_slider(exponent, link_ba: float):
