@@ -291,6 +291,9 @@ def test_a_rejected_design_box_keeps_the_last_accepted_value(client, box, typed,
     assert locus == shown
     now = sd.lq_regulate(S, P["ba"], form="stroke", stroke=2.0)
     assert f"'{fmt(float(now.k1))}'" in str(page[f"{ids.DESIGN_READOUTS}.children"])
+    # leaving the box, as it reads now, changes nothing: the message stays
+    page.set(box, n_blur=1)
+    assert message_lines(page[DESIGN_MESSAGE]) == [line]
     # the next change of another setting still computes with the kept ones
     page.set(ids.CHECK_WK, value=[])
     assert page[f"{ids.LINK}.data"] == ACCEPTED + "&wk=0"

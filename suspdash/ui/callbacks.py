@@ -255,10 +255,12 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
         design, messages = parse_design(search, lang)
     else:     # a rejected value keeps the link's, the last accepted
         typed_sigma = trigger == ids.INPUT_STROKE
+        kept = parse_design(search)[0]
         design, messages = check_design(
             {"form": form, "sigma": sigma_box if typed_sigma else sigma, "zeta_min": zeta_min,
-             "t_s": t_s, "wk": isinstance(wk, list) and "on" in wk}, lang,
-            parse_design(search)[0])
+             "t_s": t_s, "wk": isinstance(wk, list) and "on" in wk}, lang, kept)
+        if trigger in ids.NUMBER_BOXES and not messages and design == kept:
+            raise PreventUpdate     # a box left as it reads: no change, a message stays
     bundle = Bundle.of(params, DesignSettings.of(design))
     view = design_view(bundle, lang)
     url_out = no_update
