@@ -24,10 +24,13 @@ from .i18n import LANGS, tr
 from .urlstate import (
     BY_NAME,
     CHOICES,
+    PARAMS,
+    PRESET_VARIES,
     PRESETS,
     Search,
     defaults,
     encode_query,
+    format_number,
     parse_choices,
     parse_design,
     parse_query,
@@ -45,9 +48,11 @@ __all__ = [
     "UnknownTrigger",
     "ba_from_exponent",
     "ba_label",
+    "ba_off_text",
     "ba_to_exponent",
     "live_trigger",
     "preset_link",
+    "preset_notes",
     "read_controls",
     "resolve",
 ]
@@ -84,7 +89,13 @@ def ba_to_exponent(ba: float) -> float:
 
 def ba_label(ba: float, lang: str = "en") -> str:
     """The text beside the b/a slider."""
-    return tr(lang, "ba_off") if ba == 0 else f"= {fmt(ba)} kg²"
+    return f"= {tr(lang, 'ba_off')}" if ba == 0 else f"= {fmt(ba)} kg²"
+
+
+def ba_off_text(ba: float, lang: str = "en") -> str | None:
+    """What the b/a slider's thumb says at b/a = 0, which is not on the slider (10⁰…10¹⁰
+    kg²): the regulator is off; None for a b/a on it."""
+    return tr(lang, "ba_off") if ba == 0 else None
 
 
 def _ba_from_slider(exponent, link_ba: float):
@@ -239,6 +250,7 @@ class Step:
     from_link: bool = False       # the first render or Back/Forward: the link rules
     keep_design: bool = True      # the link keeps the Design tab's settings
     boxes: dict = field(default_factory=dict)   # the number boxes' text, by name
+    notes: tuple = ()             # a notice, not an error: what else a preset set
 
     def query(self) -> str:
         """The link of this state."""
@@ -296,6 +308,9 @@ def _from_link(trigger: Trigger, page: Page, search: Search) -> Step:
     choices, _ = parse_choices(search)
     params, messages = parse_query(search, choices["lang"])
     messages += parse_choices(search, choices["lang"])[1]
+    # the Design settings too: the link written back drops what they reject, so the
+    # Design tab never reads it
+    messages += parse_design(search, choices["lang"])[1]
     page = replace(page, link=search)      # the Design settings come from this link
     return Step(trigger, page, params, choices["lang"], choices["view"],
                 choices["present"] == "1", tuple(messages), set_controls=True,
@@ -336,7 +351,9 @@ def resolve(trigger: Trigger, controls: Controls, page: Page, opened, apply,
         return _from_link(Trigger("first"), page, Search(opened if isinstance(opened, str)
                                                          else ""))
     if trigger.kind == "link":
-        return _from_link(trigger, page, _link_of(apply))
+        step = _from_link(trigger, page, _link_of(apply))
+        name = apply.get("preset") if isinstance(apply, dict) else None
+        return replace(step, notes=preset_notes(name, page.before(), step.params, step.lang))
     choices, _ = parse_choices(page.link)
     present = choices["present"] == "1"
     if trigger.kind == "view":
@@ -369,3 +386,28 @@ def preset_link(name: str, link) -> str:
     params = dict(PRESETS[name]) if name in PRESETS else defaults()
     design = parse_design(search)[0] if name in PRESETS else None
     return encode_query(params, design, **choices)
+
+
+def preset_notes(name, before: dict, params: dict, lang: str = "en") -> tuple[str, ...]:
+    """What the paper-figure preset ``name`` set besides what its figure varies
+    (:data:`.urlstate.PRESET_VARIES`): each parameter of ``params`` that differs from
+    ``before`` (the state shown), with its unit, new and old value, in one sentence;
+    none when nothing else changed (or ``name`` is no figure: the defaults reset all)."""
+    if not isinstance(name, str) or name not in PRESETS:
+        return ()
+    changes = []
+    for p in PARAMS:
+        old, _ = validate(p.name, before.get(p.name))   # the store comes from the browser
+        new = params[p.name]
+        if p.name in PRESET_VARIES or old is None or old == new:
+            continue
+        # shown as the page shows numbers, unless that reads the same for both
+        text = fmt if fmt(old) != fmt(new) else format_number
+        changes.append(tr(lang, "notice_change", label=p.label,
+                          value=f"{text(new)} {p.unit}".rstrip(),
+                          before=f"{text(old)} {p.unit}".rstrip()))
+    if not changes:
+        return ()
+    preset = tr(lang, "preset_name", fig=name.removeprefix("Fig. "))
+    return (tr(lang, "notice_preset", preset=preset,
+               changes=tr(lang, "notice_sep").join(changes)),)
