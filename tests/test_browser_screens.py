@@ -95,6 +95,15 @@ def test_presentation_mode_puts_the_slider_and_the_plots_on_one_screen(
             assert ticks and min(ticks) >= 16, (g, ticks)
             titles = font_sizes(pg, g, ".gtitle")
             assert titles and min(titles) >= 20, (g, titles)
+            keys = font_sizes(pg, g, ".gtitle-subtitle")       # the locus' colour key
+            assert min(keys, default=16) >= 16, (g, keys)
+        # the b/a slider's tick labels: large, and as dark past the thumb as before it
+        marks = pg.evaluate("Array.from(document.querySelectorAll('#slider-ba "
+                            ".dash-slider-mark'), (e) => [e.textContent.trim(), "
+                            "getComputedStyle(e).fontSize, getComputedStyle(e).color])")
+        shown = [m for m in marks if m[0]]
+        assert len(shown) == 6 and all(float(m[1][:-2]) >= 16 for m in shown), shown
+        assert len({m[2] for m in shown}) == 1, shown
         # the other parameters: one tap away, and closed again
         more, zeta = pg.locator("#" + ids.MORE_CONTROLS), pg.locator("#" + ids.SLIDER_ZETA)
         expect(zeta).to_be_hidden()

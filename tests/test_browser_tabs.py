@@ -13,7 +13,8 @@ the presentation button) and checks on each
 - that axe-core finds no WCAG 2.1 AA violation, on a pairwise cover (:data:`AXE_ON`; axe
   needs the page's CSP bypassed, so these pages run without it; every other test runs
   under it);
-- that no visible text writes jerk's ẍ for the acceleration or a caret in a unit.
+- that no visible text writes jerk's ẍ for the acceleration or a caret in a unit;
+- on a desk or projector screen, that the first screen shows a plot.
 
 The screens: the phone (390×844), where width is tightest, in both languages; each desktop
 layout (one column at 1024×768, two at 1280×720) once, the narrower with the wider CJK
@@ -205,6 +206,11 @@ def test_every_tab_fits_the_screen_reads_whole_and_meets_wcag_aa(
         wait_for_view(pg, "live")
         wait_for_drawn(pg, GRAPHS, min_x=10)
         assert pg.evaluate("document.documentElement.lang") == lang
+        if width >= 1000:       # a desk or a projector: the first screen shows a plot
+            locus = pg.locator("#" + ids.graph_box(ids.GRAPH_LOCUS)).bounding_box()
+            if locus["y"] + 300 > height:
+                problems.append(f"the first screen shows no plot: the locus starts at "
+                                f"{locus['y']:.0f} px of {height}")
         if pg.locator("#errata-list li").first.is_hidden():
             pg.locator("#errata summary").click()           # the errata open too
         for tab in ("live", "paper", "equations", "design", "present"):

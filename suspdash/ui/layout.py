@@ -149,6 +149,8 @@ def _controls() -> html.Section:
     z = BY_NAME["Z"]
     names = [*PRESETS, "defaults"]
     return html.Section(id=ids.CONTROLS, className="panel controls", children=[
+        # a class at the head of the controls column: the plots start under the header
+        class_panel(),
         html.H2(text("parameters")),
         html.Button(text("more_controls"), id=ids.MORE_CONTROLS, n_clicks=0,
                     className="more-controls", **{"aria-expanded": "false",
@@ -339,7 +341,6 @@ def build_layout() -> html.Div:
             ]),
         ]),
         _messages(),
-        class_panel(),
         html.Main(className="layout", children=[_controls(), html.Div(className="views",
                                                                       children=[tabs])]),
         html.Footer(className="footer", children=[text("footer"), _errata()]),

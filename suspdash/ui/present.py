@@ -26,7 +26,8 @@ LINE_SCALE = 1.6   #: line widths ×
 MARKER_SCALE = 1.3  #: marker sizes ×
 GRID = "#c8c8c8"   #: darker grid lines for a washed-out projector image
 WRAP_EM = 15.0     #: a title line's width: a third of a 1024-px projector at TITLE px [em]
-SUBTITLE = 11      #: the locus' colour key under its title: one line in a third of 1024 px
+SUBTITLE = 16      #: the locus' colour key under its title, in two lines (a third of 1024 px)
+SUBTITLE_ROOM = 30  #: the room the key's two lines take beyond its one line at 12 px [px]
 SHORT_AXIS = 0.3   #: an axis shorter than this share of the plot gets 3 ticks (no overlap)
 
 
@@ -38,6 +39,15 @@ def _font(node: dict, size: int) -> None:
 def _wrap(title: str) -> str:
     """The title wrapped again for the projector's larger type (:func:`.plotkit.wrap`)."""
     return wrap(title.replace("<br>", " "), em=WRAP_EM)
+
+
+def _two_lines(key: str) -> str:
+    """The colour key ("markers: b/a = ■10⁰ ■10² ■10⁴ ■10⁶ ■10⁸ ■10¹⁰ kg²") in two lines,
+    three chips each, so that it is legible at the projector's size in a third of 1024 px."""
+    parts = key.split(" <span")
+    if "<br>" in key or len(parts) < 7:
+        return key
+    return " <span".join(parts[:4]) + "<br><span" + " <span".join(parts[4:])
 
 
 def _annotations(notes: list) -> list:
@@ -92,8 +102,12 @@ def figure(fig: dict) -> dict:
                                    "text": _wrap(layout["title"].get("text", "")),
                                    "font": {**layout["title"].get("font", {}), "size": TITLE}}
         if isinstance(title.get("subtitle"), dict):
-            title["subtitle"] = {**title["subtitle"],
-                                 "font": {**title["subtitle"].get("font", {}), "size": SUBTITLE}}
+            sub = title["subtitle"]
+            title["subtitle"] = {**sub, "text": _two_lines(sub.get("text", "")),
+                                 "font": {**sub.get("font", {}), "size": SUBTITLE}}
+            # the pad under the title holds the subtitle's two lines (it hangs below)
+            pad = title.get("pad", {})
+            title["pad"] = {**pad, "b": pad.get("b", 0) + SUBTITLE_ROOM}
     if isinstance(layout.get("legend"), dict):
         _font(layout["legend"], LEGEND)
     for key, value in layout.items():
