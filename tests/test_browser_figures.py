@@ -5,8 +5,9 @@ size, in both languages; here the locus at the extremes of its shape.
 For every graph: its title, subtitle, legend, axis titles and annotations lie inside the
 graph's own SVG; the title and subtitle stay off the plot areas; the title is drawn whole
 (the figure's title, less its ``<br>``); the legend meets neither the title nor an axis
-title; tick labels on a log axis stay apart; and the Design tab's pulse-spectrum axis
-spans a handful of decades, not its zeros' seventeen. The locus keeps equal scales over
+title; no label on the plot covers a tick label; tick labels on a log axis stay apart;
+and the Design tab's pulse-spectrum axis spans a handful of decades, not its zeros'
+seventeen. The locus keeps equal scales over
 the x range the server chose, with every branch in view, at each size.
 """
 from __future__ import annotations
@@ -72,6 +73,12 @@ _GEOMETRY_JS = """
       problems.push(`the legend meets the ${t}`);
   for (const a of axisTitles)
     if (parts.legend && meet(parts[a], parts.legend)) problems.push(`the legend meets the ${a}`);
+  // a label on the plot covers no tick label
+  const ticks = Array.from(gd.querySelectorAll('.xtick text, .ytick text')).filter(shown);
+  for (const [k, r] of Object.entries(parts))
+    if (k.startsWith('annotation'))
+      for (const t of ticks)
+        if (meet(r, box(t))) problems.push(`${k} covers the tick label "${t.textContent}"`);
   // the plot areas (inside their frames: the axes' lines), clear of the title and its
   // subtitle
   for (const [name, sp] of Object.entries(gd._fullLayout._plots || {})) {

@@ -219,6 +219,11 @@ def test_every_tab_fits_the_screen_reads_whole_and_meets_wcag_aa(
                 pg.locator("#" + ids.PRESENT_BUTTON).click()
                 pg.wait_for_function("(id) => document.getElementById(id)"
                                      ".classList.contains('present')", arg=ids.PAGE)
+                # the server's restyle drawn: every graph's ticks in the projector's type
+                pg.wait_for_function(
+                    "(ids) => ids.every((id) => { const t = document.querySelector("
+                    "'#' + id + ' .xtick text'); return t && parseFloat("
+                    "getComputedStyle(t).fontSize) >= 16; })", arg=list(GRAPHS))
                 wait_for_drawn(pg, GRAPHS, min_x=10)
             elif tab != "live":
                 show_view(pg, tab)

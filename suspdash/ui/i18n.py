@@ -162,7 +162,8 @@ _LIVE: dict[str, tuple[str, str]] = {
     # figures: κ
     "kappa_title": ("Gains κ₁, κ₂ against b/a (3·3)", "b/a に対するゲイン倍率 κ₁, κ₂ (3·3)"),
     "current": ("current", "現在"),
-    "critical": ("critical {ba} kg²", "臨界 {ba} kg²"),
+    # two lines: beside its line it stays clear of the axis' tick labels
+    "critical": ("critical<br>{ba} kg²", "臨界<br>{ba} kg²"),
     "kappa2_unbounded": ("κ₂ unbounded: c = 2ζmω = 0 at ζ = 0",
                          "κ₂ は発散: ζ = 0 では c = 2ζmω = 0"),
     "kappa2_too_large": ("κ₂ not drawn: beyond {top} at ζ = {zeta}",
