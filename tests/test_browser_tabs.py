@@ -64,6 +64,7 @@ TAB_GRAPHS = {
     "equations": (),
     "design": tuple(ids.GRAPH_DESIGN[k] for k in ("locus", "frequency", "accel", "weighted")),
     "present": GRAPHS,
+    "present-paper": tuple(ids.paper_graph(k) for k in ids.PAPER_KEYS),
 }
 
 # Every shown element outside the screen's width, or cut by an ancestor that hides its
@@ -213,7 +214,10 @@ def test_every_tab_fits_the_screen_reads_whole_and_meets_wcag_aa(
                                 f"{locus['y']:.0f} px of {height}")
         if pg.locator("#errata-list li").first.is_hidden():
             pg.locator("#errata summary").click()           # the errata open too
-        for tab in ("live", "paper", "equations", "design", "present"):
+        # a projector's screens: the paper's figures in presentation mode too
+        tabs = ("live", "paper", "equations", "design", "present",
+                *(("present-paper",) if width >= 1000 else ()))
+        for tab in tabs:
             if tab == "present":
                 show_view(pg, "live")
                 pg.locator("#" + ids.PRESENT_BUTTON).click()
@@ -225,6 +229,12 @@ def test_every_tab_fits_the_screen_reads_whole_and_meets_wcag_aa(
                     "'#' + id + ' .xtick text'); return t && parseFloat("
                     "getComputedStyle(t).fontSize) >= 16; })", arg=list(GRAPHS))
                 wait_for_drawn(pg, GRAPHS, min_x=10)
+            elif tab == "present-paper":
+                show_view(pg, "paper")
+                pg.wait_for_function(          # the paper's figures restyled
+                    "() => Array.from(document.querySelectorAll('.paper .xtick text'))"
+                    ".every((t) => parseFloat(getComputedStyle(t).fontSize) >= 16)")
+                wait_for_idle(pg)
             elif tab != "live":
                 show_view(pg, tab)
                 wait_for_drawn(pg, TAB_GRAPHS[tab]) if TAB_GRAPHS[tab] else wait_for_idle(pg)

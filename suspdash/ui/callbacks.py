@@ -29,6 +29,7 @@ from dash import ALL, ClientsideFunction, Input, Output, State, ctx, no_update, 
 from dash.exceptions import PreventUpdate
 
 from . import ids
+from . import present as present_style
 from .describe import DESIGN_GRAPHS, LIVE_GRAPHS, design_alts
 from .design import design_view
 from .equations import equations_markdown
@@ -217,10 +218,14 @@ PAPER_GROUPS = (ids.PAPER_KEYS[:7], ids.PAPER_KEYS[7:])
 
 
 def paper_outputs(data, keys: tuple[str, ...] = ids.PAPER_KEYS) -> dict:
-    """Figure and caption of each paper figure of ``keys``, by figure key."""
+    """Figure and caption of each paper figure of ``keys``, by figure key; in
+    presentation mode the figures in its style (large type, thick lines)."""
     params, lang = params_from_store(data)
+    present = isinstance(data, dict) and data.get("present") is True
+    style = present_style.figure if present else (lambda fig: fig)
     figs = {f.key: f for f in paper_figures(Bundle.of(params), lang, keys)}
-    return {key: {"figure": figs[key].figure, "caption": figs[key].caption} for key in keys}
+    return {key: {"figure": style(figs[key].figure), "caption": figs[key].caption}
+            for key in keys}
 
 
 def equations_output(data) -> str:

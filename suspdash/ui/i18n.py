@@ -346,7 +346,7 @@ _PAPER: dict[str, tuple[str, str]] = {
     "p_limit": ("limit 1/√2 ≈ 0.7071 (b/a → ∞)", "極限 1/√2 ≈ 0.7071 (b/a → ∞)"),
     "p_zq_one": ("ζ_q = 1: critically damped", "ζ_q = 1: 臨界減衰"),
     "p_zq_passive": ("ζ_q = ζ (no control)", "ζ_q = ζ (制御なし)"),
-    "p_pulse": ("half-sine force, τ = {tau} s", "正弦半波の入力 (τ = {tau} s)"),
+    "p_pulse": ("half-sine force,<br>τ = {tau} s", "正弦半波の入力<br>(τ = {tau} s)"),
     "p_k2_unbounded": ("κ₂ unbounded at ζ = 0: c = 2ζmω = 0",
                        "ζ = 0 では κ₂ は無限大: c = 2ζmω = 0"),
     "p_k2_zero": ("regulator off (b/a = 0): κ₂ = 0 for every ζ",

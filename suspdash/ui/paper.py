@@ -107,7 +107,8 @@ def _ba_lines(core: PaperResults, T: dict, label_y: float = 0.02) -> tuple[list,
     if SWEEP_BA[0] < crit < SWEEP_BA[-1]:
         shapes.append(pk.vline(crit, GREEN, "dot"))
         right = math.log10(crit) > 6.0          # left of the line near the axis' end
-        notes.append(pk.note(f"{T['critical']} {fmt(crit)} kg²", math.log10(crit), 0.98, GREEN,
+        # two lines: beside its line it stays clear of the tick labels, also in large type
+        notes.append(pk.note(f"{T['critical']}<br>{fmt(crit)} kg²", math.log10(crit), 0.98, GREEN,
                            yanchor="top", xanchor="right" if right else "left"))
     return shapes, notes
 
