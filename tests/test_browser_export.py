@@ -30,6 +30,7 @@ from tests.browser import (
     wait_for_view,
 )
 from tests.test_browser_classroom import download
+from tests.test_browser_tabs import _CUT_OFF_JS
 
 pytestmark = [pytest.mark.browser]
 
@@ -242,5 +243,9 @@ def test_the_report_draws_its_equations_as_mathml(browser_context, tmp_path, lan
             assert seen["sectionsRight"] <= width
             if width < 500:
                 assert seen["scrolling"] > 0          # the long ones, in their own box
+                # and nothing is cut off (the readouts' unit column, the tables)
+                pg.wait_for_function("() => document.querySelectorAll("
+                                     "'.js-plotly-plot .main-svg').length > 0")
+                assert pg.evaluate(_CUT_OFF_JS, width) == []
         assert_console_clean(pg)
 

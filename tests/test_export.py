@@ -502,6 +502,9 @@ def test_the_report_is_one_self_contained_file_with_the_design_tab():
     assert "id=\"design-readout\"" in html and "m/s¹·⁷⁵" in html
     assert tr("ja", "d_vdv") in html and f"T = {fmt(d.comfort[0].duration)} s" in html
     assert tr("ja", "errata_title") in html
+    # a file a phone downloads and opens: the partial plotly.js bundle, not the whole
+    # (with it a report was 5.4 MB)
+    assert len(html.encode("utf-8")) < 2_500_000
 
 
 # ------------------------------------------------------------------------------ equations
