@@ -29,8 +29,7 @@ S = sd.Suspension(PARAMS["m"], PARAMS["f_n"], PARAMS["zeta"])
 CASES = [PARAMS, defaults(), {**PARAMS, "zeta": 0.0}, {**PARAMS, "ba": 0.0},
          {**PARAMS, "zeta": 2.0, "ba": 1.0}, {**PARAMS, "zeta": 0.02, "m": 2000.0, "ba": 1e10}]
 CASE_IDS = ["student", "defaults", "zeta0", "ba0", "zeta2", "small-zeta-large-ba"]
-OKABE_ITO = {figures.BLUE, figures.ORANGE, figures.VERMILLION, figures.GREEN, figures.GREY,
-             figures.SKY, figures.PURPLE, figures.BLACK}
+PALETTE = set(figures.LINE_COLORS)
 
 #: For each figure, the (x, y) columns each curve draws, in trace order.
 CURVES = {
@@ -152,7 +151,7 @@ def test_current_point_marked_with_the_core_values(figs):
     passive = marks["3-1"][0]
     p0 = sd.regulate(S, 0.0).poles
     assert passive["x"] == list(p0.real) and passive["y"] == list(p0.imag)
-    assert {m["marker"]["color"] for ms in marks.values() for m in ms} <= OKABE_ITO
+    assert {m["marker"]["color"] for ms in marks.values() for m in ms} <= PALETTE
 
 
 # ------------------------------------------------------------------ 3-1
@@ -310,7 +309,7 @@ def test_every_axis_titled_with_unit_every_trace_named_with_hover(params, lang):
                 if unit != "–" and not (letter == "x" and layout.get("hovermode") == "x unified"):
                     assert unit in hover or unit.split(", ")[0] in hover, (f.key, hover, unit)
             colors = {trace.get("line", {}).get("color"), trace.get("marker", {}).get("color")}
-            assert colors - {None} <= OKABE_ITO, (f.key, colors)
+            assert colors - {None} <= PALETTE, (f.key, colors)
 
 
 # ------------------------------------------------------------------ English / 日本語

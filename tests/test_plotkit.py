@@ -118,3 +118,14 @@ def test_updates_on_a_patch_are_the_operations_dash_s_proxy_records():
         assert ours.to_plotly_json() == theirs.to_plotly_json()
     plain = pk.apply_updates({"data": [{}, {"y": 0}], "layout": {"title": {}}}, updates)
     assert plain["data"][1]["y"]["bdata"] == "AAAA" and plain["layout"]["title"]["text"] == "x"
+
+
+@pytest.mark.parametrize("deficiency", list(CVD))
+def test_the_line_colours_stay_apart_with_every_colour_vision_deficiency(deficiency):
+    """Curves told apart by colour (and dash): every two line colours at least ΔE 10
+    apart (CIELAB) as a protan-, deutan- or tritanope sees them, and as everyone does."""
+    sim = np.asarray(CVD[deficiency])
+    labs = {c: _lab(sim @ _linear(c)) for c in pk.LINE_COLORS}
+    gaps = {(a, b): float(np.linalg.norm(labs[a] - labs[b]))
+            for a, b in itertools.combinations(pk.LINE_COLORS, 2)}
+    assert min(gaps.values()) >= 10, sorted(gaps.items(), key=lambda kv: kv[1])[:3]

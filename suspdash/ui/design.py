@@ -19,7 +19,7 @@ from dash import html
 from . import plotkit as pk
 from .format import fmt, fmt_pole
 from .i18n import tr
-from .plotkit import BLACK, BLUE, GREEN, GREY, ORANGE, VERMILLION
+from .plotkit import BLACK, BLUE, GREEN, GREY, PURPLE, VERMILLION
 from .results import FREQS, SWEEP_BA, Bundle, DesignResults
 from .urlstate import DESIGN_DEFAULTS
 
@@ -39,7 +39,6 @@ BAND_KEYS = {"not_uncomfortable": "band_not_uncomfortable",
              "extremely_uncomfortable": "band_extremely_uncomfortable"}
 #: The unit of the vibration dose value (∫a_w⁴dt)^¼, ISO 2631-1 6.3.2.
 VDV_UNIT = "m/s¹·⁷⁵"
-FAINT = "rgba(140,140,140,0.75)"
 SHADE = "rgba(213,94,0,0.10)"
 
 
@@ -72,11 +71,11 @@ def design_view(bundle: Bundle, lang: str = "en") -> DesignView:
     return DesignView(
         locus=_locus(d, show_paper, lang),
         accel=_waves(t, [(r_passive, "d_passive", GREY, 2.5, None),
-                         *([(r_paper, "d_paper", FAINT, 2.5, "dot")] if show_paper else []),
+                         *([(r_paper, "d_paper", PURPLE, 2.5, "dot")] if show_paper else []),
                          (r_chosen, FORM_NAMES[form], BLUE, 3, None)],
                      "d_accel_title", "ẋ₂ [m/s²]", lang),
         weighted=_waves(t, [(c_passive, "d_passive", GREY, 2.5, None),
-                            *([(c_paper, "d_paper", FAINT, 2.5, "dot")] if show_paper else []),
+                            *([(c_paper, "d_paper", PURPLE, 2.5, "dot")] if show_paper else []),
                             (c_chosen, FORM_NAMES[form], BLUE, 3, None)],
                         "d_weighted_title", "a_w(t) [m/s²]", lang, weighted=True),
         frequency=_frequency(d, show_paper, lang),
@@ -107,7 +106,7 @@ def _locus(d: DesignResults, show_paper: bool, lang: str) -> dict:
         for i in (0, 1):
             p = paper_sweep.poles[:, i]
             data.append({**_line(tr(lang, "d_paper") if i == 0 else "", p.real, p.imag,
-                                 FAINT, 2, "dot", hover, customdata=SWEEP_BA),
+                                 PURPLE, 2, "dot", hover, customdata=SWEEP_BA),
                          "showlegend": i == 0})
     for i in (0, 1):
         p = sweep.poles[:, i]
@@ -179,9 +178,9 @@ def _frequency(d: DesignResults, show_paper: bool, lang: str) -> dict:
     hover = "f = %{x:.4g} Hz<br>|ẋ₂/f| = %{y:.4g} 1/kg"
     data = [_line(tr(lang, "d_passive"), f, h_passive, GREY, 2.5, None, hover)]
     if show_paper:
-        data.append(_line(tr(lang, "d_paper"), f, d.h_paper, FAINT, 2.5, "dot", hover))
+        data.append(_line(tr(lang, "d_paper"), f, d.h_paper, PURPLE, 2.5, "dot", hover))
     data.append(_line(tr(lang, FORM_NAMES[form]), f, h_chosen, BLUE, 3, None, hover))
-    data.append(_line(tr(lang, "d_spectrum"), f, spectrum, ORANGE, 2, "dash",
+    data.append(_line(tr(lang, "d_spectrum"), f, spectrum, BLACK, 2, "dash",
                       "f = %{x:.4g} Hz<br>|F| = %{y:.4g} N·s", yaxis="y2"))
     # decades only, labelled, with unlabelled minor ticks: "10⁻¹ 2" read as "10⁻¹²"
     decades = {"type": "log", "exponentformat": "power", "dtick": 1,

@@ -21,7 +21,8 @@ from .plotkit import (
     BLUE,
     GREEN,
     GREY,
-    ORANGE,
+    PURPLE,
+    PURPLE_TEXT,
     VERMILLION,
     apply_updates,
     axis,
@@ -95,19 +96,20 @@ SUBTITLE_ROOM = 18
 
 def locus_base(lang: str = "en") -> dict:
     branch = {"type": "scatter", "mode": "lines", "hovertemplate": LOCUS_HOVER, "text": BA_TEXT,
-              "line": {"color": "#9a9a9a", "width": 2.5}, "showlegend": False}
+              "line": {"color": GREY, "width": 2.5}, "showlegend": False}
     fig = {
         "data": [
             {**branch, "name": tr(lang, "locus_branch", lam="λ₁")},
             {**branch, "name": tr(lang, "locus_branch", lam="λ₂")},
             {"type": "scatter", "mode": "markers", "name": tr(lang, "passive_poles"),
-             "marker": {"symbol": "x-thin", "size": 14, "line": {"width": 3, "color": BLACK}},
+             "marker": {"symbol": "x-thin", "size": 14, "color": BLACK,
+                        "line": {"width": 3, "color": BLACK}},
              "hovertemplate": tr(lang, "passive_pole_hover")
              + "<br>λ = %{x:.4g} %{y:+.4g}i rad/s<extra></extra>"},
             # the legend's entry only: the current poles are layout shapes (current_marks)
             {"type": "scatter", "mode": "markers", "name": tr(lang, "current_ba"),
              "x": [None], "y": [None], "hoverinfo": "skip",
-             "marker": {"symbol": "circle-open", "size": 16,
+             "marker": {"symbol": "circle-open", "size": 16, "color": VERMILLION,
                         "line": {"width": 3, "color": VERMILLION}}},
             {"type": "scatter", "mode": "markers", "name": tr(lang, "critical_ba"),
              "marker": {"symbol": "diamond-wide", "size": 17, "color": GREEN,
@@ -117,7 +119,7 @@ def locus_base(lang: str = "en") -> dict:
              "showlegend": False, "hovertemplate": LOCUS_HOVER,
              "text": [BA_TEXT[i] for i in MARKED] * 2,
              "marker": {"size": 8, "color": MARK_COLORS,
-                        "line": {"width": 0.75, "color": "#333"}}},
+                        "line": {"width": 1, "color": "#333"}}},
         ],
         "layout": layout(
             tr(lang, "locus_title"),
@@ -243,7 +245,7 @@ def kappa_base(lang: str = "en") -> dict:
             {**line, "name": "κ₁ = k₁/(mω²)", "line": {"color": BLUE, "width": 3},
              "hovertemplate": "b/a = %{text} kg²<br>κ₁ = %{y:.4g}<extra></extra>"},
             {**line, "name": "κ₂ = k₂/(2ζmω)",
-             "line": {"color": ORANGE, "width": 3, "dash": "dash"},
+             "line": {"color": PURPLE, "width": 3, "dash": "dash"},
              "hovertemplate": "b/a = %{text} kg²<br>κ₂ = %{y:.4g}<extra></extra>"},
         ],
         "layout": layout(
@@ -281,7 +283,7 @@ def kappa_updates(res: LiveResults, curves: bool, lang: str = "en"):
         why = (tr(lang, "kappa2_unbounded") if res.suspension.zeta == 0 else
                tr(lang, "kappa2_too_large", zeta=fmt(res.suspension.zeta), top=fmt(F32_MAX)))
         notes.append({"x": 0.02, "y": 0.5, "xref": "paper", "yref": "paper", "showarrow": False,
-                      "xanchor": "left", "text": why, "font": {"color": ORANGE, "size": 13}})
+                      "xanchor": "left", "text": why, "font": {"color": PURPLE_TEXT, "size": 13}})
     out += [(("layout", "shapes"), shapes), (("layout", "annotations"), notes)]
     return out
 
@@ -322,7 +324,7 @@ def accel_base(lang: str = "en") -> dict:
              "line": {"color": BLUE, "width": 3},
              "hovertemplate": "ẋ₂ = %{y:.4g} m/s²<extra></extra>"},
             {"type": "scatter", "mode": "lines", "name": tr(lang, "axle_force"), "yaxis": "y2",
-             "line": {"color": ORANGE, "width": 2.5},
+             "line": {"color": PURPLE, "width": 2.5},
              "hovertemplate": "f = %{y:.4g} N<extra></extra>"},
         ],
         "layout": layout(

@@ -27,7 +27,7 @@ import numpy as np
 from . import plotkit as pk
 from .format import fmt
 from .i18n import strings
-from .plotkit import BLACK, BLUE, GREEN, GREY, ORANGE, PURPLE, SKY, VERMILLION
+from .plotkit import BLACK, BLUE, GREEN, GREY, ORANGE, PURPLE, PURPLE_TEXT, VERMILLION
 from .results import SWEEP_BA, ZETA_SWEEP, Bundle, PaperResults
 
 __all__ = ["EQUATIONS", "PAPER_KEYS", "ZETA_SWEEP", "PaperFigure", "paper_figures",
@@ -133,7 +133,7 @@ def _fig_2_1(core: PaperResults, T: dict) -> PaperFigure:
     sw, ba, reg = core.sweep, core.params.ba, core.reg
     data = [
         pk.line(T["v"], core.grid, sw.v, BLUE, pk.hover(B_HOVER, "v = %{y:.4g} s/m²")),
-        pk.line(T["w"], core.grid, sw.w, ORANGE, pk.hover(B_HOVER, "w = %{y:.4g} s²/m²"),
+        pk.line(T["w"], core.grid, sw.w, PURPLE, pk.hover(B_HOVER, "w = %{y:.4g} s²/m²"),
               dash="dash", yaxis="y2"),
     ]
     shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
@@ -175,7 +175,7 @@ def _fig_3_1(core: PaperResults, T: dict) -> PaperFigure:
     ba_text = [fmt(b) for b in core.grid]
     data = [
         pk.line(T["branch1"], lam[:, 0].real, lam[:, 0].imag, BLUE, hover, text=ba_text),
-        pk.line(T["branch2"], lam[:, 1].real, lam[:, 1].imag, SKY, hover, dash="dash",
+        pk.line(T["branch2"], lam[:, 1].real, lam[:, 1].imag, PURPLE, hover, dash="dash",
                 text=ba_text),
         {**pk.points(T["passive_poles"], core.passive.poles.real, core.passive.poles.imag, BLACK,
                    pk.hover(T["h_passive"], "λ = %{x:.4g} %{y:+.4g}i rad/s"), symbol="x-thin",
@@ -230,7 +230,7 @@ def _fig_3_2(core: PaperResults, T: dict) -> PaperFigure:
     k1 = sw.kappa1
     data = [
         pk.line(T["f_q"], k1, sw.f_q, BLUE, pk.hover("κ₁ = %{x:.4g}", "f_q = %{y:.4g} Hz")),
-        pk.line(T["zeta_q"], k1, sw.zeta_q, ORANGE, pk.hover("κ₁ = %{x:.4g}", "ζ_q = %{y:.4g}"),
+        pk.line(T["zeta_q"], k1, sw.zeta_q, PURPLE, pk.hover("κ₁ = %{x:.4g}", "ζ_q = %{y:.4g}"),
               dash="dash", yaxis="y2"),
     ]
     shapes, notes = [], []
@@ -264,9 +264,9 @@ def _fig_3_3(core: PaperResults, T: dict) -> PaperFigure:
     sw, ba, reg = core.sweep, core.params.ba, core.reg
     data = [
         pk.line(T["f_q"], core.grid, sw.f_q, BLUE, pk.hover(B_HOVER, "f_q = %{y:.4g} Hz")),
-        pk.line(T["f_dq"], core.grid, sw.f_dq, PURPLE, pk.hover(B_HOVER, "f_dq = %{y:.4g} Hz"),
+        pk.line(T["f_dq"], core.grid, sw.f_dq, BLACK, pk.hover(B_HOVER, "f_dq = %{y:.4g} Hz"),
               dash="dot"),
-        pk.line(T["zeta_q"], core.grid, sw.zeta_q, ORANGE, pk.hover(B_HOVER, "ζ_q = %{y:.4g}"),
+        pk.line(T["zeta_q"], core.grid, sw.zeta_q, PURPLE, pk.hover(B_HOVER, "ζ_q = %{y:.4g}"),
               dash="dash", yaxis="y2"),
     ]
     shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
@@ -326,7 +326,7 @@ def _fig_3_4(core: PaperResults, T: dict) -> PaperFigure:
         yaxis = pk.axis(T["ax_kappa2"], range=[0.0, top], scaleanchor="x", scaleratio=1,
                       constrain="domain")
     else:
-        notes.append(pk.note(T["k2_unbounded"], 0.5, 0.5, ORANGE, xref="paper",
+        notes.append(pk.note(T["k2_unbounded"], 0.5, 0.5, PURPLE_TEXT, xref="paper",
                            xanchor="center"))
         caption = T["c_3-4_zero"].format(eq=EQUATIONS["3-4"])
         yaxis = pk.axis(T["ax_kappa2"], range=[0.0, end], scaleanchor="x", scaleratio=1,
@@ -347,7 +347,7 @@ def _fig_3_5(core: PaperResults, T: dict) -> PaperFigure:
     k2 = sw.kappa2
     data = [
         pk.line(T["kappa1"], core.grid, sw.kappa1, BLUE, pk.hover(B_HOVER, "κ₁ = %{y:.4g}")),
-        pk.line(T["kappa2"], core.grid, k2, ORANGE, pk.hover(B_HOVER, "κ₂ = %{y:.4g}"),
+        pk.line(T["kappa2"], core.grid, k2, PURPLE, pk.hover(B_HOVER, "κ₂ = %{y:.4g}"),
               dash="dash", mask=np.isfinite(k2) & (k2 > 0)),
     ]
     shapes, notes = _ba_lines(core, T)
@@ -360,7 +360,7 @@ def _fig_3_5(core: PaperResults, T: dict) -> PaperFigure:
     else:
         now = T["c_off"]
     if core.s.zeta == 0:
-        notes.append(pk.note(T["k2_unbounded"], 0.02, 0.5, ORANGE, xref="paper"))
+        notes.append(pk.note(T["k2_unbounded"], 0.02, 0.5, PURPLE_TEXT, xref="paper"))
     layout = {"xaxis": pk.axis(T["ax_ba"], **LOG_BA),
               "yaxis": pk.axis(T["ax_kappa"], type="log", exponentformat="power"),
               "shapes": shapes, "annotations": notes}
@@ -401,7 +401,7 @@ def _fig_3_7(core: PaperResults, T: dict) -> PaperFigure:
     sw = core.zeta_sweep
     k2 = sw.kappa2
     data = [
-        pk.line(T["kappa2"], ZETA_SWEEP, k2, ORANGE, pk.hover("ζ = %{x:.4g}", "κ₂ = %{y:.4g}"),
+        pk.line(T["kappa2"], ZETA_SWEEP, k2, PURPLE, pk.hover("ζ = %{x:.4g}", "κ₂ = %{y:.4g}"),
               dash="dash", mask=np.isfinite(k2) & (k2 > 0)),
         pk.line(T["zeta_q"], ZETA_SWEEP, sw.zeta_q, BLUE, pk.hover("ζ = %{x:.4g}",
                                                              "ζ_q = %{y:.4g}"), yaxis="y2"),
@@ -421,7 +421,7 @@ def _fig_3_7(core: PaperResults, T: dict) -> PaperFigure:
                    yanchor="top"),                      # below the line, at its end
              pk.note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2", yanchor="bottom")]
     if ba == 0:
-        notes.append(pk.note(T["k2_zero"], 0.5, 0.78, ORANGE, xref="paper", xanchor="center"))
+        notes.append(pk.note(T["k2_zero"], 0.5, 0.78, PURPLE_TEXT, xref="paper", xanchor="center"))
     layout = {"xaxis": pk.axis(T["ax_zeta"], anchor="y2", range=[0.0, 2.0]),
               "yaxis": pk.axis(T["ax_kappa2_short"], type="log", exponentformat="power",
                              dtick=1, domain=TWO_PANELS[0]),   # decades only

@@ -16,14 +16,23 @@ import unicodedata
 
 import numpy as np
 
-__all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "ORANGE", "PURPLE", "SKY", "VERMILLION",
+__all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "LINE_COLORS", "ORANGE", "PURPLE",
+           "PURPLE_TEXT", "VERMILLION",
            "apply_updates", "axis", "circle_path", "circle_radius", "finite", "hline", "hover",
            "layout", "line", "locus_view",
            "note", "pack", "pack2", "points", "text_em", "vlabel", "vline", "wrap"]
 
-# Okabe–Ito: distinguishable with every common colour-vision deficiency.
-BLUE, ORANGE, VERMILLION, GREEN, GREY, SKY, PURPLE, BLACK = (
-    "#0072B2", "#E69F00", "#D55E00", "#009E73", "#8c8c8c", "#56B4E9", "#CC79A7", "#000000")
+# The colours of lines and markers: Okabe–Ito's hues that reach 3:1 against the white plot
+# (WCAG 2.1 1.4.11: blue 5.2, vermilion 3.9, bluish green 3.4, reddish purple 3.1), a dark
+# grey (5.1) and black, apart with every common colour-vision deficiency
+# (tests/test_plotkit.py). Okabe–Ito's orange (2.2:1) and sky blue (2.3:1) are too light
+# for a line: orange only shades an area.
+BLUE, VERMILLION, GREEN, PURPLE, GREY, BLACK = (
+    "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#6e6e6e", "#000000")
+LINE_COLORS = (BLUE, VERMILLION, GREEN, PURPLE, GREY, BLACK)
+ORANGE = "#E69F00"
+#: The reddish purple dark enough for text beside its curve (4.8:1; 1.4.3 asks 4.5:1).
+PURPLE_TEXT = "#A8568A"
 FONT = {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, 'Hiragino Sans', 'Yu Gothic', "
                   "'Noto Sans JP', 'Noto Sans CJK JP', sans-serif", "size": 14}
 LABEL_BG = "rgba(255,255,255,0.85)"
