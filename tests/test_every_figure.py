@@ -1,6 +1,7 @@
 """What every figure the app draws (tests/drawn.py: every tab, presentation mode, the
 report, both languages) owes its reader: lines and markers that stand out against the
-plot (WCAG 2.1 1.4.11, graphics needed to understand the content: 3:1)."""
+plot (WCAG 2.1 1.4.11, graphics needed to understand the content: 3:1), and a hover that
+says what each of its numbers is and in which unit."""
 
 from __future__ import annotations
 
@@ -114,3 +115,95 @@ def test_every_line_and_marker_stands_out_against_its_plot():
     assert seen > 500
     assert not problems, f"{len(problems)} below {MIN_CONTRAST}:1:\n" + "\n".join(
         sorted(set(problems))[:40])
+
+
+# ---------------------------------------------------------------------------- the hover
+
+def axis_title(layout: dict, ref: str) -> str:
+    axis = layout[f"{ref[0]}axis{ref[1:]}"]
+    title = axis["title"]["text"] if isinstance(axis.get("title"), dict) else axis["title"]
+    return title.replace("<br>", " ").strip()
+
+
+def axis_unit(layout: dict, ref: str) -> str:
+    """The unit of the axis ``ref`` ("x", "y2"): its title ends in "[unit]"."""
+    return re.search(r"\[([^\]]+)\]$", axis_title(layout, ref))[1]
+
+
+def complex_part(layout: dict, ref: str) -> str | None:
+    """λ of an axis "Re λ [rad/s]" or "Im λ [rad/s]": a value of λ names both parts."""
+    m = re.search(r"\b(?:Re|Im) (\S+) \[", axis_title(layout, ref))
+    return m[1] if m else None
+
+
+def hover_lines(template: str, text=None, name: str = "") -> list[str]:
+    """The lines a hover template shows, with the point's ``text`` (the first point's)."""
+    if isinstance(text, (list, tuple)):
+        text = text[0] if text else ""
+    shown = re.sub(r"<extra>.*?</extra>", "", template)
+    shown = shown.replace("%{text}", str(text)).replace("%{fullData.name}", name)
+    return shown.split("<br>")
+
+
+def names(lines: list[str], letter: str, unit: str, part_of: str | None = None) -> bool:
+    """Whether a line says "name = value unit" of the axis ``letter``'s quantity: its
+    value is that axis' (``%{x…}``) or written out (from the point's text), or it is the
+    complex quantity ``part_of`` whose real or imaginary part the axis is; a dimensionless
+    quantity ("[–]") has no unit."""
+    for line in lines:
+        m = re.fullmatch(r"(.*\S) = (.+)", line.strip())
+        if not m:
+            continue
+        name, value = m[1], m[2]
+        own = f"%{{{letter}" in value or "%{" not in value or (
+            part_of is not None and name.endswith(part_of))
+        if own and (unit == "–" or value.endswith(" " + unit)):
+            return True
+    return False
+
+
+def hover_problems(where: str, fig: dict) -> list[str]:
+    layout, out = fig.get("layout") or {}, []
+    unified = layout.get("hovermode") == "x unified"
+    for trace in fig["data"]:
+        if trace.get("hoverinfo") in ("skip", "none") or trace.get("visible") is False:
+            continue
+        if not trace.get("x", [None]):         # no point: no hover
+            continue
+        template = trace.get("hovertemplate")
+        if not template:
+            out.append(f"{where} {trace.get('name')!r}: no hover template")
+            continue
+        lines = hover_lines(template, trace.get("text"), trace.get("name", ""))
+        refs = {"x": trace.get("xaxis", "x"), "y": trace.get("yaxis", "y")}
+        if unified:           # one head for every curve: the x axis' unified hover title
+            head = (layout[f"xaxis{refs['x'][1:]}"].get("unifiedhovertitle") or {})
+            lines = [head.get("text", "%{x}"), *lines]
+        for letter, ref in refs.items():
+            unit = axis_unit(layout, ref)
+            if not names(lines, letter, unit, complex_part(layout, ref)):
+                out.append(f"{where} {trace.get('name')!r}: the hover {lines} does not name "
+                           f"its {letter} [{unit}]")
+    for note in layout.get("annotations") or []:     # the boxes over the current b/a
+        if note.get("hovertext"):
+            lines = note["hovertext"].split("<br>")
+            for letter in "xy":
+                ref = note.get(f"{letter}ref", letter)
+                if not names(lines, letter, axis_unit(layout, ref), complex_part(layout, ref)):
+                    out.append(f"{where} a current-b/a box: {lines} does not name its "
+                               f"{letter} [{unit}]")
+    return out
+
+
+def test_names_reads_a_hover_as_a_person_does():
+    assert names(["t = %{x:.4g} s", "ẋ₂ = %{y:.4g} m/s²"], "x", "s")
+    assert not names(["%{x}", "ẋ₂ = %{y:.4g} m/s²"], "x", "s")          # a bare number
+    assert not names(["ẋ₂ = %{y:.4g}"], "y", "m/s²")                     # no unit
+    assert names(["λ = %{x:.4g} %{y:+.4g}i rad/s"], "y", "rad/s")
+    assert names(["b/a = 1×10⁵ kg²"], "x", "kg²") and not names(["%{y:.4g}"], "y", "–")
+    assert names(["double pole λ = %{x:.4g} rad/s"], "y", "rad/s", part_of="λ")
+
+
+def test_every_hover_names_its_x_and_y_with_their_units():
+    problems = [p for where, fig in figures() for p in hover_problems(where, fig)]
+    assert not problems, f"{len(problems)} hovers:\n" + "\n".join(sorted(set(problems))[:30])

@@ -166,9 +166,10 @@ def _waves(t, rows, title_key, y_title, lang, weighted=False) -> dict:
     for src, key, color, width, dash in rows:
         y = src.weighted if weighted else src.acceleration
         data.append(_line(tr(lang, key), t, y, color, width, dash,
-                          "t = %{x:.3f} s<br>" + y_title.split(" [")[0] + " = %{y:.4g} m/s²"))
+                          y_title.split(" [")[0] + " = %{y:.4g} m/s²"))
     return {"data": data, "layout": pk.layout(
-        tr(lang, title_key), xaxis=pk.axis("t [s]", range=[0.0, float(t[-1])]),
+        tr(lang, title_key), xaxis=pk.axis("t [s]", range=[0.0, float(t[-1])],
+                                           unifiedhovertitle=pk.time_hover()),
         yaxis=pk.axis(y_title), hovermode="x unified")}
 
 

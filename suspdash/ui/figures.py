@@ -31,6 +31,7 @@ from .plotkit import (
     locus_view,
     pack,
     pack2,
+    time_hover,
     vlabel,
     vline,
 )
@@ -329,7 +330,7 @@ def accel_base(lang: str = "en") -> dict:
         ],
         "layout": layout(
             tr(lang, "accel_title"),
-            xaxis=live_axis("t [s]", anchor="y2"),
+            xaxis=live_axis("t [s]", anchor="y2", unifiedhovertitle=time_hover()),
             yaxis=live_axis("ẋ₂ [m/s²]", domain=[0.3, 1.0]),
             yaxis2=live_axis("f [N]", domain=[0.0, 0.2], nticks=3),   # a short panel
             hovermode="x unified",

@@ -407,11 +407,12 @@ def _fig_3_7(core: PaperResults, T: dict) -> PaperFigure:
                                                              "ζ_q = %{y:.4g}"), yaxis="y2"),
     ]
     name = T["current_zeta"].format(zeta=fmt(s.zeta))
-    hover = pk.hover(T["h_current"], "ζ = %{x:.4g}", "%{y:.4g}")
     if math.isfinite(float(reg.kappa2)) and reg.kappa2 > 0:
-        data.append(pk.points(name, [s.zeta], [reg.kappa2], VERMILLION, hover))
-    data.append(pk.points(name, [s.zeta], [reg.zeta_q], VERMILLION, hover, yaxis="y2",
-                        showlegend=len(data) == 2))
+        data.append(pk.points(name, [s.zeta], [reg.kappa2], VERMILLION,
+                              pk.hover(T["h_current"], "ζ = %{x:.4g}", "κ₂ = %{y:.4g}")))
+    data.append(pk.points(name, [s.zeta], [reg.zeta_q], VERMILLION,
+                          pk.hover(T["h_current"], "ζ = %{x:.4g}", "ζ_q = %{y:.4g}"),
+                          yaxis="y2", showlegend=len(data) == 2))
     shapes = [{"type": "line", "xref": "x", "yref": "paper", "x0": s.zeta, "x1": s.zeta,
                "y0": 0, "y1": 1, "line": {"color": VERMILLION, "width": 2}},
               {"type": "line", "xref": "x", "yref": "y2", "x0": 0.0, "y0": 0.0, "x1": 2.0,
@@ -453,7 +454,8 @@ def _fig_4(core: PaperResults, T: dict, key: str) -> PaperFigure:
                "layer": "below"}]
     notes = [{**pk.note(T["pulse"].format(tau=fmt(tau)), 0.0, 0.98, "#8a5a00", yanchor="top"),
               "bgcolor": "rgba(0,0,0,0)"}]
-    layout = {"xaxis": pk.axis(T["ax_t"], range=[0.0, float(t[-1])]),
+    layout = {"xaxis": pk.axis(T["ax_t"], range=[0.0, float(t[-1])],
+                               unifiedhovertitle=pk.time_hover()),
               "yaxis": pk.axis(T["ax_acc"]), "hovermode": "x unified",
               "shapes": shapes, "annotations": notes}
     caption = T["c_4"].format(

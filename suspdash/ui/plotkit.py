@@ -20,7 +20,7 @@ __all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "LINE_COLORS", "ORANGE", "P
            "PURPLE_TEXT", "VERMILLION",
            "apply_updates", "axis", "circle_path", "circle_radius", "finite", "hline", "hover",
            "layout", "line", "locus_view",
-           "note", "pack", "pack2", "points", "text_em", "vlabel", "vline", "wrap"]
+           "note", "pack", "pack2", "points", "text_em", "time_hover", "vlabel", "vline", "wrap"]
 
 # The colours of lines and markers: Okabe–Ito's hues that reach 3:1 against the white plot
 # (WCAG 2.1 1.4.11: blue 5.2, vermilion 3.9, bluish green 3.4, reddish purple 3.1), a dark
@@ -155,6 +155,12 @@ def layout(title: str, **extra) -> dict:
 
 
 # -- traces ---------------------------------------------------------------------------------
+
+def time_hover() -> dict:
+    """An axis' ``unifiedhovertitle`` for time: the head of a unified hover
+    (``hovermode="x unified"``) says "t = 1.718 s", where Plotly shows the bare number."""
+    return {"text": "t = %{x:.4g} s"}
+
 
 def hover(*lines: str) -> str:
     """A hover template of ``lines``, without the trace-name box."""
