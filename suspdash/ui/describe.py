@@ -16,12 +16,14 @@ from .design import FORM_NAMES
 from .format import fmt, fmt_pole
 from .i18n import tr
 from .readouts import _change
-from .results import FREQS, DesignResults, LiveResults
+from .results import FREQS, SWEEP_BA, DesignResults, LiveResults
 
 __all__ = ["DESIGN_GRAPHS", "LIVE_GRAPHS", "design_alts", "live_alts"]
 
 LIVE_GRAPHS = ("locus", "kappa", "accel")
 DESIGN_GRAPHS = ("locus", "accel", "weighted", "frequency")
+#: The b/a range the locus and κ plots sweep, as every b/a is written.
+SWEPT = {"lo": fmt(float(SWEEP_BA[0])), "hi": fmt(float(SWEEP_BA[-1]))}
 
 
 def _poles(poles) -> str:
@@ -42,13 +44,13 @@ def locus_alt(res: LiveResults, lang: str = "en") -> str:
     ba = res.params.ba
     now = (tr(lang, "alt_off") if ba == 0
            else tr(lang, "alt_locus_now", ba=fmt(ba), poles=_poles(res.reg.poles)))
-    return tr(lang, "alt_locus", title=tr(lang, "locus_title"), now=now,
+    return tr(lang, "alt_locus", title=tr(lang, "locus_title"), now=now, **SWEPT,
               passive=_poles(res.passive.poles),
               critical=critical_text(res.critical_ba, lang))
 
 
 def kappa_alt(res: LiveResults, lang: str = "en") -> str:
-    return tr(lang, "alt_kappa", title=tr(lang, "kappa_title"), ba=fmt(res.params.ba),
+    return tr(lang, "alt_kappa", title=tr(lang, "kappa_title"), ba=fmt(res.params.ba), **SWEPT,
               k1=fmt(float(res.reg.kappa1)), k2=fmt(float(res.reg.kappa2)))
 
 

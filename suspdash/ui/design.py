@@ -37,6 +37,8 @@ BAND_KEYS = {"not_uncomfortable": "band_not_uncomfortable",
              "uncomfortable": "band_uncomfortable",
              "very_uncomfortable": "band_very_uncomfortable",
              "extremely_uncomfortable": "band_extremely_uncomfortable"}
+#: b/a of each point of the b/a sweep, as every b/a is written (format.fmt).
+BA_TEXT = [fmt(float(b)) for b in SWEEP_BA]
 #: The unit of the vibration dose value (∫a_w⁴dt)^¼, ISO 2631-1 6.3.2.
 VDV_UNIT = "m/s¹·⁷⁵"
 SHADE = "rgba(213,94,0,0.10)"
@@ -85,11 +87,11 @@ def design_view(bundle: Bundle, lang: str = "en") -> DesignView:
 
 # -- figures ----------------------------------------------------------------------------
 
-def _line(name, x, y, color, width=3, dash=None, hover="", yaxis="y", customdata=None):
+def _line(name, x, y, color, width=3, dash=None, hover="", yaxis="y", text=None):
     """A curve without the points an axis cannot show (|ẋ₂/f| of an undamped passive system
     is infinite at resonance; nothing is drawn there)."""
     return pk.line(name, x, y, color, pk.hover(hover), dash=dash, width=width, yaxis=yaxis,
-                   customdata=customdata, mask=pk.finite(x, y))
+                   text=text, mask=pk.finite(x, y))
 
 
 def _points(name, x, y, color, symbol, hover):
@@ -100,18 +102,18 @@ def _points(name, x, y, color, symbol, hover):
 def _locus(d: DesignResults, show_paper: bool, lang: str) -> dict:
     sweep, paper_sweep, now = d.sweep, d.paper_sweep, d.chosen
     zeta_min, t_s = d.settings.zeta_min, d.settings.t_s
-    hover = ("b/a = %{customdata:.3~g} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s")
+    hover = "b/a = %{text} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s"
     data = []
     if show_paper:
         for i in (0, 1):
             p = paper_sweep.poles[:, i]
             data.append({**_line(tr(lang, "d_paper") if i == 0 else "", p.real, p.imag,
-                                 PURPLE, 2, "dot", hover, customdata=SWEEP_BA),
+                                 PURPLE, 2, "dot", hover, text=BA_TEXT),
                          "showlegend": i == 0})
     for i in (0, 1):
         p = sweep.poles[:, i]
         data.append({**_line(tr(lang, FORM_NAMES[now.form]) if i == 0 else "", p.real,
-                             p.imag, BLUE, 3, None, hover, customdata=SWEEP_BA),
+                             p.imag, BLUE, 3, None, hover, text=BA_TEXT),
                      "showlegend": i == 0})
     passive = d.passive.poles
     data.append(_points(tr(lang, "passive_poles"), passive.real, passive.imag, BLACK,

@@ -81,9 +81,9 @@ _LIVE: dict[str, tuple[str, str]] = {
                      "b/a = {ba}, f_in = {f_in} Hz (m = 300 kg, f_n = 1 Hz, ζ = 0.3, "
                      "Z = 29.42 N)"),
     "preset_no_control": ("0 (no control)", "0 (制御なし)"),
-    "defaults_title": ("ζ = 0.3, m = 300 kg, f_n = 1 Hz, b/a = 10⁵ kg², f_in = 2 Hz, "
+    "defaults_title": ("ζ = 0.3, m = 300 kg, f_n = 1 Hz, b/a = {ba}, f_in = 2 Hz, "
                        "Z = 29.42 N",
-                       "ζ = 0.3, m = 300 kg, f_n = 1 Hz, b/a = 10⁵ kg², f_in = 2 Hz, "
+                       "ζ = 0.3, m = 300 kg, f_n = 1 Hz, b/a = {ba}, f_in = 2 Hz, "
                        "Z = 29.42 N"),
     # sweep animation
     "sweep": ("Sweep b/a", "b/a を掃引"),
@@ -151,7 +151,7 @@ _LIVE: dict[str, tuple[str, str]] = {
     "critical_zero": ("critical b/a: real from b/a = 0 (ζ ≥ 1)",
                       "臨界 b/a: b/a = 0 から実根 (ζ ≥ 1)"),
     "regulator_off": ("regulator off (b/a = 0)", "レギュレータ オフ (b/a = 0)"),
-    "markers": ("markers: b/a = {chips} kg²", "マーカー: b/a = {chips} kg²"),
+    "markers": ("markers by b/a [kg²]: {chips}", "マーカーの b/a [kg²]: {chips}"),
     "marker_trace": ("b/a markers", "b/a のマーカー"),
     "passive_pole_hover": ("passive pole", "原系の根"),
     # figures: κ
@@ -170,9 +170,9 @@ _LIVE: dict[str, tuple[str, str]] = {
     "with_regulator_off": ("with regulator (off: b/a = 0)", "レギュレータあり (オフ: b/a = 0)"),
     "axle_force": ("axle force f", "車軸力 f"),
     # text alternatives of the plots (describe.py): what a screen reader says of a graph
-    "alt_locus": ("{title}: the closed-loop poles as b/a goes from 10⁰ to 10¹⁰ kg². {now} "
+    "alt_locus": ("{title}: the closed-loop poles as b/a goes from {lo} to {hi} kg². {now} "
                   "Passive poles: {passive} rad/s. {critical}",
-                  "{title}: b/a を 10⁰ から 10¹⁰ kg² まで変えたときの閉ループ系の根。{now}"
+                  "{title}: b/a を {lo} から {hi} kg² まで変えたときの閉ループ系の根。{now}"
                   "原系の根: {passive} rad/s。{critical}"),
     "alt_locus_now": ("At b/a = {ba} kg² the poles are λ₁, λ₂ = {poles} rad/s.",
                       "b/a = {ba} kg² のとき根は λ₁, λ₂ = {poles} rad/s。"),
@@ -181,9 +181,9 @@ _LIVE: dict[str, tuple[str, str]] = {
     "alt_critical": ("The poles meet on the real axis at the critical b/a = {ba} kg².",
                      "根は臨界 b/a = {ba} kg² で実軸上に重なります。"),
     "alt_critical_none": ("Critical b/a: {text}.", "臨界 b/a: {text}。"),
-    "alt_kappa": ("{title}, for b/a from 10⁰ to 10¹⁰ kg². At b/a = {ba} kg²: κ₁ = {k1}, "
+    "alt_kappa": ("{title}, for b/a from {lo} to {hi} kg². At b/a = {ba} kg²: κ₁ = {k1}, "
                   "κ₂ = {k2}.",
-                  "{title}。b/a は 10⁰ から 10¹⁰ kg² まで。b/a = {ba} kg² のとき κ₁ = {k1}, "
+                  "{title}。b/a は {lo} から {hi} kg² まで。b/a = {ba} kg² のとき κ₁ = {k1}, "
                   "κ₂ = {k2}。"),
     "alt_accel": ("{title}, for f_in = {f_in} Hz and Z = {Z} N: peak |ẋ₂| = {ctrl} m/s² with "
                   "the regulator, {passive} m/s² without it ({change}).",
@@ -368,10 +368,11 @@ _PAPER: dict[str, tuple[str, str]] = {
     "p_c_3-1_never": ("At ζ = 0 the poles never turn real.", "ζ = 0 では特性根は実数にならない。"),
     "p_c_3-1_zero": ("At ζ ≥ 1 the poles are real from b/a = 0.",
                      "ζ ≥ 1 では b/a = 0 から特性根は実数。"),
-    "p_c_3-2": ("{eq} κ₁ over the b/a range 1…10¹⁰ kg² for m = {m} kg; f_q does not depend on ζ. "
+    "p_c_3-2": ("{eq} κ₁ over the b/a range {lo}…{hi} kg² for m = {m} kg; f_q does not depend "
+                "on ζ. "
                 "The printed last form of (3·9) has 1 − 1/κ₁ for 1 − 1/(1 + κ₁) "
                 "(errata at the foot of the page). {now}",
-                "{eq} κ₁ の範囲は m = {m} kg で b/a = 1…10¹⁰ kg² に対応する。f_q は ζ "
+                "{eq} κ₁ の範囲は m = {m} kg で b/a = {lo}…{hi} kg² に対応する。f_q は ζ "
                 "によらない。印刷された (3·9) の最後の形は 1 − 1/(1 + κ₁) が 1 − 1/κ₁ "
                 "となっている (ページ末尾の正誤表)。{now}"),
     "p_c_3-2_now": ("At the current b/a: κ₁ = {k1}, f_q = {fq} Hz, ζ_q = {zq}.",

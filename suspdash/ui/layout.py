@@ -73,7 +73,7 @@ def preset_label(name: str, lang: str) -> str:
 
 def preset_title(name: str, lang: str) -> str:
     if name == "defaults":
-        return tr(lang, "defaults_title")
+        return tr(lang, "defaults_title", ba=f"{fmt(defaults()['ba'])} kg²")
     v = PRESETS[name]
     ba = tr(lang, "preset_no_control") if v["ba"] == 0 else f"{fmt(v['ba'])} kg²"
     return tr(lang, "preset_title", ba=ba, f_in=f"{v['f_in']:g}")

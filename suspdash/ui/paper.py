@@ -123,7 +123,18 @@ def _entry(key, title, caption, equations, data, layout, columns) -> PaperFigure
                        columns={k: np.asarray(v, dtype=float) for k, v in columns.items()})
 
 
-B_HOVER = "b/a = %{x:.4~g} kg²"
+#: b/a in a hover, as every b/a is written (format.fmt): from each point's ``text``.
+B_HOVER = "b/a = %{text} kg²"
+
+
+def _ba_text(ba) -> list[str]:
+    """The ``text`` of a curve over b/a: each point's b/a for :data:`B_HOVER`."""
+    return [fmt(float(b)) for b in ba]
+
+
+def _ba_now(ba: float) -> str:
+    """The current b/a in a marker's hover."""
+    return f"b/a = {fmt(ba)} kg²"
 
 
 # ------------------------------------------------------------------------------ the figures
@@ -131,18 +142,19 @@ B_HOVER = "b/a = %{x:.4~g} kg²"
 def _fig_2_1(core: PaperResults, T: dict) -> PaperFigure:
     """v and w of (2·7), (2·8) against b/a, for a = 1 (P scales with a)."""
     sw, ba, reg = core.sweep, core.params.ba, core.reg
+    text = _ba_text(core.grid)
     data = [
-        pk.line(T["v"], core.grid, sw.v, BLUE, pk.hover(B_HOVER, "v = %{y:.4g} s/m²")),
+        pk.line(T["v"], core.grid, sw.v, BLUE, pk.hover(B_HOVER, "v = %{y:.4g} s/m²"), text=text),
         pk.line(T["w"], core.grid, sw.w, PURPLE, pk.hover(B_HOVER, "w = %{y:.4g} s²/m²"),
-              dash="dash", yaxis="y2"),
+              dash="dash", yaxis="y2", text=text),
     ]
     shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
     if ba > 0:
         name = T["current_ba"].format(ba=fmt(ba))
         data += [pk.points(name, [ba], [reg.v], VERMILLION,
-                         pk.hover(T["h_current"], B_HOVER, "v = %{y:.4g} s/m²")),
+                         pk.hover(T["h_current"], _ba_now(ba), "v = %{y:.4g} s/m²")),
                  pk.points(name, [ba], [reg.w], VERMILLION,
-                         pk.hover(T["h_current"], B_HOVER, "w = %{y:.4g} s²/m²"), yaxis="y2",
+                         pk.hover(T["h_current"], _ba_now(ba), "w = %{y:.4g} s²/m²"), yaxis="y2",
                          showlegend=False)]
         now = T["c_2-1_now"].format(ba=fmt(ba), v=fmt(float(reg.v)), w=fmt(float(reg.w)))
     else:
@@ -254,7 +266,8 @@ def _fig_3_2(core: PaperResults, T: dict) -> PaperFigure:
               "yaxis2": pk.axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
               "shapes": shapes, "annotations": notes}
     return _entry("3-2", _title(T, "3-2", "t_3-2"),
-                  T["c_3-2"].format(eq=EQUATIONS["3-2"], m=fmt(core.s.m), now=now),
+                  T["c_3-2"].format(eq=EQUATIONS["3-2"], m=fmt(core.s.m), now=now,
+                                    lo=fmt(float(SWEEP_BA[0])), hi=fmt(float(SWEEP_BA[-1]))),
                   ("3·8", "3·9"), data, layout,
                   {"κ₁ [–]": k1, "f_q [Hz]": sw.f_q, "ζ_q [–]": sw.zeta_q})
 
@@ -262,20 +275,22 @@ def _fig_3_2(core: PaperResults, T: dict) -> PaperFigure:
 def _fig_3_3(core: PaperResults, T: dict) -> PaperFigure:
     """f_q, f_dq (3·8), (3·10) and ζ_q (3·9) against b/a (two panels)."""
     sw, ba, reg = core.sweep, core.params.ba, core.reg
+    text = _ba_text(core.grid)
     data = [
-        pk.line(T["f_q"], core.grid, sw.f_q, BLUE, pk.hover(B_HOVER, "f_q = %{y:.4g} Hz")),
+        pk.line(T["f_q"], core.grid, sw.f_q, BLUE, pk.hover(B_HOVER, "f_q = %{y:.4g} Hz"),
+                text=text),
         pk.line(T["f_dq"], core.grid, sw.f_dq, BLACK, pk.hover(B_HOVER, "f_dq = %{y:.4g} Hz"),
-              dash="dot"),
+              dash="dot", text=text),
         pk.line(T["zeta_q"], core.grid, sw.zeta_q, PURPLE, pk.hover(B_HOVER, "ζ_q = %{y:.4g}"),
-              dash="dash", yaxis="y2"),
+              dash="dash", yaxis="y2", text=text),
     ]
     shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
     if ba > 0:
         name = T["current_ba"].format(ba=fmt(ba))
         data += [pk.points(name, [ba, ba], [reg.f_q, reg.f_dq], VERMILLION,
-                         pk.hover(T["h_current"], B_HOVER, "f = %{y:.4g} Hz")),
+                         pk.hover(T["h_current"], _ba_now(ba), "f = %{y:.4g} Hz")),
                  pk.points(name, [ba], [reg.zeta_q], VERMILLION,
-                         pk.hover(T["h_current"], B_HOVER, "ζ_q = %{y:.4g}"), yaxis="y2",
+                         pk.hover(T["h_current"], _ba_now(ba), "ζ_q = %{y:.4g}"), yaxis="y2",
                          showlegend=False)]
         now = T["c_3-3_now"].format(ba=fmt(ba), fq=fmt(float(reg.f_q)),
                                     zq=fmt(float(reg.zeta_q)), fdq=fmt(float(reg.f_dq)))
@@ -345,16 +360,18 @@ def _fig_3_5(core: PaperResults, T: dict) -> PaperFigure:
     """κ₁ and κ₂ (3·3) against b/a (log–log)."""
     sw, ba, reg = core.sweep, core.params.ba, core.reg
     k2 = sw.kappa2
+    text = _ba_text(core.grid)
     data = [
-        pk.line(T["kappa1"], core.grid, sw.kappa1, BLUE, pk.hover(B_HOVER, "κ₁ = %{y:.4g}")),
+        pk.line(T["kappa1"], core.grid, sw.kappa1, BLUE, pk.hover(B_HOVER, "κ₁ = %{y:.4g}"),
+                text=text),
         pk.line(T["kappa2"], core.grid, k2, PURPLE, pk.hover(B_HOVER, "κ₂ = %{y:.4g}"),
-              dash="dash", mask=np.isfinite(k2) & (k2 > 0)),
+              dash="dash", mask=np.isfinite(k2) & (k2 > 0), text=text),
     ]
     shapes, notes = _ba_lines(core, T)
     if ba > 0:
         ys = [reg.kappa1] + ([reg.kappa2] if math.isfinite(float(reg.kappa2)) else [])
         data.append(pk.points(T["current_ba"].format(ba=fmt(ba)), [ba] * len(ys), ys, VERMILLION,
-                            pk.hover(T["h_current"], B_HOVER, "κ = %{y:.4g}")))
+                            pk.hover(T["h_current"], _ba_now(ba), "κ = %{y:.4g}")))
         now = T["c_3-5_now"].format(ba=fmt(ba), k1=fmt(float(reg.kappa1)),
                                     k2=fmt(float(reg.kappa2)))
     else:
@@ -374,14 +391,14 @@ def _fig_3_6(core: PaperResults, T: dict) -> PaperFigure:
     sw = core.undamped
     ba = core.params.ba
     data = [pk.line(T["zq_undamped"], SWEEP_BA, sw.zeta_q, BLUE,
-                  pk.hover(B_HOVER, "ζ_q = %{y:.5g}"))]
+                  pk.hover(B_HOVER, "ζ_q = %{y:.5g}"), text=_ba_text(SWEEP_BA))]
     shapes = [pk.hline(SQRT_HALF, GREY, "dash")]
     notes = [pk.note(T["limit"], 0.0, SQRT_HALF, GREY, xref="paper", yref="y",
                    yanchor="bottom")]
     if ba > 0:
         now_zq = float(core.undamped_now.zeta_q)
         data.append(pk.points(T["current_ba"].format(ba=fmt(ba)), [ba], [now_zq], VERMILLION,
-                            pk.hover(T["h_current"], B_HOVER, "ζ_q = %{y:.5g}")))
+                            pk.hover(T["h_current"], _ba_now(ba), "ζ_q = %{y:.5g}")))
         shapes.append(pk.vline(ba, VERMILLION, "solid"))
         now = T["c_3-6_now"].format(ba=fmt(ba), zq=fmt(now_zq))
     else:
