@@ -210,10 +210,49 @@ def test_the_sweep_moves_plots_and_url_is_one_history_entry_and_pause_stops_both
         assert_console_clean(page)
 
 
+# The sweep button's visible label: each character that draws as a character no font has
+# (U+0378, unassigned), and its icon (drawn by CSS before the word).
+_LABEL_JS = """
+() => {
+  const button = document.getElementById('sweep-button');
+  const shown = Array.from(button.querySelectorAll('span'))
+    .filter((el) => getComputedStyle(el).display !== 'none');
+  const cs = getComputedStyle(button);
+  const c = document.createElement('canvas');
+  c.width = 96; c.height = 64;
+  const ctx = c.getContext('2d', {willReadFrequently: true});
+  const draw = (ch) => {
+    ctx.clearRect(0, 0, c.width, c.height);
+    ctx.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+    ctx.fillText(ch, 16, 44);
+    return Array.from(ctx.getImageData(0, 0, c.width, c.height).data).join();
+  };
+  const none = draw('\\u0378');
+  const text = button.innerText.trim();
+  const icon = shown.length === 1 ? getComputedStyle(shown[0], '::before') : null;
+  return {text, missing: Array.from(text).filter((ch) => ch.trim() && draw(ch) === none),
+          icon: icon ? [icon.content, parseFloat(icon.borderLeftWidth)] : null};
+}
+"""
+
+
+def check_sweep_label(pg, word: str) -> None:
+    """The sweep button reads ``word`` beside a drawn icon, and every character it shows
+    is one the page's fonts have (no empty box)."""
+    got = pg.evaluate(_LABEL_JS)
+    assert not got["missing"], f"drawn as an empty box: {got}"
+    assert got["text"] == word, got
+    assert got["icon"] is not None and got["icon"][0] == '""' and got["icon"][1] > 0, got
+
+
 def test_the_sweep_turns_round_at_the_end_of_the_range(page, live_server):
+    """The sweep turns round at 10¹⁰; its button reads Pause, then Play, each beside a
+    drawn icon, in characters the page's fonts have."""
     open_app(page, live_server, "?zeta=0.3&m=300&fn=1&ba=8e9&fin=2&Z=29.42")
     page.locator("#sweep-speed input").nth(2).check()        # fast: 0.2 decade per tick
     page.locator("#sweep-button").click()
+    expect(page.locator("#sweep-button")).to_have_attribute("aria-pressed", "true")
+    check_sweep_label(page, tr("en", "pause"))
     page.wait_for_function(
         "() => +document.querySelector('#slider-ba [role=slider]')"
         ".getAttribute('aria-valuenow') >= 10")
@@ -221,6 +260,8 @@ def test_the_sweep_turns_round_at_the_end_of_the_range(page, live_server):
         "() => +document.querySelector('#slider-ba [role=slider]')"
         ".getAttribute('aria-valuenow') <= 9.5")
     page.locator("#sweep-button").click()
+    expect(page.locator("#sweep-button")).to_have_attribute("aria-pressed", "false")
+    check_sweep_label(page, tr("en", "play"))
     wait_for_idle(page)
     assert_console_clean(page)
 

@@ -87,8 +87,8 @@ _LIVE: dict[str, tuple[str, str]] = {
                        "Z = 29.42 N"),
     # sweep animation
     "sweep": ("Sweep b/a", "b/a を掃引"),
-    "play": ("▶ Play", "▶ 再生"),
-    "pause": ("⏸ Pause", "⏸ 一時停止"),
+    "play": ("Play", "再生"),           # the icons are drawn (assets/style.css)
+    "pause": ("Pause", "一時停止"),
     "speed": ("speed", "速さ"),
     "speed_slow": ("slow", "遅い"),
     "speed_normal": ("normal", "普通"),
