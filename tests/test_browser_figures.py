@@ -7,7 +7,8 @@ graph's own SVG; the title and subtitle stay off the plot areas; the title is dr
 (the figure's title, less its ``<br>``); the legend meets neither the title nor an axis
 title; tick labels on a log axis stay apart; and the Design tab's pulse-spectrum axis
 spans a handful of decades, not its zeros' seventeen. The locus keeps equal scales over
-the x range the server chose, with every branch in view, at each size.
+the x range the server chose, with every branch in view, at each size. On a 1920×1080
+screen the sliders are long enough for a fine hand (≥ 300 px) and the figures still fit.
 One page load per case checks all graphs of that tab.
 """
 
@@ -186,4 +187,24 @@ def test_the_locus_keeps_its_aspect_and_its_x_range(browser_context, live_server
         wait_for_drawn(pg, (ids.GRAPH_LOCUS,), min_x=10)
         wait_for_idle(pg)
         check_locus_aspect(pg, f"{link} at {size}")
+        assert_console_clean(pg)
+
+
+#: The shortest slider track a wide screen gives [px]: b/a's ten decades over 300 px.
+MIN_WIDE_TRACK = 300
+SLIDERS = (ids.SLIDER_ZETA, ids.SLIDER_M, ids.SLIDER_FN, ids.SLIDER_BA, ids.SLIDER_FIN)
+
+
+def test_at_1920x1080_the_sliders_are_long_and_every_figure_fits(browser_context, live_server):
+    with recorded_page(browser_context) as pg:
+        pg.set_viewport_size({"width": 1920, "height": 1080})
+        graphs = open_tab(pg, live_server, "live", "en")
+        tracks = pg.evaluate("(ids) => ids.map((id) => document.querySelector("
+                             "'#' + id + ' .dash-slider-track').getBoundingClientRect().width)",
+                             list(SLIDERS))
+        assert min(tracks) >= MIN_WIDE_TRACK, dict(zip(SLIDERS, tracks, strict=True))
+        found = pg.evaluate(_GEOMETRY_JS, list(graphs))
+        problems = [f"{g['id']}: {p}" for g in found for p in g["problems"]]
+        assert not problems, "at 1920x1080:\n" + "\n".join(problems)
+        check_locus_aspect(pg, "live tab at 1920x1080")
         assert_console_clean(pg)
