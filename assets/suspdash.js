@@ -1,12 +1,24 @@
 // Clientside callbacks: they need no server round trip (see suspdash/ui/callbacks.py).
 (function () {
-  // The link in the address bar. A change within SETTLE_MS of the last one (a key held
-  // down, a sweep, a drag) replaces the history entry it made; a change after a pause
-  // makes a new one: Back goes to the state before a run of steps, not through each.
+  // The link in the address bar. A change by the control that made the current history
+  // entry, within SETTLE_MS of the last change (a key held down, a sweep, a drag),
+  // replaces that entry; a change after a pause, or by another control (a preset right
+  // after a key press), makes a new one: Back goes to the state before a run of one
+  // control's steps, not through each, and never skips another control's.
   var SETTLE_MS = 1000;
   var last = 0;          // when the link was last changed (0: the next change is an entry)
   var written = false;   // the first render's link: it completes the opened one
   var n = 0;
+  var control = null;    // the id of the control the user last worked
+  var entryControl = null;   // ... when the current entry was made or last replaced
+  function worked(event) {
+    var el = event.target && event.target.closest ? event.target.closest("[id]") : null;
+    control = el ? el.id : null;
+  }
+  // a press, a key, a committed text box (it commits when it loses the focus)
+  ["pointerdown", "keydown", "change"].forEach(function (type) {
+    document.addEventListener(type, worked, true);
+  });
   window.addEventListener("popstate", function () {
     last = 0;
     written = true;
@@ -33,12 +45,13 @@
     }
     if (query === window.location.search) return;
     var now = Date.now();
-    if (now - last > SETTLE_MS) {
+    if (now - last > SETTLE_MS || control !== entryControl) {
       window.history.pushState(null, "", query);
     } else {
       window.history.replaceState(null, "", query);
     }
     last = now;
+    entryControl = control;
   };
 })();
 window.dash_clientside = Object.assign({}, window.dash_clientside, {

@@ -471,6 +471,45 @@ def test_back_after_a_run_of_key_presses_and_a_release_skips_them(page, live_ser
     assert_console_clean(page)
 
 
+def step_clock_until_search_changes(pg, before: str, step_ms: int = 5) -> str:
+    """With the page's clock paused, run it on in small steps (the page's own timers fire)
+    until the URL changes; the page's time moves on only by those steps."""
+    for _ in range(SETTLE_MS // step_ms):
+        if search(pg) != before:
+            return search(pg)
+        pg.clock.run_for(step_ms)
+    raise AssertionError(f"the link stayed {before} for {SETTLE_MS} ms of the page's time")
+
+
+def test_back_after_a_preset_half_a_second_after_a_key_press_goes_to_the_key_press(
+        browser, live_server):
+    """Another control makes a new history entry at once: End on b/a, then Fig. 4-6 half
+    a second later; Back shows the End key's state, Back again the opened one."""
+    with clocked_page(browser) as page:
+        open_defaults(page, live_server)
+        query0 = search(page)
+        end = press(page, "slider-ba", "End")
+        assert url_params(end)["ba"] == 1e10
+        # the page's clock from the End key's link on: half a second, then the preset
+        page.clock.pause_at((page.evaluate("Date.now()") + 1) / 1000)
+        page.clock.run_for(500)
+        page.get_by_role("button", name="Fig. 4-6", exact=True).click()
+        preset = step_clock_until_search_changes(page, end)
+        assert preset == encode_query(PRESETS["Fig. 4-6"])
+        page.clock.resume()
+        wait_for_idle(page)
+        before_back = fingerprint(page, ("graph-accel",))
+        page.go_back()
+        assert wait_for_search_change(page, preset) == end, "Back skipped the End key's state"
+        wait_for_plots_change(page, before_back, ("graph-accel",))
+        wait_for_idle(page)
+        assert slider_value(page, "slider-ba") == pytest.approx(10.0)
+        check_all(page, url_params(end))
+        page.go_back()
+        wait_for_search(page, query0)
+        assert_console_clean(page)
+
+
 # ------------------------------------------------------------------------- f. invalid links
 
 def test_invalid_link_names_every_rejected_value(page, live_server):
