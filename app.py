@@ -69,8 +69,9 @@ def create_app(settings: Settings | None = None) -> Dash:
         health_endpoint="health",
         serve_locally=True,
         url_base_pathname=settings.url_prefix,
-        # plotly.js's partial bundle before Dash's scripts: dcc.Graph then uses it
-        external_scripts=[plotlyjs.script(settings.url_prefix)],
+        # plotly.js's partial bundle (and its locales) before Dash's scripts: dcc.Graph
+        # then uses it
+        external_scripts=plotlyjs.scripts(settings.url_prefix),
         assets_path_ignore=plotlyjs.ASSETS_PATH_IGNORE,
     )
     compress_assets(app.server)

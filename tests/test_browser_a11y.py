@@ -10,6 +10,7 @@ checks only; every other test here runs under the app's real CSP.
 from __future__ import annotations
 
 import contextlib
+import re
 from pathlib import Path
 
 import pytest
@@ -138,9 +139,31 @@ def check_names(pg, lang: str) -> None:
     assert pg.get_by_role("button", name=tr(lang, "export_csv")).count() == 1
     ba = slider_thumb(pg, ids.SLIDER_BA).get_attribute("aria-valuetext")
     assert ba.endswith(" kg²") and "×10" in ba and "^" not in ba
-    # the plots' toolbars speak Plotly's English, whatever the page's language
-    assert pg.locator(".modebar").count() >= 3
-    assert pg.locator(".modebar:not([lang=en])").count() == 0
+    # each plot's toolbar speaks the page's language, in at most four Tab stops
+    for bar in pg.evaluate(_TOOLBARS_JS, list(LIVE_GRAPHS)):
+        assert bar["lang"] == lang and len(bar["titles"]) >= 3, bar
+        script = JAPANESE if lang == "ja" else re.compile(r"^[A-Za-z .]+$")
+        assert all(script.search(t or "") for t in bar["titles"]), bar
+        assert bar["stops"] <= MAX_TOOLBAR_STOPS, bar
+
+
+LIVE_GRAPHS = (ids.GRAPH_LOCUS, ids.GRAPH_KAPPA, ids.GRAPH_ACCEL)
+JAPANESE = re.compile(r"[\u3040-\u30ff\u4e00-\u9fff]")
+#: A plot's stops for the Tab key: its toolbar's buttons (save, zoom, pan, reset).
+MAX_TOOLBAR_STOPS = 4
+# Each graph's toolbar: its buttons' names, the language they are marked in, and how many
+# of the graph's elements the Tab key stops at.
+_TOOLBARS_JS = """
+(ids) => ids.map((id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  const bar = gd.querySelector('.modebar');
+  return {id, lang: bar ? bar.closest('[lang]').getAttribute('lang') : null,
+          titles: Array.from(gd.querySelectorAll('.modebar-btn'))
+            .map((b) => b.getAttribute('data-title')),
+          stops: Array.from(gd.querySelectorAll('*'))
+            .filter((el) => el.tabIndex >= 0 && !el.disabled).length};
+})
+"""
 
 
 def test_html_lang_title_and_every_controls_name_follow_the_language(page, live_server):

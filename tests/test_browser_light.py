@@ -1,7 +1,7 @@
 """The page's weight and stability as a browser loads it.
 
-- Only the vendored partial plotly.js bundle is fetched (never Dash's plotly.min.js), and
-  it draws the live plots, the paper figures and the Design tab.
+- Only the vendored partial plotly.js bundle (and its Japanese locale) is fetched (never
+  Dash's plotly.min.js), and it draws the live plots, the paper figures and the Design tab.
 - No layout shift while loading (Cumulative Layout Shift, the ``layout-shift`` entries of
   a PerformanceObserver, buffered, summed as Chromium scores them): ≤ 0.1 at a desk's
   1280×720 and a phone's 390×844, with the plots' and sliders' code held back until the
@@ -93,7 +93,9 @@ def test_the_page_loads_only_the_partial_bundle_and_it_draws(browser, live_serve
             page.locator(f"#{tab}").click()
             wait_for_drawn(page, graphs, min_x=10)
         plotly = [u for u in urls if "plotly" in u.lower()]
-        assert len(plotly) == 1 and plotlyjs.BUNDLE_PATH in plotly[0], plotly
+        vendored = [plotlyjs.BUNDLE_PATH, *plotlyjs.LOCALES.values()]
+        assert len(plotly) == len(vendored) and all(
+            path in url for path, url in zip(vendored, plotly, strict=True)), plotly
         assert not any("plotly.min.js" in u for u in urls)
         assert_console_clean(page)
 

@@ -145,7 +145,6 @@ _A11Y_JS = """
     optionRole: one('#r .dash-options-list-option', (el) => el.getAttribute('role')),
     tabRole: one('#t .tab', (el) => el.getAttribute('role')),
     tabFocusable: one('#t .tab', (el) => el.tabIndex >= 0),
-    modebarLang: one('#packed .modebar', (el) => el.getAttribute('lang')),
   };
 }
 """
@@ -164,7 +163,4 @@ def test_dash_components_still_lack_what_a11y_js_gives(browser_context):
                         "optionLists()")
         assert got["tabRole"] is None and got["tabFocusable"] is False, drop.format(
             "gives its tabs role=tab or the focus", "tabs() and the keydown listener")
-        assert got["modebarLang"] is None, drop.format(
-            f"(plotly.js {pg.evaluate('Plotly.version')}) marks the modebar's language",
-            "modebars()")
         assert_console_clean(pg)

@@ -592,3 +592,18 @@ def test_no_jerk_for_the_acceleration_and_no_caret_in_the_vdv_unit(lang):
         assert "ẍ" not in text and "s^1.75" not in text, text[:200]
     assert any("|ẋ₂/f|" in s for s in _strings(view.frequency))
     assert any("m/s¹·⁷⁵" in s for s in _strings(view.readouts))
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_the_reports_toolbars_speak_its_language(lang):
+    """The report's plots carry the page's toolbar in the report's language, with
+    plotly.js's locale inlined (it opens offline)."""
+    from suspdash.ui import plotlyjs
+    from tests.drawn import report_plots
+
+    html = report_html(Bundle.of(defaults()), lang)
+    configs = [p["config"] for p in report_plots(html).values()]
+    assert len(configs) == 3 + 4 + 14
+    assert {c["locale"] for c in configs} == {lang}
+    assert all(sum(map(len, c["modeBarButtons"])) <= 4 for c in configs)
+    assert (plotlyjs.locale_source("ja") in html) == (lang == "ja")

@@ -122,6 +122,20 @@ def test_the_callback_speaks_the_links_language():
     assert page[f"{ids.TAB_LIVE}.label"] == tr("ja", "tab_live")
 
 
+@pytest.mark.parametrize("view", ["live", "paper", "design"])
+def test_every_plots_toolbar_speaks_the_language_of_its_figure(view):
+    """Each graph drawn gets the config of its figure's language (plotly.js names the
+    toolbar's buttons in it), opened in Japanese and switched to English."""
+    page = DashPage(create_app(Settings()).server.test_client(), f"?lang=ja&view={view}")
+    drawn = lambda: {cid: p["config"] for cid, p in page.props.items()  # noqa: E731
+                     if isinstance(p.get("figure"), dict) and p["figure"].get("data")}
+    assert len(drawn()) >= 3
+    assert {c["locale"] for c in drawn().values()} == {"ja"}, drawn()
+    page.set(ids.LANG_SWITCH, value="en")
+    assert {c["locale"] for c in drawn().values()} == {"en"}, drawn()
+    assert all(sum(map(len, c["modeBarButtons"])) <= 4 for c in drawn().values())
+
+
 @pytest.mark.parametrize("key", sorted(TEXT))
 def test_both_languages_hold_the_same_numbers(key):
     """A number in only one language would change what a class reads when it switches."""

@@ -96,8 +96,9 @@ def test_every_trace_of_the_report_is_in_the_bundle(settings):
 
 
 def test_the_page_loads_the_bundle_before_dash_and_never_the_full_one(client):
-    """The bundle is a script of the page ahead of dash-renderer and the components;
-    Dash's own plotly.min.js, and the bundle as an automatically included asset, are not."""
+    """The bundle is a script of the page ahead of dash-renderer and the components, its
+    Japanese locale right after it (it registers with the bundle); Dash's own
+    plotly.min.js, and the bundle as an automatically included asset, are not."""
     html = client.get("/").get_data(as_text=True)
     scripts = re.findall(r'<script src="([^"]+)"', html)
     ours = [i for i, s in enumerate(scripts) if plotlyjs.BUNDLE_PATH in s]
@@ -106,6 +107,8 @@ def test_the_page_loads_the_bundle_before_dash_and_never_the_full_one(client):
     first_dash = min(i for i, s in enumerate(scripts)
                      if "dash_renderer" in s or "dash_core_components" in s)
     assert ours[0] < first_dash
+    locale = [i for i, s in enumerate(scripts) if plotlyjs.LOCALES["ja"] in s]
+    assert locale == [ours[0] + 1], scripts
     assert not any("plotly.min.js" in s for s in scripts)
     served = client.get("/assets/" + plotlyjs.BUNDLE_PATH)
     assert served.status_code == 200 and served.get_data() == plotlyjs.BUNDLE.read_bytes()

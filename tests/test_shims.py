@@ -21,7 +21,7 @@ SHIMS = Path(__file__).resolve().parents[1] / "assets" / "shims"
 #: The versions each shim was written and measured for (dash ships dash-renderer and dcc).
 PINNED = {
     "decode_once.js": {"plotly.js": "4.1.1", "dash": "4.5.2"},
-    "a11y.js": {"dash": "4.5.2", "dcc": "4.5.5", "plotly.js": "4.1.1"},
+    "a11y.js": {"dash": "4.5.2", "dcc": "4.5.5"},
 }
 
 

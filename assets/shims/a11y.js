@@ -1,5 +1,5 @@
 // SHIM over Dash's own components of dash 4.5.2 (dcc 4.5.5: Slider, RadioItems,
-// Checklist, Tabs; plotly.js 4.1.1's modebar in dcc.Graph), which take no aria props;
+// Checklist, Tabs), which take no aria props;
 // tests/test_shims.py pins these versions. It fixes, for WCAG 2.1 AA
 // (tests/test_browser_a11y.py fails without it; tests/test_browser_shims.py watches
 // Dash's own components for each condition on a plain page, to drop the part Dash fixes):
@@ -10,8 +10,7 @@
 //   around native inputs (an interactive role holding a focusable control): they become
 //   a radiogroup / group of plain labelled inputs, named by <label for=<id>>;
 // - tabs() and the keydown listener: the tabs of dcc.Tabs are divs no key reaches:
-//   role=tab, focusable, Enter or Space selects, the arrow keys (Home, End) move along;
-// - modebars(): the Plotly modebar's names are Plotly's English: marked lang="en".
+//   role=tab, focusable, Enter or Space selects, the arrow keys (Home, End) move along.
 // Applied on every change of the page outside the plots and readouts (a MutationObserver),
 // each fix only when missing. What it costs a step is within the noise of bench/shims.py
 // (without it: b/a 0.95–0.96×, ζ 0.93× the time and CPU, 3–4 rounds of 8 faster).
@@ -57,16 +56,10 @@
       });
     });
   }
-  function modebars() {
-    document.querySelectorAll(".modebar:not([lang])").forEach(function (bar) {
-      bar.setAttribute("lang", "en");
-    });
-  }
   function fix() {
     sliders();
     optionLists();
     tabs();
-    modebars();
   }
   var KEYS = { ArrowRight: 1, ArrowDown: 1, ArrowLeft: -1, ArrowUp: -1 };
   document.addEventListener("keydown", function (event) {
@@ -88,16 +81,13 @@
     }
   });
   // Changes inside a plot or the readout tables need no fix (a slider step redraws three
-  // plots and a table: thousands of nodes), but a new plot brings a new modebar.
+  // plots and a table: thousands of nodes).
   var QUIET = ".js-plotly-plot, .readouts";
   function onChange(records) {
-    var plotsOnly = true;
     for (var i = 0; i < records.length; i++) {
       var t = records[i].target;
-      if (!(t.closest && t.closest(QUIET))) { plotsOnly = false; break; }
+      if (!(t.closest && t.closest(QUIET))) { fix(); return; }
     }
-    if (!plotsOnly) { fix(); return; }
-    if (document.querySelector(".modebar:not([lang])")) modebars();
   }
   function start() {
     fix();

@@ -46,6 +46,7 @@ from .layout import (
 )
 from .live import TAB_VIEWS, live_update, message
 from .paper import paper_figures
+from .plotkit import graph_config
 from .results import Bundle, DesignSettings
 from .state import (
     SLIDER_ORDER,
@@ -221,6 +222,15 @@ def paper_outputs(data, keys: tuple[str, ...] = ids.PAPER_KEYS) -> dict:
     return {key: {"figure": figs[key].figure, "caption": figs[key].caption} for key in keys}
 
 
+def paper_call(data, keys: tuple[str, ...]) -> dict:
+    """The paper callback: :func:`paper_outputs`, each graph's config (its toolbar in the
+    figures' language) set with them (dcc.Graph takes it with the figure that follows)."""
+    config = graph_config(params_from_store(data)[1], paper=True)
+    for key in keys:
+        set_props(ids.paper_graph(key), {"config": config})
+    return paper_outputs(data, keys)
+
+
 def equations_output(data) -> str:
     """The Equations tab's Markdown for the state in the view store."""
     params, lang = params_from_store(data)
@@ -273,6 +283,7 @@ def design_outputs(data, form, sigma, zeta_min, t_s, wk, search=None, trigger=No
                  ids.INPUT_STROKE: ("sigma", "sigma_box")}.get(trigger, ())
         controls = {k: v if k in moved else no_update for k, v in controls.items()}
     return {"figures": {k: getattr(view, k) for k in DESIGN_GRAPHS},
+            "configs": dict.fromkeys(DESIGN_GRAPHS, graph_config(lang)),
             "alt": design_alts(bundle.design, lang),
             "readouts": view.readouts, "message": message(messages, lang),
             "stroke_disabled": design["form"] != "stroke",
@@ -335,7 +346,7 @@ def _register_tabs(app) -> None:
                          "caption": Output(ids.paper_graph(k) + "-caption", "children")}
                      for k in keys}
         app.callback(output=paper_out, inputs={"data": Input(ids.PAPER_STORE, "data")},
-                     prevent_initial_call=True)(functools.partial(paper_outputs, keys=keys))
+                     prevent_initial_call=True)(functools.partial(paper_call, keys=keys))
     app.callback(Output(ids.EQUATIONS, "children"), Input(ids.EQUATIONS_STORE, "data"),
                  prevent_initial_call=True)(equations_output)
 
@@ -370,6 +381,8 @@ def _register_tabs(app) -> None:
         for key, (cid, prop) in sets.items():
             if out[key] is not no_update:
                 set_props(cid, {prop: out[key]})
+        for k, config in out["configs"].items():   # taken with the figure that follows
+            set_props(ids.GRAPH_DESIGN[k], {"config": config})
         return {k: out[k] for k in output}
 
 

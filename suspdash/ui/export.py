@@ -50,6 +50,7 @@ from .i18n import tr
 from .layout import FORM_LABELS
 from .mathml import mathml
 from .paper import paper_figures
+from .plotkit import graph_config
 from .readouts import readouts
 from .results import FREQS, Bundle, DesignResults, LiveResults
 from .urlstate import (
@@ -409,8 +410,6 @@ def _component_html(node) -> str:
     return f"<{tag}{attrs}>{_component_html(getattr(node, 'children', None))}</{tag}>"
 
 
-#: The report's plots: no logo, no upload to an outside service.
-REPORT_CONFIG = '{"displaylogo": false, "modeBarButtonsToRemove": ["sendChartToCloud"]}'
 
 #: The report's style. Its MathML is drawn by the browser in the first math font it has;
 #: MathML Core reads no columnalign or columnspacing, so CSS aligns the split of (4·3).
@@ -439,14 +438,17 @@ figcaption,.caption{color:#555;font-size:.92rem}
 """
 
 
-def _plots(figures) -> tuple[list[str], list[str]]:
-    """(figure elements, Plotly.newPlot calls) of (id, figure, caption) triples."""
+def _plots(figures, lang: str) -> tuple[list[str], list[str]]:
+    """(figure elements, Plotly.newPlot calls) of (id, figure, caption) triples: each with
+    the page's toolbar, in ``lang``."""
     plots, scripts = [], []
     for name, fig, caption in figures:
+        config = json.dumps(graph_config(lang, paper=name.startswith("paper-")),
+                            ensure_ascii=False)
         plots.append(f"<figure><div class='plot' id='{name}'></div>"
                      f"<figcaption>{_html.escape(caption)}</figcaption></figure>")
         scripts.append(f"Plotly.newPlot({json.dumps(name)}, {to_json_plotly(fig['data'])}, "
-                       f"{to_json_plotly(fig['layout'])}, {REPORT_CONFIG});")
+                       f"{to_json_plotly(fig['layout'])}, {config});")
     return plots, scripts
 
 
@@ -497,7 +499,7 @@ def report_html(bundle: Bundle, lang: str = "en", href=None) -> str:
         for p in PARAMS)
     errata = "".join(f"<li>{_erratum_html(key, lang)}</li>" for key in ERRATA)
     (p_live, s_live), (p_design, s_design), (p_paper, s_paper) = (
-        _plots(live), _plots(design), _plots(paper))
+        _plots(live, lang), _plots(design, lang), _plots(paper, lang))
     scripts = s_live + s_design + s_paper
     link = _html.escape(state_link(bundle, href, lang), quote=True)
     title = tr(lang, "title")
@@ -505,7 +507,8 @@ def report_html(bundle: Bundle, lang: str = "en", href=None) -> str:
         f"<!DOCTYPE html><html lang='{lang}'><head><meta charset='utf-8'>"
         f"<meta name='viewport' content='width=device-width, initial-scale=1'>"
         f"<title>{_html.escape(title)}</title><style>{REPORT_CSS}</style>"
-        f"<script>{plotlyjs.source()}</script></head><body>"
+        f"<script>{plotlyjs.source()}</script>"
+        f"<script>{plotlyjs.locale_source(lang)}</script></head><body>"
         f"<h1>{_html.escape(title)}</h1>"
         f"<p class='link'>{_html.escape(tr(lang, 'report_link'))} "
         f"<a id='state-link' href=\"{link}\">{link}</a></p>"

@@ -12,17 +12,16 @@ from .figures import accel_base, kappa_base, locus_base
 from .format import fmt
 from .i18n import LANG_NAMES, tr
 from .mathml import mathml_tree
+from .plotkit import graph_config
 from .readouts import live_tables
 from .state import BA_SLIDER_STEP
 from .urlstate import BY_NAME, PRESETS, defaults, format_number
 
 _SUP = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
-#: No "Share chart…": it would upload the figure to an outside service.
-GRAPH_CONFIG = {"displaylogo": False, "responsive": True,
-                "modeBarButtonsToRemove": ["sendChartToCloud"],
-                "toImageButtonOptions": {"format": "png", "scale": 2}}
-#: The paper figures' camera button saves SVG: vector figures for a handout.
-PAPER_GRAPH_CONFIG = {**GRAPH_CONFIG, "toImageButtonOptions": {"format": "svg"}}
+#: The graphs' config in English (the callbacks that draw a graph send it in the page's
+#: language with its figure).
+GRAPH_CONFIG = graph_config()
+PAPER_GRAPH_CONFIG = graph_config(paper=True)
 
 # (parameter, slider id, min, max, step, marks)
 SLIDER_SPECS = (

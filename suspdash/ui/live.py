@@ -27,6 +27,7 @@ from .figures import (
     locus_updates,
 )
 from .i18n import tr
+from .plotkit import graph_config
 from .readouts import readout_data
 from .results import Bundle
 from .state import SLIDER_ORDER, Controls, Step, ba_label, ba_to_exponent
@@ -59,6 +60,9 @@ def message(messages, lang: str = "en") -> list:
     return [html.Strong(tr(lang, "msg_head")), html.Ul([html.Li(m) for m in messages]),
             html.Button("×", className="message-close", type="button",
                         title=tr(lang, "msg_close"), **{"aria-label": tr(lang, "msg_close")})]
+
+
+LIVE_GRAPH_IDS = (ids.GRAPH_LOCUS, ids.GRAPH_KAPPA, ids.GRAPH_ACCEL)
 
 
 def _unchanged() -> dict:
@@ -181,6 +185,8 @@ def live_update(step: Step, controls: Controls) -> Update:
             sets[ids.TABS] = {"value": step.view}
     if first:              # only a change of style restyles the page
         sets[ids.PAGE] = {"className": "page present" if step.present else "page"}
+        # the toolbars in the language (dcc.Graph takes it with the whole figure)
+        sets.update({gid: {"config": graph_config(step.lang)} for gid in LIVE_GRAPH_IDS})
         sets[ids.PRESENT_BUTTON] = {"aria-pressed": "true" if step.present else "false"}
     out = {
         "figures": figs,

@@ -18,7 +18,8 @@ import numpy as np
 
 __all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "LINE_COLORS", "ORANGE", "PURPLE",
            "PURPLE_TEXT", "VERMILLION",
-           "apply_updates", "axis", "circle_path", "circle_radius", "finite", "hline", "hover",
+           "apply_updates", "axis", "circle_path", "circle_radius", "finite", "graph_config",
+           "hline", "hover",
            "layout", "line", "locus_view",
            "note", "pack", "pack2", "points", "text_em", "time_hover", "vlabel", "vline", "wrap"]
 
@@ -36,6 +37,26 @@ PURPLE_TEXT = "#A8568A"
 FONT = {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, 'Hiragino Sans', 'Yu Gothic', "
                   "'Noto Sans JP', 'Noto Sans CJK JP', sans-serif", "size": 14}
 LABEL_BG = "rgba(255,255,255,0.85)"
+
+
+#: A plot's toolbar: save the picture, zoom, pan, back to the whole plot. Each button is a
+#: Tab stop (Plotly's own toolbar has nine); no "Share chart…" (it would upload the figure
+#: to an outside service).
+MODEBAR = [["toImage"], ["zoom2d", "pan2d", "resetScale2d"]]
+#: Words of the toolbar where plotly.js 4.1.1's Japanese is wrong: it calls Pan 拡大
+#: ("zoom in").
+TOOLBAR_WORDS = {"ja": {"dictionary": {"Pan": "パン"}}}
+
+
+def graph_config(lang: str = "en", paper: bool = False) -> dict:
+    """A dcc.Graph's config: its toolbar (:data:`MODEBAR`) in ``lang`` (plotly.js's
+    locale, assets/vendor); a paper figure's camera button saves SVG (a vector figure for
+    a handout), the others' a PNG at twice the size. dcc.Graph takes a new config only
+    with a new figure: a callback sends the two together."""
+    return {"displaylogo": False, "responsive": True, "modeBarButtons": MODEBAR,
+            "toImageButtonOptions": ({"format": "svg"} if paper
+                                     else {"format": "png", "scale": 2}),
+            "locale": lang, "locales": TOOLBAR_WORDS}
 
 
 # -- packing --------------------------------------------------------------------------------

@@ -9,6 +9,10 @@ so dcc.Graph finds ``window.Plotly`` defined and never fetches plotly.py's full 
 (it does only when ``window.Plotly`` is undefined, and Dash's ``eager_loading`` stays
 off). The folder is left out of Dash's automatic inclusion of assets
 (``assets_path_ignore``) and served as any asset.
+
+``assets/vendor/plotly-locale-ja.js`` is plotly.js's own Japanese (``dist/`` of npm's
+``plotly.js`` at the same version), loaded after the bundle, which it registers with: a
+graph whose config says ``locale: "ja"`` names its toolbar's buttons in Japanese.
 """
 
 from __future__ import annotations
@@ -17,12 +21,15 @@ import functools
 import re
 from pathlib import Path
 
-__all__ = ["ASSETS_PATH_IGNORE", "BUNDLE", "script", "source", "version"]
+__all__ = ["ASSETS_PATH_IGNORE", "BUNDLE", "LOCALES", "locale_source", "script", "scripts",
+           "source", "version"]
 
 #: The app's assets folder (beside app.py) and the bundle in it.
 ASSETS = Path(__file__).resolve().parents[2] / "assets"
 BUNDLE_PATH = "vendor/plotly-basic.min.js"
 BUNDLE = ASSETS / BUNDLE_PATH
+#: plotly.js's locales of the page's languages but English (its own), by language.
+LOCALES = {"ja": "vendor/plotly-locale-ja.js"}
 #: Dash's ``assets_path_ignore``: the vendor folder is loaded as a script of its own.
 ASSETS_PATH_IGNORE = ["^vendor$"]
 
@@ -44,8 +51,19 @@ def version() -> str:
     return found.group(1)
 
 
-def script(url_prefix: str) -> dict:
-    """The ``external_scripts`` entry of the bundle for an app served under
-    ``url_prefix`` (e.g. "/" or "/suspdash/"); the version in the query makes a new
-    bundle a new address for the browser's cache."""
-    return {"src": f"{url_prefix}assets/{BUNDLE_PATH}?v={version()}"}
+@functools.lru_cache(maxsize=4)
+def locale_source(lang: str) -> str:
+    """The text of plotly.js's locale ``lang`` (inlined into a report), "" for English."""
+    return (ASSETS / LOCALES[lang]).read_text(encoding="utf-8") if lang in LOCALES else ""
+
+
+def script(url_prefix: str, path: str = BUNDLE_PATH) -> dict:
+    """The ``external_scripts`` entry of the bundle (or of another file of the folder) for
+    an app served under ``url_prefix`` (e.g. "/" or "/suspdash/"); the version in the
+    query makes a new bundle a new address for the browser's cache."""
+    return {"src": f"{url_prefix}assets/{path}?v={version()}"}
+
+
+def scripts(url_prefix: str) -> list[dict]:
+    """The bundle, then its locales (each registers itself with the bundle)."""
+    return [script(url_prefix), *(script(url_prefix, path) for path in LOCALES.values())]
