@@ -18,6 +18,7 @@ from urllib.parse import parse_qs
 
 import numpy as np
 import pytest
+from playwright.sync_api import Error as PlaywrightError
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 from playwright.sync_api import expect
 
@@ -471,6 +472,19 @@ def test_back_after_a_run_of_key_presses_and_a_release_skips_them(page, live_ser
     assert_console_clean(page)
 
 
+def pause_clock(pg, ahead_ms: int = 20) -> None:
+    """Pause the page's clock now: Playwright pauses at a given moment, here one just
+    ahead of the page's time (again, should the clock have passed it first)."""
+    for _ in range(10):
+        try:
+            pg.clock.pause_at((pg.evaluate("Date.now()") + ahead_ms) / 1000)
+            return
+        except PlaywrightError as err:
+            if "to the past" not in str(err):
+                raise
+    raise AssertionError("the page's clock ran past every moment to pause at")
+
+
 def step_clock_until_search_changes(pg, before: str, step_ms: int = 5) -> str:
     """With the page's clock paused, run it on in small steps (the page's own timers fire)
     until the URL changes; the page's time moves on only by those steps."""
@@ -491,7 +505,7 @@ def test_back_after_a_preset_half_a_second_after_a_key_press_goes_to_the_key_pre
         end = press(page, "slider-ba", "End")
         assert url_params(end)["ba"] == 1e10
         # the page's clock from the End key's link on: half a second, then the preset
-        page.clock.pause_at((page.evaluate("Date.now()") + 1) / 1000)
+        pause_clock(page)
         page.clock.run_for(500)
         page.get_by_role("button", name="Fig. 4-6", exact=True).click()
         preset = step_clock_until_search_changes(page, end)
