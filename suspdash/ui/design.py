@@ -19,7 +19,7 @@ from dash import html
 from . import plotkit as pk
 from .format import fmt, fmt_pole
 from .i18n import tr
-from .plotkit import BLACK, BLUE, GREEN, GREY, ORANGE, VERMILLION
+from .plotkit import BLACK, BLUE, GREEN, GREY, PURPLE, VERMILLION
 from .results import FREQS, SWEEP_BA, Bundle, DesignResults
 from .urlstate import DESIGN_DEFAULTS
 
@@ -37,9 +37,10 @@ BAND_KEYS = {"not_uncomfortable": "band_not_uncomfortable",
              "uncomfortable": "band_uncomfortable",
              "very_uncomfortable": "band_very_uncomfortable",
              "extremely_uncomfortable": "band_extremely_uncomfortable"}
+#: b/a of each point of the b/a sweep, as every b/a is written (format.fmt).
+BA_TEXT = [fmt(float(b)) for b in SWEEP_BA]
 #: The unit of the vibration dose value (∫a_w⁴dt)^¼, ISO 2631-1 6.3.2.
 VDV_UNIT = "m/s¹·⁷⁵"
-FAINT = "rgba(140,140,140,0.75)"
 SHADE = "rgba(213,94,0,0.10)"
 
 
@@ -72,11 +73,11 @@ def design_view(bundle: Bundle, lang: str = "en") -> DesignView:
     return DesignView(
         locus=_locus(d, show_paper, lang),
         accel=_waves(t, [(r_passive, "d_passive", GREY, 2.5, None),
-                         *([(r_paper, "d_paper", FAINT, 2.5, "dot")] if show_paper else []),
+                         *([(r_paper, "d_paper", PURPLE, 2.5, "dot")] if show_paper else []),
                          (r_chosen, FORM_NAMES[form], BLUE, 3, None)],
                      "d_accel_title", "ẋ₂ [m/s²]", lang),
         weighted=_waves(t, [(c_passive, "d_passive", GREY, 2.5, None),
-                            *([(c_paper, "d_paper", FAINT, 2.5, "dot")] if show_paper else []),
+                            *([(c_paper, "d_paper", PURPLE, 2.5, "dot")] if show_paper else []),
                             (c_chosen, FORM_NAMES[form], BLUE, 3, None)],
                         "d_weighted_title", "a_w(t) [m/s²]", lang, weighted=True),
         frequency=_frequency(d, show_paper, lang),
@@ -86,11 +87,11 @@ def design_view(bundle: Bundle, lang: str = "en") -> DesignView:
 
 # -- figures ----------------------------------------------------------------------------
 
-def _line(name, x, y, color, width=3, dash=None, hover="", yaxis="y", customdata=None):
+def _line(name, x, y, color, width=3, dash=None, hover="", yaxis="y", text=None):
     """A curve without the points an axis cannot show (|ẋ₂/f| of an undamped passive system
     is infinite at resonance; nothing is drawn there)."""
     return pk.line(name, x, y, color, pk.hover(hover), dash=dash, width=width, yaxis=yaxis,
-                   customdata=customdata, mask=pk.finite(x, y))
+                   text=text, mask=pk.finite(x, y))
 
 
 def _points(name, x, y, color, symbol, hover):
@@ -101,18 +102,18 @@ def _points(name, x, y, color, symbol, hover):
 def _locus(d: DesignResults, show_paper: bool, lang: str) -> dict:
     sweep, paper_sweep, now = d.sweep, d.paper_sweep, d.chosen
     zeta_min, t_s = d.settings.zeta_min, d.settings.t_s
-    hover = ("b/a = %{customdata:.3~g} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s")
+    hover = "b/a = %{text} kg²<br>λ = %{x:.4g} %{y:+.4g}i rad/s"
     data = []
     if show_paper:
         for i in (0, 1):
             p = paper_sweep.poles[:, i]
             data.append({**_line(tr(lang, "d_paper") if i == 0 else "", p.real, p.imag,
-                                 FAINT, 2, "dot", hover, customdata=SWEEP_BA),
+                                 PURPLE, 2, "dot", hover, text=BA_TEXT),
                          "showlegend": i == 0})
     for i in (0, 1):
         p = sweep.poles[:, i]
         data.append({**_line(tr(lang, FORM_NAMES[now.form]) if i == 0 else "", p.real,
-                             p.imag, BLUE, 3, None, hover, customdata=SWEEP_BA),
+                             p.imag, BLUE, 3, None, hover, text=BA_TEXT),
                      "showlegend": i == 0})
     passive = d.passive.poles
     data.append(_points(tr(lang, "passive_poles"), passive.real, passive.imag, BLACK,
@@ -167,9 +168,10 @@ def _waves(t, rows, title_key, y_title, lang, weighted=False) -> dict:
     for src, key, color, width, dash in rows:
         y = src.weighted if weighted else src.acceleration
         data.append(_line(tr(lang, key), t, y, color, width, dash,
-                          "t = %{x:.3f} s<br>" + y_title.split(" [")[0] + " = %{y:.4g} m/s²"))
+                          y_title.split(" [")[0] + " = %{y:.4g} m/s²"))
     return {"data": data, "layout": pk.layout(
-        tr(lang, title_key), xaxis=pk.axis("t [s]", range=[0.0, float(t[-1])]),
+        tr(lang, title_key), xaxis=pk.axis("t [s]", range=[0.0, float(t[-1])],
+                                           unifiedhovertitle=pk.time_hover()),
         yaxis=pk.axis(y_title), hovermode="x unified")}
 
 
@@ -179,9 +181,9 @@ def _frequency(d: DesignResults, show_paper: bool, lang: str) -> dict:
     hover = "f = %{x:.4g} Hz<br>|ẋ₂/f| = %{y:.4g} 1/kg"
     data = [_line(tr(lang, "d_passive"), f, h_passive, GREY, 2.5, None, hover)]
     if show_paper:
-        data.append(_line(tr(lang, "d_paper"), f, d.h_paper, FAINT, 2.5, "dot", hover))
+        data.append(_line(tr(lang, "d_paper"), f, d.h_paper, PURPLE, 2.5, "dot", hover))
     data.append(_line(tr(lang, FORM_NAMES[form]), f, h_chosen, BLUE, 3, None, hover))
-    data.append(_line(tr(lang, "d_spectrum"), f, spectrum, ORANGE, 2, "dash",
+    data.append(_line(tr(lang, "d_spectrum"), f, spectrum, BLACK, 2, "dash",
                       "f = %{x:.4g} Hz<br>|F| = %{y:.4g} N·s", yaxis="y2"))
     # decades only, labelled, with unlabelled minor ticks: "10⁻¹ 2" read as "10⁻¹²"
     decades = {"type": "log", "exponentformat": "power", "dtick": 1,

@@ -27,6 +27,7 @@ from .figures import (
     locus_updates,
 )
 from .i18n import tr
+from .plotkit import graph_config
 from .readouts import readout_data
 from .results import Bundle
 from .state import SLIDER_ORDER, Controls, Step, ba_label, ba_off_text, ba_to_exponent
@@ -69,6 +70,9 @@ def notice(notes, lang: str = "en") -> list:
             html.Button("×", className="message-close", type="button",
                         title=tr(lang, "notice_close"),
                         **{"aria-label": tr(lang, "notice_close")})]
+
+
+LIVE_GRAPH_IDS = (ids.GRAPH_LOCUS, ids.GRAPH_KAPPA, ids.GRAPH_ACCEL)
 
 
 def _unchanged() -> dict:
@@ -199,6 +203,8 @@ def live_update(step: Step, controls: Controls) -> Update:
             sets[ids.TABS] = {"value": step.view}
     if first:              # only a change of style restyles the page
         sets[ids.PAGE] = {"className": "page present" if step.present else "page"}
+        # the toolbars in the language (dcc.Graph takes it with the whole figure)
+        sets.update({gid: {"config": graph_config(step.lang)} for gid in LIVE_GRAPH_IDS})
         sets[ids.PRESENT_BUTTON] = {"aria-pressed": "true" if step.present else "false"}
     out = {
         "figures": figs,

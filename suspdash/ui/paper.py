@@ -27,7 +27,7 @@ import numpy as np
 from . import plotkit as pk
 from .format import fmt
 from .i18n import strings
-from .plotkit import BLACK, BLUE, GREEN, GREY, ORANGE, PURPLE, SKY, VERMILLION
+from .plotkit import BLACK, BLUE, GREEN, GREY, ORANGE, PURPLE, PURPLE_TEXT, VERMILLION
 from .results import SWEEP_BA, ZETA_SWEEP, Bundle, PaperResults
 
 __all__ = ["EQUATIONS", "PAPER_KEYS", "ZETA_SWEEP", "PaperFigure", "paper_figures",
@@ -124,7 +124,18 @@ def _entry(key, title, caption, equations, data, layout, columns) -> PaperFigure
                        columns={k: np.asarray(v, dtype=float) for k, v in columns.items()})
 
 
-B_HOVER = "b/a = %{x:.4~g} kg²"
+#: b/a in a hover, as every b/a is written (format.fmt): from each point's ``text``.
+B_HOVER = "b/a = %{text} kg²"
+
+
+def _ba_text(ba) -> list[str]:
+    """The ``text`` of a curve over b/a: each point's b/a for :data:`B_HOVER`."""
+    return [fmt(float(b)) for b in ba]
+
+
+def _ba_now(ba: float) -> str:
+    """The current b/a in a marker's hover."""
+    return f"b/a = {fmt(ba)} kg²"
 
 
 # ------------------------------------------------------------------------------ the figures
@@ -132,18 +143,19 @@ B_HOVER = "b/a = %{x:.4~g} kg²"
 def _fig_2_1(core: PaperResults, T: dict) -> PaperFigure:
     """v and w of (2·7), (2·8) against b/a, for a = 1 (P scales with a)."""
     sw, ba, reg = core.sweep, core.params.ba, core.reg
+    text = _ba_text(core.grid)
     data = [
-        pk.line(T["v"], core.grid, sw.v, BLUE, pk.hover(B_HOVER, "v = %{y:.4g} s/m²")),
-        pk.line(T["w"], core.grid, sw.w, ORANGE, pk.hover(B_HOVER, "w = %{y:.4g} s²/m²"),
-              dash="dash", yaxis="y2"),
+        pk.line(T["v"], core.grid, sw.v, BLUE, pk.hover(B_HOVER, "v = %{y:.4g} s/m²"), text=text),
+        pk.line(T["w"], core.grid, sw.w, PURPLE, pk.hover(B_HOVER, "w = %{y:.4g} s²/m²"),
+              dash="dash", yaxis="y2", text=text),
     ]
     shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
     if ba > 0:
         name = T["current_ba"].format(ba=fmt(ba))
         data += [pk.points(name, [ba], [reg.v], VERMILLION,
-                         pk.hover(T["h_current"], B_HOVER, "v = %{y:.4g} s/m²")),
+                         pk.hover(T["h_current"], _ba_now(ba), "v = %{y:.4g} s/m²")),
                  pk.points(name, [ba], [reg.w], VERMILLION,
-                         pk.hover(T["h_current"], B_HOVER, "w = %{y:.4g} s²/m²"), yaxis="y2",
+                         pk.hover(T["h_current"], _ba_now(ba), "w = %{y:.4g} s²/m²"), yaxis="y2",
                          showlegend=False)]
         now = T["c_2-1_now"].format(ba=fmt(ba), v=fmt(float(reg.v)), w=fmt(float(reg.w)))
     else:
@@ -176,7 +188,7 @@ def _fig_3_1(core: PaperResults, T: dict) -> PaperFigure:
     ba_text = [fmt(b) for b in core.grid]
     data = [
         pk.line(T["branch1"], lam[:, 0].real, lam[:, 0].imag, BLUE, hover, text=ba_text),
-        pk.line(T["branch2"], lam[:, 1].real, lam[:, 1].imag, SKY, hover, dash="dash",
+        pk.line(T["branch2"], lam[:, 1].real, lam[:, 1].imag, PURPLE, hover, dash="dash",
                 text=ba_text),
         {**pk.points(T["passive_poles"], core.passive.poles.real, core.passive.poles.imag, BLACK,
                    pk.hover(T["h_passive"], "λ = %{x:.4g} %{y:+.4g}i rad/s"), symbol="x-thin",
@@ -231,7 +243,7 @@ def _fig_3_2(core: PaperResults, T: dict) -> PaperFigure:
     k1 = sw.kappa1
     data = [
         pk.line(T["f_q"], k1, sw.f_q, BLUE, pk.hover("κ₁ = %{x:.4g}", "f_q = %{y:.4g} Hz")),
-        pk.line(T["zeta_q"], k1, sw.zeta_q, ORANGE, pk.hover("κ₁ = %{x:.4g}", "ζ_q = %{y:.4g}"),
+        pk.line(T["zeta_q"], k1, sw.zeta_q, PURPLE, pk.hover("κ₁ = %{x:.4g}", "ζ_q = %{y:.4g}"),
               dash="dash", yaxis="y2"),
     ]
     shapes, notes = [], []
@@ -255,7 +267,8 @@ def _fig_3_2(core: PaperResults, T: dict) -> PaperFigure:
               "yaxis2": pk.axis(T["ax_zq_short"], domain=TWO_PANELS[1], rangemode="tozero"),
               "shapes": shapes, "annotations": notes}
     return _entry("3-2", _title(T, "3-2", "t_3-2"),
-                  T["c_3-2"].format(eq=EQUATIONS["3-2"], m=fmt(core.s.m), now=now),
+                  T["c_3-2"].format(eq=EQUATIONS["3-2"], m=fmt(core.s.m), now=now,
+                                    lo=fmt(float(SWEEP_BA[0])), hi=fmt(float(SWEEP_BA[-1]))),
                   ("3·8", "3·9"), data, layout,
                   {"κ₁ [–]": k1, "f_q [Hz]": sw.f_q, "ζ_q [–]": sw.zeta_q})
 
@@ -263,20 +276,22 @@ def _fig_3_2(core: PaperResults, T: dict) -> PaperFigure:
 def _fig_3_3(core: PaperResults, T: dict) -> PaperFigure:
     """f_q, f_dq (3·8), (3·10) and ζ_q (3·9) against b/a (two panels)."""
     sw, ba, reg = core.sweep, core.params.ba, core.reg
+    text = _ba_text(core.grid)
     data = [
-        pk.line(T["f_q"], core.grid, sw.f_q, BLUE, pk.hover(B_HOVER, "f_q = %{y:.4g} Hz")),
-        pk.line(T["f_dq"], core.grid, sw.f_dq, PURPLE, pk.hover(B_HOVER, "f_dq = %{y:.4g} Hz"),
-              dash="dot"),
-        pk.line(T["zeta_q"], core.grid, sw.zeta_q, ORANGE, pk.hover(B_HOVER, "ζ_q = %{y:.4g}"),
-              dash="dash", yaxis="y2"),
+        pk.line(T["f_q"], core.grid, sw.f_q, BLUE, pk.hover(B_HOVER, "f_q = %{y:.4g} Hz"),
+                text=text),
+        pk.line(T["f_dq"], core.grid, sw.f_dq, BLACK, pk.hover(B_HOVER, "f_dq = %{y:.4g} Hz"),
+              dash="dot", text=text),
+        pk.line(T["zeta_q"], core.grid, sw.zeta_q, PURPLE, pk.hover(B_HOVER, "ζ_q = %{y:.4g}"),
+              dash="dash", yaxis="y2", text=text),
     ]
     shapes, notes = _ba_lines(core, T, label_y=0.5)        # labels in the panels' gap
     if ba > 0:
         name = T["current_ba"].format(ba=fmt(ba))
         data += [pk.points(name, [ba, ba], [reg.f_q, reg.f_dq], VERMILLION,
-                         pk.hover(T["h_current"], B_HOVER, "f = %{y:.4g} Hz")),
+                         pk.hover(T["h_current"], _ba_now(ba), "f = %{y:.4g} Hz")),
                  pk.points(name, [ba], [reg.zeta_q], VERMILLION,
-                         pk.hover(T["h_current"], B_HOVER, "ζ_q = %{y:.4g}"), yaxis="y2",
+                         pk.hover(T["h_current"], _ba_now(ba), "ζ_q = %{y:.4g}"), yaxis="y2",
                          showlegend=False)]
         now = T["c_3-3_now"].format(ba=fmt(ba), fq=fmt(float(reg.f_q)),
                                     zq=fmt(float(reg.zeta_q)), fdq=fmt(float(reg.f_dq)))
@@ -327,7 +342,7 @@ def _fig_3_4(core: PaperResults, T: dict) -> PaperFigure:
         yaxis = pk.axis(T["ax_kappa2"], range=[0.0, top], scaleanchor="x", scaleratio=1,
                       constrain="domain")
     else:
-        notes.append(pk.note(T["k2_unbounded"], 0.5, 0.5, ORANGE, xref="paper",
+        notes.append(pk.note(T["k2_unbounded"], 0.5, 0.5, PURPLE_TEXT, xref="paper",
                            xanchor="center"))
         caption = T["c_3-4_zero"].format(eq=EQUATIONS["3-4"])
         yaxis = pk.axis(T["ax_kappa2"], range=[0.0, end], scaleanchor="x", scaleratio=1,
@@ -346,22 +361,24 @@ def _fig_3_5(core: PaperResults, T: dict) -> PaperFigure:
     """κ₁ and κ₂ (3·3) against b/a (log–log)."""
     sw, ba, reg = core.sweep, core.params.ba, core.reg
     k2 = sw.kappa2
+    text = _ba_text(core.grid)
     data = [
-        pk.line(T["kappa1"], core.grid, sw.kappa1, BLUE, pk.hover(B_HOVER, "κ₁ = %{y:.4g}")),
-        pk.line(T["kappa2"], core.grid, k2, ORANGE, pk.hover(B_HOVER, "κ₂ = %{y:.4g}"),
-              dash="dash", mask=np.isfinite(k2) & (k2 > 0)),
+        pk.line(T["kappa1"], core.grid, sw.kappa1, BLUE, pk.hover(B_HOVER, "κ₁ = %{y:.4g}"),
+                text=text),
+        pk.line(T["kappa2"], core.grid, k2, PURPLE, pk.hover(B_HOVER, "κ₂ = %{y:.4g}"),
+              dash="dash", mask=np.isfinite(k2) & (k2 > 0), text=text),
     ]
     shapes, notes = _ba_lines(core, T)
     if ba > 0:
         ys = [reg.kappa1] + ([reg.kappa2] if math.isfinite(float(reg.kappa2)) else [])
         data.append(pk.points(T["current_ba"].format(ba=fmt(ba)), [ba] * len(ys), ys, VERMILLION,
-                            pk.hover(T["h_current"], B_HOVER, "κ = %{y:.4g}")))
+                            pk.hover(T["h_current"], _ba_now(ba), "κ = %{y:.4g}")))
         now = T["c_3-5_now"].format(ba=fmt(ba), k1=fmt(float(reg.kappa1)),
                                     k2=fmt(float(reg.kappa2)))
     else:
         now = T["c_off"]
     if core.s.zeta == 0:
-        notes.append(pk.note(T["k2_unbounded"], 0.02, 0.5, ORANGE, xref="paper"))
+        notes.append(pk.note(T["k2_unbounded"], 0.02, 0.5, PURPLE_TEXT, xref="paper"))
     layout = {"xaxis": pk.axis(T["ax_ba"], **LOG_BA),
               "yaxis": pk.axis(T["ax_kappa"], type="log", exponentformat="power"),
               "shapes": shapes, "annotations": notes}
@@ -375,14 +392,14 @@ def _fig_3_6(core: PaperResults, T: dict) -> PaperFigure:
     sw = core.undamped
     ba = core.params.ba
     data = [pk.line(T["zq_undamped"], SWEEP_BA, sw.zeta_q, BLUE,
-                  pk.hover(B_HOVER, "ζ_q = %{y:.5g}"))]
+                  pk.hover(B_HOVER, "ζ_q = %{y:.5g}"), text=_ba_text(SWEEP_BA))]
     shapes = [pk.hline(SQRT_HALF, GREY, "dash")]
     notes = [pk.note(T["limit"], 0.0, SQRT_HALF, GREY, xref="paper", yref="y",
                    yanchor="bottom")]
     if ba > 0:
         now_zq = float(core.undamped_now.zeta_q)
         data.append(pk.points(T["current_ba"].format(ba=fmt(ba)), [ba], [now_zq], VERMILLION,
-                            pk.hover(T["h_current"], B_HOVER, "ζ_q = %{y:.5g}")))
+                            pk.hover(T["h_current"], _ba_now(ba), "ζ_q = %{y:.5g}")))
         shapes.append(pk.vline(ba, VERMILLION, "solid"))
         now = T["c_3-6_now"].format(ba=fmt(ba), zq=fmt(now_zq))
     else:
@@ -402,17 +419,18 @@ def _fig_3_7(core: PaperResults, T: dict) -> PaperFigure:
     sw = core.zeta_sweep
     k2 = sw.kappa2
     data = [
-        pk.line(T["kappa2"], ZETA_SWEEP, k2, ORANGE, pk.hover("ζ = %{x:.4g}", "κ₂ = %{y:.4g}"),
+        pk.line(T["kappa2"], ZETA_SWEEP, k2, PURPLE, pk.hover("ζ = %{x:.4g}", "κ₂ = %{y:.4g}"),
               dash="dash", mask=np.isfinite(k2) & (k2 > 0)),
         pk.line(T["zeta_q"], ZETA_SWEEP, sw.zeta_q, BLUE, pk.hover("ζ = %{x:.4g}",
                                                              "ζ_q = %{y:.4g}"), yaxis="y2"),
     ]
     name = T["current_zeta"].format(zeta=fmt(s.zeta))
-    hover = pk.hover(T["h_current"], "ζ = %{x:.4g}", "%{y:.4g}")
     if math.isfinite(float(reg.kappa2)) and reg.kappa2 > 0:
-        data.append(pk.points(name, [s.zeta], [reg.kappa2], VERMILLION, hover))
-    data.append(pk.points(name, [s.zeta], [reg.zeta_q], VERMILLION, hover, yaxis="y2",
-                        showlegend=len(data) == 2))
+        data.append(pk.points(name, [s.zeta], [reg.kappa2], VERMILLION,
+                              pk.hover(T["h_current"], "ζ = %{x:.4g}", "κ₂ = %{y:.4g}")))
+    data.append(pk.points(name, [s.zeta], [reg.zeta_q], VERMILLION,
+                          pk.hover(T["h_current"], "ζ = %{x:.4g}", "ζ_q = %{y:.4g}"),
+                          yaxis="y2", showlegend=len(data) == 2))
     shapes = [{"type": "line", "xref": "x", "yref": "paper", "x0": s.zeta, "x1": s.zeta,
                "y0": 0, "y1": 1, "line": {"color": VERMILLION, "width": 2}},
               {"type": "line", "xref": "x", "yref": "y2", "x0": 0.0, "y0": 0.0, "x1": 2.0,
@@ -422,7 +440,7 @@ def _fig_3_7(core: PaperResults, T: dict) -> PaperFigure:
                    yanchor="top"),                      # below the line, at its end
              pk.note(T["zq_one"], 0.0, 1.0, GREY, xref="paper", yref="y2", yanchor="bottom")]
     if ba == 0:
-        notes.append(pk.note(T["k2_zero"], 0.5, 0.78, ORANGE, xref="paper", xanchor="center"))
+        notes.append(pk.note(T["k2_zero"], 0.5, 0.78, PURPLE_TEXT, xref="paper", xanchor="center"))
     layout = {"xaxis": pk.axis(T["ax_zeta"], anchor="y2", range=[0.0, 2.0]),
               "yaxis": pk.axis(T["ax_kappa2_short"], type="log", exponentformat="power",
                              dtick=1, domain=TWO_PANELS[0]),   # decades only
@@ -454,7 +472,8 @@ def _fig_4(core: PaperResults, T: dict, key: str) -> PaperFigure:
                "layer": "below"}]
     notes = [{**pk.note(T["pulse"].format(tau=fmt(tau)), 0.0, 0.98, "#8a5a00", yanchor="top"),
               "bgcolor": "rgba(0,0,0,0)"}]
-    layout = {"xaxis": pk.axis(T["ax_t"], range=[0.0, float(t[-1])]),
+    layout = {"xaxis": pk.axis(T["ax_t"], range=[0.0, float(t[-1])],
+                               unifiedhovertitle=pk.time_hover()),
               "yaxis": pk.axis(T["ax_acc"]), "hovermode": "x unified",
               "shapes": shapes, "annotations": notes}
     caption = T["c_4"].format(

@@ -16,17 +16,47 @@ import unicodedata
 
 import numpy as np
 
-__all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "ORANGE", "PURPLE", "SKY", "VERMILLION",
-           "apply_updates", "axis", "circle_path", "circle_radius", "finite", "hline", "hover",
+__all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "LINE_COLORS", "ORANGE", "PURPLE",
+           "PURPLE_TEXT", "VERMILLION",
+           "apply_updates", "axis", "circle_path", "circle_radius", "finite", "graph_config",
+           "hline", "hover",
            "layout", "line", "locus_view",
-           "note", "pack", "pack2", "points", "text_em", "vlabel", "vline", "wrap"]
+           "note", "pack", "pack2", "points", "text_em", "time_hover", "vlabel", "vline", "wrap"]
 
-# Okabe–Ito: distinguishable with every common colour-vision deficiency.
-BLUE, ORANGE, VERMILLION, GREEN, GREY, SKY, PURPLE, BLACK = (
-    "#0072B2", "#E69F00", "#D55E00", "#009E73", "#8c8c8c", "#56B4E9", "#CC79A7", "#000000")
+# The colours of lines and markers: Okabe–Ito's hues that reach 3:1 against the white plot
+# (WCAG 2.1 1.4.11: blue 5.2, vermilion 3.9, bluish green 3.4, reddish purple 3.1), a dark
+# grey (5.1) and black, apart with every common colour-vision deficiency
+# (tests/test_plotkit.py). Okabe–Ito's orange (2.2:1) and sky blue (2.3:1) are too light
+# for a line: orange only shades an area.
+BLUE, VERMILLION, GREEN, PURPLE, GREY, BLACK = (
+    "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#6e6e6e", "#000000")
+LINE_COLORS = (BLUE, VERMILLION, GREEN, PURPLE, GREY, BLACK)
+ORANGE = "#E69F00"
+#: The reddish purple dark enough for text beside its curve (4.8:1; 1.4.3 asks 4.5:1).
+PURPLE_TEXT = "#A8568A"
 FONT = {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, 'Hiragino Sans', 'Yu Gothic', "
                   "'Noto Sans JP', 'Noto Sans CJK JP', sans-serif", "size": 14}
 LABEL_BG = "rgba(255,255,255,0.85)"
+
+
+#: A plot's toolbar: save the picture, zoom, pan, back to the whole plot. Each button is a
+#: Tab stop (Plotly's own toolbar has nine); no "Share chart…" (it would upload the figure
+#: to an outside service).
+MODEBAR = [["toImage"], ["zoom2d", "pan2d", "resetScale2d"]]
+#: Words of the toolbar where plotly.js 4.1.1's Japanese is wrong: it calls Pan 拡大
+#: ("zoom in").
+TOOLBAR_WORDS = {"ja": {"dictionary": {"Pan": "パン"}}}
+
+
+def graph_config(lang: str = "en", paper: bool = False) -> dict:
+    """A dcc.Graph's config: its toolbar (:data:`MODEBAR`) in ``lang`` (plotly.js's
+    locale, assets/vendor); a paper figure's camera button saves SVG (a vector figure for
+    a handout), the others' a PNG at twice the size. dcc.Graph takes a new config only
+    with a new figure: a callback sends the two together."""
+    return {"displaylogo": False, "responsive": True, "modeBarButtons": MODEBAR,
+            "toImageButtonOptions": ({"format": "svg"} if paper
+                                     else {"format": "png", "scale": 2}),
+            "locale": lang, "locales": TOOLBAR_WORDS}
 
 
 # -- packing --------------------------------------------------------------------------------
@@ -146,6 +176,12 @@ def layout(title: str, **extra) -> dict:
 
 
 # -- traces ---------------------------------------------------------------------------------
+
+def time_hover() -> dict:
+    """An axis' ``unifiedhovertitle`` for time: the head of a unified hover
+    (``hovermode="x unified"``) says "t = 1.718 s", where Plotly shows the bare number."""
+    return {"text": "t = %{x:.4g} s"}
+
 
 def hover(*lines: str) -> str:
     """A hover template of ``lines``, without the trace-name box."""

@@ -42,8 +42,8 @@ def _wrap(title: str) -> str:
 
 
 def _two_lines(key: str) -> str:
-    """The colour key ("markers: b/a = ■10⁰ ■10² ■10⁴ ■10⁶ ■10⁸ ■10¹⁰ kg²") in two lines,
-    three chips each, so that it is legible at the projector's size in a third of 1024 px."""
+    """The colour key (its words, then six chips ■10⁰ … ■10¹⁰) in two lines, three chips
+    each, so that it is legible at the projector's size in a third of 1024 px."""
     parts = key.split(" <span")
     if "<br>" in key or len(parts) < 7:
         return key
