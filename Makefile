@@ -32,13 +32,17 @@ run: $(STAMP)            ## Dash's own server on http://127.0.0.1:8050
 serve: $(STAMP)          ## the production server: the image's command, on 127.0.0.1:8050
 	$(BIN)/gunicorn --config gunicorn.conf.py --no-control-socket app:server
 
+#: pytest keeps the test modules it rewrote (their asserts) as bytecode, so the next run
+#: reads them instead of rewriting them again (a machine may turn bytecode off globally).
+PYTEST := PYTHONDONTWRITEBYTECODE= $(BIN)/python -m pytest
+
 test: $(STAMP) $(SYSTEM_STAMP)  ## lint, then the whole suite (browser and server tests included, 2 processes)
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest -n 2
+	$(PYTEST) -n 2
 
 test-fast: $(STAMP)      ## lint, then every test that starts no browser and no server (2 processes)
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest -n 2 -m "not browser and not server"
+	$(PYTEST) -n 2 -m "not browser and not server"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
