@@ -8,6 +8,7 @@ the presentation button) and checks on each
   or a table may be wider, in a box of its own that scrolls;
 - that a choice's button sits on the line of its label, a tab's label wraps only between
   words, and a text box shows its whole text (b/a's box its longest slider value);
+- that every line and marker drawn stands out against its plot (3:1, WCAG 2.1 1.4.11);
 - that every figure is readable (:data:`tests.test_browser_figures._GEOMETRY_JS`: title,
   legend, axis titles inside the graph and apart; the locus at equal scales);
 - that axe-core finds no WCAG 2.1 AA violation, on a pairwise cover (:data:`AXE_ON`; axe
@@ -43,6 +44,7 @@ from tests.browser import (
 )
 from tests.test_browser_a11y import axe_violations
 from tests.test_browser_figures import _GEOMETRY_JS, MAX_SPECTRUM_DECADES, check_locus_aspect
+from tests.test_every_figure import contrast
 
 pytestmark = [pytest.mark.browser]
 
@@ -132,6 +134,33 @@ _CHOICES_JS = """
 """
 
 
+# The colours each graph draws its lines and markers in (SVG, as rendered), and its plot's
+# background: a marker outlined in 1 px or more stands out by its outline.
+_DRAWN_COLOURS_JS = """
+(ids) => ids.map((id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  const paint = (c, a) => (a !== '' && parseFloat(a) < 1)
+    ? c.replace(/^rgb\\(([^)]*)\\)$/, `rgba($1, ${parseFloat(a)})`) : c;
+  const marks = [];
+  gd.querySelectorAll('.scatterlayer .trace').forEach((tr) => {
+    if (parseFloat(getComputedStyle(tr).opacity) === 0) return;
+    tr.querySelectorAll('path.js-line').forEach((p) => {
+      const s = getComputedStyle(p);
+      if (s.stroke !== 'none' && parseFloat(s.strokeWidth) > 0)
+        marks.push(['line', paint(s.stroke, s.strokeOpacity), null]);
+    });
+    tr.querySelectorAll('path.point').forEach((p) => {
+      const s = getComputedStyle(p);
+      if (parseFloat(s.fillOpacity) === 0 && s.stroke === 'none') return;   // hover only
+      const outline = s.stroke !== 'none' && parseFloat(s.strokeWidth) >= 1
+        ? paint(s.stroke, s.strokeOpacity) : null;
+      marks.push(['marker', paint(s.fill, s.fillOpacity), outline]);
+    });
+  });
+  return {id, bg: gd._fullLayout.plot_bgcolor, marks};
+})
+"""
+
 # Each shown text box wide enough for its whole text.
 _BOXES_JS = """
 () => Array.from(document.querySelectorAll('input[type=text]'))
@@ -179,6 +208,14 @@ def check_tab(pg, tab: str, width: int, axe: bool) -> tuple[list[str], list[str]
     graphs = TAB_GRAPHS[tab]
     if graphs:
         found = pg.evaluate(_GEOMETRY_JS, list(graphs))
+        # lines and markers stand out against the plot (WCAG 2.1 1.4.11: 3:1)
+        for g in pg.evaluate(_DRAWN_COLOURS_JS, list(graphs)):
+            for kind, colour, outline in set(map(tuple, g["marks"])):
+                drawn = [c for c in (colour, outline) if c and c != "none"]  # an open marker
+                best = max((contrast(c, g["bg"]) for c in drawn), default=21.0)
+                if best < 3:
+                    problems.append(f"{g['id']}: a {kind} in {colour} stands {best:.2f}:1 "
+                                    f"against the plot's {g['bg']}")
         problems += [f"{g['id']}: {p}" for g in found for p in g["problems"]]
         if tab == "design":
             lo, hi = next(g for g in found if g["id"] == ids.GRAPH_DESIGN["frequency"]
