@@ -6,7 +6,8 @@ For every graph: its title, subtitle, legend, axis titles and annotations lie in
 graph's own SVG; the title and subtitle stay off the plot areas; the title is drawn whole
 (the figure's title, less its ``<br>``); the legend meets neither the title nor an axis
 title; no label on the plot covers a tick label; tick labels on a log axis stay apart;
-and the Design tab's pulse-spectrum axis spans a handful of decades, not its zeros'
+the first plot area is at least :data:`MIN_PLOT_PX` a side (never a sliver under large
+type); and the Design tab's pulse-spectrum axis spans a handful of decades, not its zeros'
 seventeen. The locus keeps equal scales over the x range the server chose, with every
 branch in view, at each size. On a 1920×1080 screen the sliders are long enough for a
 fine hand (≥ 300 px) and the figures still fit.
@@ -36,10 +37,12 @@ TABS = {
 }
 SIZES = {"1280x720": (1280, 720), "1024x768": (1024, 768), "390x844": (390, 844)}
 MAX_SPECTRUM_DECADES = 8
+MIN_PLOT_PX = 80      #: a figure's first plot area, each side, on any screen (px)
 
 # For each graph: its SVG box and the boxes of the parts that must fit in it; what is wrong.
 _GEOMETRY_JS = """
 (ids) => ids.map((id) => {
+  const MIN_PLOT_PX = %d;
   const gd = document.querySelector('#' + id + ' .js-plotly-plot');
   const svgEl = gd.querySelector('.main-svg');
   const svg = svgEl.getBoundingClientRect();
@@ -91,6 +94,11 @@ _GEOMETRY_JS = """
       if (parts[t] && meet(parts[t], area))
         problems.push(`the ${t} ${fmt(parts[t])} meets the plot area ${name} ${fmt(area)}`);
   }
+  // the figure's first plot area has room to read: not a sliver under large type
+  const first = (gd._fullLayout._plots || {}).xy;
+  if (first && Math.min(first.xaxis._length, first.yaxis._length) < MIN_PLOT_PX)
+    problems.push(`the plot area is ${first.xaxis._length.toFixed(0)}×`
+                  + `${first.yaxis._length.toFixed(0)} px, under ${MIN_PLOT_PX} px a side`);
   const fl = gd._fullLayout;
   const logRanges = {};
   for (const name of Object.keys(fl)) {
@@ -106,7 +114,7 @@ _GEOMETRY_JS = """
   }
   return {id, problems, logRanges};
 })
-"""
+""" % MIN_PLOT_PX
 
 
 def open_tab(pg, base: str, tab: str, lang: str) -> tuple[str, ...]:

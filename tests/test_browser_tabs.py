@@ -251,9 +251,10 @@ def test_every_tab_fits_the_screen_reads_whole_and_meets_wcag_aa(
                                 f"{locus['y']:.0f} px of {height}")
         if pg.locator("#errata-list li").first.is_hidden():
             pg.locator("#errata summary").click()           # the errata open too
-        # a projector's screens: the paper's figures in presentation mode too
+        # the paper's figures in presentation mode too: on a projector, and on a phone
+        # (a teacher's link opened there)
         tabs = ("live", "paper", "equations", "design", "present",
-                *(("present-paper",) if width >= 1000 else ()))
+                *(("present-paper",) if width >= 1000 or lang == "en" else ()))
         for tab in tabs:
             if tab == "present":
                 show_view(pg, "live")
