@@ -263,6 +263,7 @@ def test_the_design_boxes_say_what_was_typed(page, live_server):
     wait_for_idle(page)
     # a rejected requirement, named in the language shown: English, then Japanese
     line = page.locator("#" + ids.DESIGN_MESSAGE + " li").first
+    kept = page.locator("#input-zeta-min").input_value()
     for lang, typed in (("en", "2"), ("ja", "3")):
         if lang == "ja":
             page.locator("#lang-switch input[value=ja]").check()
@@ -271,6 +272,8 @@ def test_the_design_boxes_say_what_was_typed(page, live_server):
         commit(page, "input-zeta-min", typed)
         expect(line).to_contain_text(f"'{typed}'")
         expect(line).to_contain_text(BY_NAME_DESIGN["zeta_min"].allowed(lang))
+        expect(line).to_contain_text(kept)              # the value kept, read back
+        expect(page.locator("#input-zeta-min")).to_have_value(kept)
         assert not FORBIDDEN.search(body_text(page)), body_text(page)
     # an accepted one moves its slider and the link
     commit(page, "input-stroke", "2.5")

@@ -14,7 +14,10 @@ the presentation button) and checks on each
 - that axe-core finds no WCAG 2.1 AA violation, on a pairwise cover (:data:`AXE_ON`; axe
   needs the page's CSP bypassed, so these pages run without it; every other test runs
   under it);
-- that no visible text writes jerk's ẍ for the acceleration or a caret in a unit;
+- that no visible text writes jerk's ẍ for the acceleration or a caret in a unit, and
+  that each b/a it writes is in the readouts' notation (tests/test_ba_notation.py);
+- with a mouse, that the acceleration plot's hover names time and each quantity with
+  its unit;
 - on a desk or projector screen, that the first screen shows a plot.
 
 The screens: the phone (390×844), where width is tightest, in both languages; each desktop
@@ -28,6 +31,7 @@ import contextlib
 import re
 
 import pytest
+from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from harness.chromium import GRAPHS
 from suspdash.ui import ids
@@ -42,6 +46,7 @@ from tests.browser import (
     wait_for_idle,
     wait_for_view,
 )
+from tests.test_ba_notation import ba_tokens, in_notation
 from tests.test_browser_a11y import axe_violations
 from tests.test_browser_figures import _GEOMETRY_JS, MAX_SPECTRUM_DECADES, check_locus_aspect
 from tests.test_every_figure import contrast
@@ -232,7 +237,45 @@ def check_tab(pg, tab: str, width: int, axe: bool) -> tuple[list[str], list[str]
                      for v in axe_violations(pg)]
     texts = visible_text(pg)
     problems += [f"writes {t!r}" for t in texts if JERK_OR_CARET.search(t)]
+    problems += [f"writes b/a as {token!r} in {t!r}, not in the readouts' notation"
+                 for t in texts for token in ba_tokens(t) if not in_notation(token)]
     return problems, texts
+
+
+# Where a unified hover of the acceleration plot at its middle shows, what it says.
+_HOVER_AT_JS = """
+(id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  const xa = gd._fullLayout.xaxis, ya = gd._fullLayout.yaxis;
+  const svg = gd.querySelector('.main-svg').getBoundingClientRect();
+  return {x: svg.left + xa._offset + xa._length / 2, y: svg.top + ya._offset + ya._length / 2};
+}
+"""
+
+
+def hover_problems(pg) -> list[str]:
+    """The acceleration plot hovered at its middle with the mouse: the hover names time
+    and each quantity with its unit ("t = 1.718 s", "ẋ₂ = … m/s²"), never a bare number."""
+    pg.locator("#" + ids.GRAPH_ACCEL).scroll_into_view_if_needed()
+    at = pg.evaluate(_HOVER_AT_JS, ids.GRAPH_ACCEL)
+    pg.mouse.move(at["x"] - 20, at["y"])
+    pg.mouse.move(at["x"], at["y"], steps=4)
+    hover = pg.locator(f"#{ids.GRAPH_ACCEL} .hoverlayer")
+    try:
+        pg.wait_for_function("(el) => el.textContent.includes('m/s²')",
+                             arg=hover.element_handle())
+    except PlaywrightTimeout:       # reported below, with what the hover shows
+        pass
+    lines = [t.strip() for t in hover.locator("text").all_text_contents() if t.strip()]
+    pg.mouse.move(0, 0)
+    problems = []
+    if not re.fullmatch(r"t = \d+(\.\d+)? s", lines[0] if lines else ""):
+        problems.append(f"the hover's head is {lines[:1]}, not 't = … s'")
+    if not any(re.match(r"ẋ₂ = −?-?\d.* m/s²$", t) for t in lines):
+        problems.append(f"the hover names no ẋ₂ in m/s²: {lines}")
+    if any(re.fullmatch(r"−?-?[\d.]+", t) for t in lines):
+        problems.append(f"the hover shows a bare number: {lines}")
+    return problems
 
 
 @pytest.mark.parametrize(("width", "height", "lang"), SCREENS)
@@ -279,8 +322,12 @@ def test_every_tab_fits_the_screen_reads_whole_and_meets_wcag_aa(
             found, texts = check_tab(pg, tab, width, tab in AXE_ON[width, lang])
             problems += [f"{tab}: {p}" for p in found]
             seen += texts
+            if tab == "live" and width >= 1000:        # a mouse: the hover says what it shows
+                problems += [f"hover: {p}" for p in hover_problems(pg)]
         assert_console_clean(pg)
     assert not problems, f"{width}×{height} ({lang}):\n" + "\n".join(problems)
+    # the b/a notation was read: the readouts, the slider, the legends and titles
+    assert sum(1 for t in seen for _ in ba_tokens(t)) >= 10
     if lang == "en":      # the Design tab's units, as written
         joined = " ".join(seen)
         assert "|ẋ₂/f|" in joined and "m/s¹·⁷⁵" in joined
