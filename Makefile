@@ -38,7 +38,7 @@ PYTEST := PYTHONDONTWRITEBYTECODE= $(BIN)/python -m pytest
 
 test: $(STAMP) $(SYSTEM_STAMP)  ## lint, then the whole suite (browser and server tests included, 2 processes)
 	$(BIN)/ruff check .
-	$(PYTEST) -n 2
+	$(PYTEST) -n 2 --dist worksteal
 
 test-fast: $(STAMP)      ## lint, then every test that starts no browser and no server (2 processes)
 	$(BIN)/ruff check .
