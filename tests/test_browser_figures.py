@@ -42,7 +42,7 @@ MIN_PLOT_PX = 80      #: a figure's first plot area, each side, on any screen (p
 # For each graph: its SVG box and the boxes of the parts that must fit in it; what is wrong.
 _GEOMETRY_JS = """
 (ids) => ids.map((id) => {
-  const MIN_PLOT_PX = %d;
+  const MIN_PLOT_PX = MIN_PLOT;
   const gd = document.querySelector('#' + id + ' .js-plotly-plot');
   const svgEl = gd.querySelector('.main-svg');
   const svg = svgEl.getBoundingClientRect();
@@ -114,7 +114,7 @@ _GEOMETRY_JS = """
   }
   return {id, problems, logRanges};
 })
-""" % MIN_PLOT_PX
+""".replace("MIN_PLOT;", f"{MIN_PLOT_PX};")
 
 
 def open_tab(pg, base: str, tab: str, lang: str) -> tuple[str, ...]:
