@@ -8,7 +8,8 @@ the presentation button) and checks on each
   or a table may be wider, in a box of its own that scrolls;
 - that a choice's button sits on the line of its label, a tab's label wraps only between
   words, and a text box shows its whole text (b/a's box its longest slider value);
-- that every line and marker drawn stands out against its plot (3:1, WCAG 2.1 1.4.11);
+- that every line and marker drawn stands out against its plot (3:1, WCAG 2.1 1.4.11),
+  and every label on a plot reads as text does (4.5:1, 1.4.3);
 - that every figure is readable (:data:`tests.test_browser_figures._GEOMETRY_JS`: title,
   legend, axis titles inside the graph and apart; the locus at equal scales);
 - that axe-core finds no WCAG 2.1 AA violation, on a pairwise cover (:data:`AXE_ON`; axe
@@ -162,7 +163,13 @@ _DRAWN_COLOURS_JS = """
       marks.push(['marker', paint(s.fill, s.fillOpacity), outline]);
     });
   });
-  return {id, bg: gd._fullLayout.plot_bgcolor, marks};
+  // the labels on the plot: text, read as text (its colour, its size)
+  const labels = Array.from(gd.querySelectorAll('.annotation text')).map((t) => {
+    const s = getComputedStyle(t);
+    return [t.textContent.slice(0, 40), paint(s.fill, s.fillOpacity), parseFloat(s.fontSize),
+            s.fontWeight];
+  });
+  return {id, bg: gd._fullLayout.plot_bgcolor, marks, labels};
 })
 """
 
@@ -221,6 +228,13 @@ def check_tab(pg, tab: str, width: int, axe: bool) -> tuple[list[str], list[str]
                 if best < 3:
                     problems.append(f"{g['id']}: a {kind} in {colour} stands {best:.2f}:1 "
                                     f"against the plot's {g['bg']}")
+            # a label is text (1.4.3): 4.5:1, or 3:1 when large (24 px, or 18.66 px bold)
+            for label, colour, size, weight in set(map(tuple, g["labels"])):
+                large = size >= 24 or (size >= 18.66 and int(weight) >= 700)
+                ratio = contrast(colour, g["bg"])
+                if ratio < (3 if large else 4.5):
+                    problems.append(f"{g['id']}: the label {label!r} in {colour} stands "
+                                    f"{ratio:.2f}:1 against the plot's {g['bg']}")
         problems += [f"{g['id']}: {p}" for g in found for p in g["problems"]]
         if tab == "design":
             lo, hi = next(g for g in found if g["id"] == ids.GRAPH_DESIGN["frequency"]

@@ -152,10 +152,12 @@ def _locus(d: DesignResults, show_paper: bool, lang: str) -> dict:
         {"x": settle_line(t_s), "y": 0.02, "xref": "x", "yref": "paper", "showarrow": False,
          "xanchor": "right", "yanchor": "bottom",
          "text": tr(lang, "d_settle_note", ts=fmt(t_s), re=fmt(settle_line(t_s))),
-         "font": {"color": GREEN, "size": 12}, "bgcolor": "rgba(255,255,255,0.85)"},
+         "font": {"color": pk.text_color(GREEN), "size": 12},
+         "bgcolor": "rgba(255,255,255,0.85)"},
         {"x": 0.01, "y": 0.98, "xref": "paper", "yref": "paper", "showarrow": False,
          "xanchor": "left", "yanchor": "top", "text": tr(lang, "d_zeta_note", z=fmt(zeta_min)),
-         "font": {"color": VERMILLION, "size": 12}, "bgcolor": "rgba(255,255,255,0.85)"},
+         "font": {"color": pk.text_color(VERMILLION), "size": 12},
+         "bgcolor": "rgba(255,255,255,0.85)"},
     ]
     return {"data": data, "layout": pk.layout(
         tr(lang, "d_locus_title"), shapes=shapes, annotations=notes,
@@ -199,7 +201,7 @@ def _frequency(d: DesignResults, show_paper: bool, lang: str) -> dict:
         "annotations": [{"x": math.log10(f_in), "y": 1.0, "xref": "x", "yref": "paper",
                          "text": f"f_in = {fmt(f_in)} Hz", "showarrow": False,
                          "xanchor": "left", "yanchor": "top", "xshift": 4,
-                         "font": {"color": VERMILLION, "size": 12},
+                         "font": {"color": pk.text_color(VERMILLION), "size": 12},
                          "bgcolor": "rgba(255,255,255,0.85)"}],
     }
     if show_wk:

@@ -31,6 +31,7 @@ from .plotkit import (
     locus_view,
     pack,
     pack2,
+    text_color,
     time_hover,
     vlabel,
     vline,
@@ -198,7 +199,8 @@ def locus_updates(res: LiveResults, curves: bool, lang: str = "en"):
                 notes.append({"x": 0.0, "xref": "paper", "y": 0.0, "yref": "y",
                               "ax": 70, "ay": 28, "showarrow": True,
                               "arrowhead": 2, "arrowcolor": VERMILLION, "xanchor": "left",
-                              "text": f"λ = {fmt(lam.real)} rad/s", "font": {"color": VERMILLION},
+                              "text": f"λ = {fmt(lam.real)} rad/s",
+                              "font": {"color": text_color(VERMILLION)},
                               "bgcolor": "rgba(255,255,255,0.85)", "standoff": 4})
     else:
         out.append((("data", 3, "name"), tr(lang, "regulator_off")))

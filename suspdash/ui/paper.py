@@ -225,7 +225,8 @@ def _fig_3_1(core: PaperResults, T: dict) -> PaperFigure:
                               "ay": 28, "showarrow": True, "arrowhead": 2,
                               "arrowcolor": VERMILLION, "xanchor": "left",
                               "text": T["off_view"].format(lam=fmt(pole.real)),
-                              "font": {"color": VERMILLION}, "bgcolor": "rgba(255,255,255,0.85)"})
+                              "font": {"color": pk.text_color(VERMILLION)},
+                              "bgcolor": "rgba(255,255,255,0.85)"})
     layout = {"xaxis": pk.axis(T["ax_re"], range=xr),
               "yaxis": pk.axis(T["ax_im"], range=yr, scaleanchor="x", scaleratio=1),
               "annotations": notes}

@@ -17,11 +17,12 @@ import unicodedata
 import numpy as np
 
 __all__ = ["BLACK", "BLUE", "FONT", "GREEN", "GREY", "LINE_COLORS", "ORANGE", "PURPLE",
-           "PURPLE_TEXT", "VERMILLION",
+           "PURPLE_TEXT", "TEXT_COLORS", "VERMILLION",
            "apply_updates", "axis", "circle_path", "circle_radius", "finite", "graph_config",
            "hline", "hover",
            "layout", "line", "locus_view",
-           "note", "pack", "pack2", "points", "text_em", "time_hover", "vlabel", "vline", "wrap"]
+           "note", "pack", "pack2", "points", "text_color", "text_em", "time_hover", "vlabel",
+           "vline", "wrap"]
 
 # The colours of lines and markers: Okabe–Ito's hues that reach 3:1 against the white plot
 # (WCAG 2.1 1.4.11: blue 5.2, vermilion 3.9, bluish green 3.4, reddish purple 3.1), a dark
@@ -34,6 +35,14 @@ LINE_COLORS = (BLUE, VERMILLION, GREEN, PURPLE, GREY, BLACK)
 ORANGE = "#E69F00"
 #: The reddish purple dark enough for text beside its curve (4.8:1; 1.4.3 asks 4.5:1).
 PURPLE_TEXT = "#A8568A"
+#: Each line colour as a label beside its line writes it: the same hue, dark enough for
+#: text (WCAG 2.1 1.4.3: 4.5:1 against white; vermilion 5.3, bluish green 5.5).
+TEXT_COLORS = {VERMILLION: "#B04E00", GREEN: "#00785A", PURPLE: PURPLE_TEXT}
+
+
+def text_color(color: str) -> str:
+    """The colour a label in ``color`` is written in (:data:`TEXT_COLORS`)."""
+    return TEXT_COLORS.get(color, color)
 FONT = {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, 'Hiragino Sans', 'Yu Gothic', "
                   "'Noto Sans JP', 'Noto Sans CJK JP', sans-serif", "size": 14}
 LABEL_BG = "rgba(255,255,255,0.85)"
@@ -246,7 +255,7 @@ def note(text: str, x: float, y: float, color: str, *, xref="x", yref="paper",
     return {"x": x, "y": y, "xref": xref, "yref": yref, "text": text, "showarrow": False,
             "xanchor": xanchor, "yanchor": yanchor,
             "xshift": {"left": 4, "right": -4}.get(xanchor, 0),
-            "font": {"color": color, "size": size}, "bgcolor": LABEL_BG}
+            "font": {"color": text_color(color), "size": size}, "bgcolor": LABEL_BG}
 
 
 def vlabel(x: float, text: str, color: str, y: float) -> dict:
@@ -255,7 +264,7 @@ def vlabel(x: float, text: str, color: str, y: float) -> dict:
     right = math.log10(x) > 6.0
     return {"x": math.log10(x), "xref": "x", "y": y, "yref": "paper", "text": text,
             "showarrow": False, "xanchor": "right" if right else "left",
-            "xshift": -4 if right else 4, "font": {"color": color, "size": 13},
+            "xshift": -4 if right else 4, "font": {"color": text_color(color), "size": 13},
             "bgcolor": LABEL_BG}
 
 
