@@ -42,7 +42,7 @@ test: $(STAMP) $(SYSTEM_STAMP)  ## lint, then the whole suite (browser and serve
 
 test-fast: $(STAMP)      ## lint, then every test that starts no browser and no server (2 processes)
 	$(BIN)/ruff check .
-	$(PYTEST) -n 2 -m "not browser and not server"
+	$(PYTEST) -n 2 --dist worksteal -m "not browser and not server"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
