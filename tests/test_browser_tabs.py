@@ -10,6 +10,7 @@ the presentation button) and checks on each
   words, and a text box shows its whole text (b/a's box its longest slider value);
 - that every line and marker drawn stands out against its plot (3:1, WCAG 2.1 1.4.11),
   and every label on a plot reads as text does (4.5:1, 1.4.3);
+- that nothing covers a figure's title, legend or axis titles on the screen;
 - that every figure is readable (:data:`tests.test_browser_figures._GEOMETRY_JS`: title,
   legend, axis titles inside the graph and apart; the locus at equal scales);
 - that axe-core finds no WCAG 2.1 AA violation, on a pairwise cover (:data:`AXE_ON`; axe
@@ -173,6 +174,26 @@ _DRAWN_COLOURS_JS = """
 })
 """
 
+# What covers a figure's title, legend or axis title on the screen: each part's centre,
+# where it is on the screen, shows the figure itself (the phone's b/a bar, fixed at the
+# foot for the thumb, is passed by scrolling).
+_COVERED_JS = """
+(ids) => ids.flatMap((id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  const parts = gd.querySelectorAll('.infolayer .gtitle, .infolayer .legend, '
+                                    + '.infolayer [class$="title"]');
+  return Array.from(parts).flatMap((el) => {
+    const r = el.getBoundingClientRect();
+    const x = r.left + r.width / 2, y = r.top + r.height / 2;
+    if (!r.width || x < 0 || y < 0 || x >= innerWidth || y >= innerHeight) return [];
+    const hit = document.elementFromPoint(x, y);
+    if (!hit || gd.contains(hit) || hit.closest('.control-ba')) return [];
+    const name = hit.id ? '#' + hit.id : hit.tagName.toLowerCase() + '.' + hit.className;
+    return [`${id}: its ${el.getAttribute('class')} is covered by ${name}`];
+  });
+})
+"""
+
 # Each shown text box wide enough for its whole text.
 _BOXES_JS = """
 () => Array.from(document.querySelectorAll('input[type=text]'))
@@ -236,6 +257,7 @@ def check_tab(pg, tab: str, width: int, axe: bool) -> tuple[list[str], list[str]
                     problems.append(f"{g['id']}: the label {label!r} in {colour} stands "
                                     f"{ratio:.2f}:1 against the plot's {g['bg']}")
         problems += [f"{g['id']}: {p}" for g in found for p in g["problems"]]
+        problems += pg.evaluate(_COVERED_JS, list(graphs))
         if tab == "design":
             lo, hi = next(g for g in found if g["id"] == ids.GRAPH_DESIGN["frequency"]
                           )["logRanges"]["yaxis2"]
