@@ -188,9 +188,21 @@ _COVERED_JS = """
     if (!r.width || x < 0 || y < 0 || x >= innerWidth || y >= innerHeight) return [];
     const hit = document.elementFromPoint(x, y);
     if (!hit || gd.contains(hit) || hit.closest('.control-ba')) return [];
-    const name = hit.id ? '#' + hit.id : hit.tagName.toLowerCase() + '.' + hit.className;
+    const host = hit.closest('[id]');
+    const name = (hit.id ? '#' + hit.id : hit.tagName.toLowerCase() + '.' + hit.className)
+      + (host && host !== hit ? ' in #' + host.id : '') + ` at ${x.toFixed(0)}, ${y.toFixed(0)}`;
     return [`${id}: its ${el.getAttribute('class')} is covered by ${name}`];
   });
+})
+"""
+
+# Every graph drawn at the size of its box (Plotly resizes a plot after its box changed).
+_SIZED_JS = """
+(ids) => ids.every((id) => {
+  const gd = document.querySelector('#' + id + ' .js-plotly-plot');
+  const svg = gd && gd.querySelector('.main-svg');
+  return svg && Math.abs(svg.getBoundingClientRect().width - gd.clientWidth) <= 1
+    && Math.abs(svg.getBoundingClientRect().height - gd.clientHeight) <= 1;
 })
 """
 
@@ -240,6 +252,8 @@ def check_tab(pg, tab: str, width: int, axe: bool) -> tuple[list[str], list[str]
                 *pg.evaluate(_TAB_LABELS_JS), *pg.evaluate(_BOXES_JS)]
     graphs = TAB_GRAPHS[tab]
     if graphs:
+        # each graph resized to its box (a change of layout resizes the plots after it)
+        pg.wait_for_function(_SIZED_JS, arg=list(graphs))
         found = pg.evaluate(_GEOMETRY_JS, list(graphs))
         # lines and markers stand out against the plot (WCAG 2.1 1.4.11: 3:1)
         for g in pg.evaluate(_DRAWN_COLOURS_JS, list(graphs)):
