@@ -31,6 +31,7 @@ services:
       SUSPDASH_LOG_LEVEL: ${SUSPDASH_LOG_LEVEL:-info}
       SUSPDASH_ACCESS_LOG: ${SUSPDASH_ACCESS_LOG:-0}   # the proxy logs every request
       SUSPDASH_URL_PREFIX: ${SUSPDASH_URL_PREFIX:-/}   # nginx passes the path unchanged
+      SUSPDASH_PROXIES: "1"      # nginx in front: the client's address from X-Forwarded-For
       # Basic auth (off unless users are given): the same users for every replica ...
       SUSPDASH_AUTH_USERS: ${SUSPDASH_AUTH_USERS:-}
       # ... or from a file: uncomment this and the two `secrets:` below.

@@ -49,8 +49,9 @@ class Replicas(Managed):
         self.nginx: Nginx | None = None
 
     def _server(self, i: int, port: int | None = None) -> Gunicorn:
-        return Gunicorn(workers=self.workers, threads=self.threads, port=port,
-                        log_prefix=f"replica{i}-")
+        # as deploy/compose.yaml runs them: nginx in front
+        return Gunicorn({"SUSPDASH_PROXIES": "1"}, workers=self.workers, threads=self.threads,
+                        port=port, log_prefix=f"replica{i}-")
 
     def start(self) -> None:
         for server in self.instances:   # all at once: the start-up is mostly imports

@@ -9,6 +9,7 @@ rate-limited, a store that is down answers that class sync is unavailable (never
 
 from __future__ import annotations
 
+import re
 import time
 from urllib.parse import parse_qs, urlsplit
 
@@ -281,3 +282,14 @@ def test_the_store_settings_come_from_the_environment(tmp_path):
     assert (settings.redis_url, settings.data_dir) == ("redis://cache:6379/0", str(tmp_path))
     assert "cache:6379" not in repr(settings)          # a URL may hold a password
     assert isinstance(rooms.open_store(Settings.from_env({}).redis_url), rooms.SQLiteRooms)
+
+
+@pytest.mark.parametrize("value", ["abc", "-1", "1.5", "6", "1 2"])
+def test_a_proxy_count_that_is_no_small_whole_number_is_named(value):
+    from suspdash.ui.serving import MAX_PROXIES, Settings, SettingsError
+
+    with pytest.raises(SettingsError, match=rf"SUSPDASH_PROXIES .* 0 to {MAX_PROXIES}, "
+                                            rf"got '{re.escape(value)}'"):
+        Settings.from_env({"SUSPDASH_PROXIES": value})
+    assert Settings.from_env({}).proxies == 0
+    assert Settings.from_env({"SUSPDASH_PROXIES": " 1 "}).proxies == 1

@@ -24,7 +24,8 @@ import pytest
 
 from harness.nginx import SHIPPED, LogLine, Nginx
 from harness.replicas import CLOCK_SLACK, ScaleRun, run_scale
-from harness.server import free_port
+from harness.server import Gunicorn, free_port
+from suspdash.ui import classroom
 
 USERS, RATE = 50, 5.0
 FAULT_AT = 1.0          # [s] after the users' arrival
@@ -200,3 +201,31 @@ def test_the_rate_limit_is_per_client_address_and_answers_429():
     limited = statuses.count(429)         # ... then all but the rate
     assert limited >= n - burst - rate * seconds - 10, (limited, seconds)
     assert other == [502]
+
+
+def get_from(port: int, path: str, source: str, headers: str = "") -> int:
+    """The status of one GET ``path`` sent to nginx from the address ``source``."""
+    request = f"GET {path} HTTP/1.1\r\nHost: test\r\n{headers}Connection: close\r\n\r\n"
+    with socket.create_connection(("127.0.0.1", port), timeout=20,
+                                  source_address=(source, 0)) as sock:
+        sock.sendall(request.encode())
+        data = b""
+        while chunk := sock.recv(1 << 16):
+            data += chunk
+    return int(re.match(rb"HTTP/1\.1 (\d{3}) ", data).group(1))
+
+
+@pytest.mark.server
+def test_behind_nginx_join_attempts_count_per_student_not_per_proxy():
+    """A replica as deploy/compose.yaml runs it (SUSPDASH_PROXIES=1) behind the shipped
+    nginx: a student who mistypes codes until refused (429) leaves the next student's
+    joins alone, and a forged X-Forwarded-For does not lift the refusal (nginx adds the
+    address it saw, the only one trusted)."""
+    with Gunicorn({"SUSPDASH_PROXIES": "1"}, workers=1, threads=2) as server, \
+            Nginx([server.port]) as proxy:
+        wrong = [get_from(proxy.port, "/_class/ZZZZZZ", "127.0.0.2")
+                 for _ in range(classroom.JOIN_LIMIT + 1)]
+        assert set(wrong[:classroom.JOIN_LIMIT]) == {404} and wrong[-1] == 429
+        assert get_from(proxy.port, "/_class/ZZZZZZ", "127.0.0.2",
+                        "X-Forwarded-For: 10.1.2.3\r\n") == 429
+        assert get_from(proxy.port, "/_class/ZZZZZZ", "127.0.0.3") == 404

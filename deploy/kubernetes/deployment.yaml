@@ -77,6 +77,10 @@ spec:
             # its own rooms and a class works only when all its pages reach one pod
             - name: SUSPDASH_REDIS_URL
               value: redis://suspdash-redis:6379/0
+            # the Ingress in front (service.yaml) adds the client's address to
+            # X-Forwarded-For; "0" if the Service is ever reached without it
+            - name: SUSPDASH_PROXIES
+              value: "1"
           # A slider callback costs about 6 ms of CPU: one core serves about 20 students
           # dragging without pause with short queues (docs/operations.md). The limit
           # lets the two workers use two cores in a burst.

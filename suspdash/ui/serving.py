@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import orjson
+from werkzeug.middleware.proxy_fix import ProxyFix
 from werkzeug.security import check_password_hash
 
 from .state import UnknownTrigger
@@ -43,6 +44,8 @@ MAX_BODY_BYTES = 256 * 1024
 #: bodies nest about 5 deep); deeper ones get 400 before any code recurses into them.
 MAX_BODY_DEPTH = 64
 _MAX_INT = int(sys.float_info.max)   # a JSON integer a browser could have sent
+#: Most proxies SUSPDASH_PROXIES may name (a chain longer than this is a mistake).
+MAX_PROXIES = 5
 
 
 class SettingsError(RuntimeError):
@@ -59,6 +62,9 @@ class Settings:
     #: where the class rooms live: Redis at this URL, else a SQLite file in data_dir
     redis_url: str = field(default="", repr=False)
     data_dir: str = ""
+    #: how many proxies in front (nginx, an Ingress) add the client's address to
+    #: X-Forwarded-For; 0: the peer's address is the client's (a header could be forged)
+    proxies: int = 0
 
     @classmethod
     def from_env(cls, env=None) -> Settings:
@@ -86,8 +92,12 @@ class Settings:
             raise SettingsError("SUSPDASH_REDIS_URL must be a redis://, rediss:// or unix:// "
                                 f"URL, got {redis_url[:40]!r}")
         data_dir = env.get("SUSPDASH_DATA_DIR", "").strip()    # "": the temporary directory
+        proxies = env.get("SUSPDASH_PROXIES", "0").strip() or "0"
+        if not (proxies.isdigit() and int(proxies) <= MAX_PROXIES):
+            raise SettingsError(f"SUSPDASH_PROXIES must be a whole number of proxies from 0 "
+                                f"to {MAX_PROXIES}, got {proxies[:20]!r}")
         return cls(url_prefix=prefix, users=users, secret_key=secret, redis_url=redis_url,
-                   data_dir=data_dir)
+                   data_dir=data_dir, proxies=int(proxies))
 
 
 def _parse_users(text: str, source: str) -> dict:
@@ -347,14 +357,19 @@ def _request_body(request, too_large) -> tuple[object, tuple[int, str] | None, b
 
 
 def harden(app, settings: Settings) -> None:
-    """Security headers, request size limit, (when users are set) Basic auth and a
-    4xx answer naming what is wrong for a malformed callback request.
+    """Security headers, request size limit, the client's address behind trusted proxies,
+    (when users are set) Basic auth and a 4xx answer naming what is wrong for a malformed
+    callback request.
 
     Call after every clientside callback is defined: the CSP lists the hashes
     of Dash's inline scripts.
     """
     server = app.server
     server.config["MAX_CONTENT_LENGTH"] = MAX_BODY_BYTES
+    if settings.proxies:
+        # the client's address (the class rooms count join attempts by it) from the
+        # X-Forwarded-For that this many proxies in front added; werkzeug's middleware
+        server.wsgi_app = ProxyFix(server.wsgi_app, x_for=settings.proxies)
     policy = dict(CSP_BASE, **{"script-src": " ".join(["'self'", *app.csp_hashes()])})
     csp = "; ".join(f"{k} {v}" for k, v in policy.items())
 
