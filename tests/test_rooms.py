@@ -284,7 +284,7 @@ def test_the_store_settings_come_from_the_environment(tmp_path):
     assert isinstance(rooms.open_store(Settings.from_env({}).redis_url), rooms.SQLiteRooms)
 
 
-@pytest.mark.parametrize("value", ["abc", "-1", "1.5", "6", "1 2"])
+@pytest.mark.parametrize("value", ["abc", "-1", "1.5", "6", "1 2", "²", "١"])
 def test_a_proxy_count_that_is_no_small_whole_number_is_named(value):
     from suspdash.ui.serving import MAX_PROXIES, Settings, SettingsError
 

@@ -43,6 +43,8 @@ TEXT_COLORS = {VERMILLION: "#B04E00", GREEN: "#00785A", PURPLE: PURPLE_TEXT}
 def text_color(color: str) -> str:
     """The colour a label in ``color`` is written in (:data:`TEXT_COLORS`)."""
     return TEXT_COLORS.get(color, color)
+
+
 FONT = {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, 'Hiragino Sans', 'Yu Gothic', "
                   "'Noto Sans JP', 'Noto Sans CJK JP', sans-serif", "size": 14}
 LABEL_BG = "rgba(255,255,255,0.85)"

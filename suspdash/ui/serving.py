@@ -93,7 +93,7 @@ class Settings:
                                 f"URL, got {redis_url[:40]!r}")
         data_dir = env.get("SUSPDASH_DATA_DIR", "").strip()    # "": the temporary directory
         proxies = env.get("SUSPDASH_PROXIES", "0").strip() or "0"
-        if not (proxies.isdigit() and int(proxies) <= MAX_PROXIES):
+        if not (proxies.isascii() and proxies.isdigit() and int(proxies) <= MAX_PROXIES):
             raise SettingsError(f"SUSPDASH_PROXIES must be a whole number of proxies from 0 "
                                 f"to {MAX_PROXIES}, got {proxies[:20]!r}")
         return cls(url_prefix=prefix, users=users, secret_key=secret, redis_url=redis_url,
