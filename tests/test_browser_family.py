@@ -1,9 +1,10 @@
 """b/a steps drawn in the browser from the b/a family, in a real headless Chromium.
 
 Once the family of the state shown has come (after a settled step), a b/a key press
-sends no callback request, and what is drawn after it is what ``suspdash`` computes
-for that b/a; a ζ step goes to the server and brings the family of the new state; a
-b/a typed between the slider's positions is the server's.
+sends no callback request and nothing else reaches the server, and what is drawn after
+it is what ``suspdash`` computes for that b/a; a ζ step goes to the server and brings
+the family of the new state; a b/a typed between the slider's positions is the
+server's.
 """
 
 from __future__ import annotations
@@ -31,6 +32,22 @@ def record(pg) -> list[dict]:
     return calls
 
 
+def from_the_server(pg) -> list[str]:
+    """The URL of every response from now on that the server sent (the browser's cache
+    answers the rest), read by CDP: Playwright's own events count cache hits too."""
+    sent: list[str] = []
+    cdp = pg.context.new_cdp_session(pg)
+    cdp.send("Network.enable")
+
+    def received(event):
+        r = event["response"]
+        if not (r.get("fromDiskCache") or r.get("fromPrefetchCache")
+                or r.get("fromServiceWorker")):
+            sent.append(r["url"])
+    cdp.on("Network.responseReceived", received)
+    return sent
+
+
 def family_came(calls: list[dict]) -> bool:
     return any(c["output"] == ids.FAMILY and c["status"] == 200 for c in calls)
 
@@ -49,15 +66,19 @@ def wait_for_family(pg, calls: list[dict], timeout_s: float = 15.0) -> None:
 
 
 def test_ba_key_presses_are_drawn_from_the_family(page, live_server):
-    calls = record(page)
+    calls, sent = record(page), from_the_server(page)
     open_app(page, live_server, "?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42")
     wait_for_family(page, calls)
     calls.clear()
+    sent.clear()
     for key in ("ArrowRight",) * 3 + ("ArrowLeft",) * 2:
         query = press(page, ids.SLIDER_BA, key)
         check_all(page, url_params(query))
     wait_for_idle(page)
     assert calls == [], f"b/a key presses sent callback requests: {calls}"
+    # nor anything else: the link changes at each step, and the favicon the browser asks
+    # for again then comes from its cache
+    assert sent == [], f"b/a key presses reached the server: {sent}"
 
     query = press(page, ids.SLIDER_ZETA)          # ζ: the server's, and a new family
     check_all(page, url_params(query))

@@ -83,3 +83,13 @@ def test_a_served_asset_closes_its_file(client):
         gc.collect()
     leaks = [str(w.message) for w in caught if issubclass(w.category, ResourceWarning)]
     assert not leaks, leaks
+
+
+def test_the_versioned_favicon_is_cached_for_good(client):
+    """The browser asks for the favicon again at each change of the link (each b/a
+    step): the URL Dash writes carries its version, so the answer may be kept."""
+    response, body = get(client, "/_favicon.ico?v=1")
+    assert response.status_code == 200 and body
+    assert response.headers["Cache-Control"] == "public, max-age=31536000, immutable"
+    unversioned, _ = get(client, "/_favicon.ico")
+    assert "immutable" not in unversioned.headers.get("Cache-Control", "")

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import orjson
+from flask import request
 from werkzeug.middleware.proxy_fix import ProxyFix
 from werkzeug.security import check_password_hash
 
@@ -44,6 +45,7 @@ MAX_BODY_BYTES = 256 * 1024
 #: bodies nest about 5 deep); deeper ones get 400 before any code recurses into them.
 MAX_BODY_DEPTH = 64
 _MAX_INT = int(sys.float_info.max)   # a JSON integer a browser could have sent
+YEAR_S = 365 * 24 * 3600   #: how long a versioned URL may be cached [s]
 #: Most proxies SUSPDASH_PROXIES may name (a chain longer than this is a mistake).
 MAX_PROXIES = 5
 
@@ -373,8 +375,14 @@ def harden(app, settings: Settings) -> None:
     policy = dict(CSP_BASE, **{"script-src": " ".join(["'self'", *app.csp_hashes()])})
     csp = "; ".join(f"{k} {v}" for k, v in policy.items())
 
+    favicon = f"{settings.url_prefix}_favicon.ico"
+
     @server.after_request
     def _headers(response):
+        # Dash's favicon URL carries its version (?v=): cacheable for good. Uncached, the
+        # browser asks for it again at every change of the link (each b/a step).
+        if request.path == favicon and request.args.get("v") and response.status_code == 200:
+            response.headers["Cache-Control"] = f"public, max-age={YEAR_S}, immutable"
         response.headers.setdefault("Content-Security-Policy", csp)
         response.headers.setdefault("X-Content-Type-Options", "nosniff")
         response.headers.setdefault("X-Frame-Options", "DENY")
@@ -384,7 +392,6 @@ def harden(app, settings: Settings) -> None:
 
     if settings.users:
         import dash_auth
-        from flask import request
 
         health = f"{settings.url_prefix}health"
 
