@@ -14,7 +14,7 @@
     role: null, code: null, secret: null, ticket: "", following: false, v: 0,
     gather: null, applied: [], n: 1 << 20, timer: null, started: false,
     sent: null, sending: false, pending: null, explore: false, exploring: false,
-    folded: false, polls: 0,
+    folded: false, polls: 0, writes: 0,
     client: randomId()
   };
 
@@ -75,9 +75,12 @@
     me.sending = true;
     var sent = canon(link);
     send("POST", {state: link}).then(function (room) {
+      if (me.role !== "teacher") return;        // the class ended meanwhile
       if (room.sync === "unavailable") show(["teacher", "unavailable"]);
       else if (room.v) { me.sent = sent; teacherState(); }
-    }).catch(function () { show(["teacher", "unavailable"]); }).then(function () {
+    }).catch(function () {
+      if (me.role === "teacher") show(["teacher", "unavailable"]);
+    }).then(function () {
       me.sending = false;
       var next = me.pending;
       me.pending = null;
@@ -85,7 +88,10 @@
     });
   }
   function teacherWrite(body) {
+    // only the last write's answer shows (Gather then End: End's, whichever comes first)
+    var write = ++me.writes;
     send("POST", body).then(function (room) {
+      if (write !== me.writes || me.role !== "teacher") return;
       if (room.sync === "unavailable") return show(["teacher", "unavailable"]);
       if (room.ended) {
         try { window.sessionStorage.removeItem(KEY); } catch (e) { /* private mode */ }
@@ -94,7 +100,9 @@
       }
       me.explore = room.explore;
       teacherState();
-    }).catch(function () { show(["teacher", "unavailable"]); });
+    }).catch(function () {
+      if (write === me.writes && me.role === "teacher") show(["teacher", "unavailable"]);
+    });
   }
 
   // -- a follower

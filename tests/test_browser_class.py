@@ -14,6 +14,7 @@ is unavailable, and no request gets 5xx.
 from __future__ import annotations
 
 import contextlib
+import time
 from urllib.parse import parse_qsl
 
 import pytest
@@ -31,6 +32,7 @@ from tests.browser import (
     open_app,
     recorded_page,
     search,
+    wait_for_idle,
     wait_for_view,
 )
 from tests.test_browser import check_accel, check_all, check_kappa, check_locus, press, url_params
@@ -224,6 +226,38 @@ def test_two_students_follow_the_teacher(browser, live_server):
         for pg in (teacher, ana, ben):
             assert_console_clean(pg)
         no_server_errors(teacher, ana, ben)
+
+
+def test_an_answer_that_comes_late_never_brings_an_ended_class_back(browser, live_server):
+    """The teacher presses Gather, then End; the server answers both in turn, but End's
+    answer reaches the page first: the class ends, and Gather's late answer leaves the
+    panel as End left it."""
+    with person(browser) as teacher:
+        start_class(teacher, live_server)
+        teacher.click("#" + ids.CLASS_EXPLORE)
+        panel_in(teacher, "exploring")
+        held = []    # Gather's request answered by the server, its answer held back
+
+        def hold_gather(route):
+            if route.request.method == "POST" and "gather" in (route.request.post_data or ""):
+                held.append((route, route.fetch()))
+            else:
+                route.fallback()
+        teacher.route("**/_class/*", hold_gather)
+        teacher.click("#" + ids.CLASS_GATHER)
+        deadline = time.monotonic() + TIMEOUT_MS / 1000
+        while not held:            # Playwright hands the route over during a call
+            assert time.monotonic() < deadline, "Gather sent no request"
+            teacher.evaluate("0")
+        teacher.click("#" + ids.CLASS_END)
+        panel_in(teacher, "idle")
+        route, answer = held[0]
+        with teacher.expect_response(lambda r: r.request.method == "POST"
+                                     and "gather" in (r.request.post_data or "")):
+            route.fulfill(response=answer)
+        wait_for_idle(teacher)
+        assert "s-idle" in teacher.locator("#" + ids.CLASS_PANEL).get_attribute("class")
+        assert_console_clean(teacher)
 
 
 @contextlib.contextmanager
