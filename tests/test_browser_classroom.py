@@ -323,6 +323,7 @@ def test_csv_and_json_exports_hold_the_plotted_values(page, live_server, tmp_pat
     doc = json.loads(json_path.read_text(encoding="utf-8"))
     assert {k: v["value"] for k, v in doc["parameters"].items()} == params
     assert doc["parameters"]["m"]["unit"] == "kg"
+    assert doc["parameters"]["ba"]["unit"] == "kg²"          # the units as the CSV writes them
     for name, text in files.items():
         _, cols = read_csv(text)
         got = doc["plots"][name.removesuffix(".csv")]["columns"]
