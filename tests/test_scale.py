@@ -163,11 +163,13 @@ def test_held_are_the_requests_whose_attempt_at_the_stopped_replica_spans_the_si
     assert run.answered_by_after(kill) == [log[1]]
 
 
-def pipelined(port: int, n: int, source: str = "127.0.0.1") -> tuple[list[int], float]:
-    """The statuses of ``n`` GET /health, pipelined (each connection's requests in one
-    write: nginx answers them in order, as fast as it can; it closes a client connection
-    after 1000, its keepalive_requests), and the seconds taken."""
-    request = b"GET /health HTTP/1.1\r\nHost: test\r\n\r\n"
+def pipelined(port: int, n: int, source: str = "127.0.0.1", path: str = "/health",
+              headers: str = "") -> tuple[list[int], float]:
+    """The statuses of ``n`` GET ``path`` from the address ``source``, pipelined (each
+    connection's requests in one write: nginx answers them in order, as fast as it can;
+    it closes a client connection after 1000, its keepalive_requests), and the seconds
+    taken."""
+    request = f"GET {path} HTTP/1.1\r\nHost: test\r\n{headers}\r\n".encode()
     statuses: list[int] = []
     t0 = time.monotonic()
     for batch in range(0, n, 1000):
@@ -205,14 +207,7 @@ def test_the_rate_limit_is_per_client_address_and_answers_429():
 
 def get_from(port: int, path: str, source: str, headers: str = "") -> int:
     """The status of one GET ``path`` sent to nginx from the address ``source``."""
-    request = f"GET {path} HTTP/1.1\r\nHost: test\r\n{headers}Connection: close\r\n\r\n"
-    with socket.create_connection(("127.0.0.1", port), timeout=20,
-                                  source_address=(source, 0)) as sock:
-        sock.sendall(request.encode())
-        data = b""
-        while chunk := sock.recv(1 << 16):
-            data += chunk
-    return int(re.match(rb"HTTP/1\.1 (\d{3}) ", data).group(1))
+    return pipelined(port, 1, source, path, headers)[0][0]
 
 
 @pytest.mark.server
