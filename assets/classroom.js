@@ -7,14 +7,20 @@
 // the student moved a control: the page stops following until "Follow the teacher".
 (function () {
   var POLL_MS = 400;          // a follower sees a step within this plus one drawing
-  var REPORT_EVERY = 5;       // polls [1]
+  // who follows is told every REPORT_EVERY polls (10 s; the count holds for 25 s) and at
+  // once when it changes; the other polls only read
+  var REPORT_EVERY = 25;      // polls [1]
+  // A follower's read names the server's quarter second (SHARE_MS) it is made in: the
+  // reads of one class in one quarter second are one URL, which nginx answers once for
+  // all (the reply may be as old as that quarter second).
+  var SHARE_MS = 250;
   var KEY = "suspdash-class"; // sessionStorage: the teacher's {code, secret}
   var opened = new URLSearchParams(window.location.search).get("class");
   var me = {
     role: null, code: null, secret: null, ticket: "", following: false, v: 0,
-    gather: null, applied: [], n: 1 << 20, timer: null, started: false,
+    gather: null, applied: [], timer: null, started: false,
     sent: null, sending: false, pending: null, explore: false, exploring: false,
-    folded: false, polls: 0, writes: 0,
+    folded: false, polls: 0, writes: 0, skew: null, told: null,
     client: randomId()
   };
 
@@ -118,7 +124,9 @@
       set("slider-ba", {value: Number(Math.pow(10, on).toPrecision(6)) === ba ? on : x});
       return;
     }
-    set("history-store", {data: {search: own(state), n: ++me.n}});
+    // n: the room's version, the same on every follower's page (so the callbacks they
+    // send for one state are the same, and the shipped nginx answers them once)
+    set("history-store", {data: {search: own(state), n: me.v}});
   }
   function follow(room) {
     if (room.ended) {            // no more polls: the page is an ordinary link now
@@ -145,20 +153,26 @@
   function poll() {
     me.timer = null;
     if (!me.code) return;
-    // who follows is told every REPORT_EVERY polls (the count holds for 10 s): the other
-    // polls only read
-    var report = me.polls++ % REPORT_EVERY === 0;
-    var query = me.role === "follower"
-      ? "?" + (report ? "client=" + me.client + "&following=" + (me.following ? "1" : "0")
-                      : "following=0") +
-        (me.ticket ? "&ticket=" + encodeURIComponent(me.ticket) : "")
-      : "";
+    var report = me.polls++ % REPORT_EVERY === 0 || me.told !== me.following;
+    var query = "";
+    if (me.role === "follower") {
+      query = "?" + (report ? "client=" + me.client + "&following=" + (me.following ? "1" : "0")
+                            : "following=0") +
+        (me.ticket ? "&ticket=" + encodeURIComponent(me.ticket) : "");
+      if (!report && me.ticket && me.skew !== null) {
+        query += "&at=" + Math.floor((Date.now() + me.skew) / SHARE_MS);
+      }
+      if (report) me.told = me.following;
+    }
+    var asked = me.code, role = me.role;
     fetch(prefix() + "_class/" + me.code + query, {cache: "no-store",
                                                    credentials: "same-origin"})
       .then(function (r) {
         return r.json().then(function (body) { return {status: r.status, body: body}; });
       })
       .then(function (got) {
+        // the class this poll asked about ended, or the page joined another, meanwhile
+        if (me.code !== asked || me.role !== role) return;
         var room = got.body;
         if (got.status === 404 || got.status === 400) {
           if (me.role === "teacher") return show(["teacher", "unavailable"]);
@@ -169,6 +183,12 @@
         if (room.sync === "unavailable" || got.status !== 200) {
           return show([me.role === "teacher" ? "teacher" : "idle", "unavailable"]);
         }
+        // the server's clock less this one's: a shared reply is older than it says,
+        // so the largest difference seen is the nearest
+        if (typeof room.now === "number") {
+          var skew = room.now - Date.now();
+          me.skew = me.skew === null ? skew : Math.max(me.skew, skew);
+        }
         if (me.role === "teacher") {
           set("class-count", {children: String(room.followers)});
           me.explore = room.explore;
@@ -177,10 +197,10 @@
         follow(room);
       })
       .catch(function () {
-        show([me.role === "teacher" ? "teacher" : "idle", "unavailable"]);
+        if (me.code === asked) show([me.role === "teacher" ? "teacher" : "idle", "unavailable"]);
       })
       .then(function () {
-        if (me.code && !me.timer) me.timer = setTimeout(poll, POLL_MS);
+        if (me.code && me.code === asked && !me.timer) me.timer = setTimeout(poll, POLL_MS);
       });
   }
   function join(code) {

@@ -6,9 +6,9 @@
 - the upstream's ``server suspdash:8050 <parameters>;`` → one such line per local
   replica, ``server 127.0.0.1:PORT <the same parameters>;``;
 - the files nginx writes (``pid``, ``error_log``, ``access_log``, the ``*_temp_path``
-  directories) → the same names in a run directory: ``/tmp/x`` → ``RUN/x``,
-  ``/dev/stdout`` and ``/dev/stderr`` → ``RUN/access.log``, ``RUN/error.log`` (their
-  other parameters, e.g. the log format, stay).
+  and ``proxy_cache_path`` directories) → the same names in a run directory:
+  ``/tmp/x`` → ``RUN/x``, ``/dev/stdout`` and ``/dev/stderr`` → ``RUN/access.log``,
+  ``RUN/error.log`` (their other parameters, e.g. the log format, stay).
 
 tests/test_scale.py checks that against the shipped file with a tokenizer of its own.
 :class:`Nginx` runs it as the nginx image does (``nginx -g 'daemon off;'``), and
@@ -35,7 +35,8 @@ SHIPPED = ROOT / "deploy" / "nginx.conf"
 NGINX = "/usr/sbin/nginx"
 #: Directives whose first parameter is a file or directory nginx writes.
 PATH_DIRECTIVES = ("pid", "error_log", "access_log", "client_body_temp_path",
-                   "proxy_temp_path", "fastcgi_temp_path", "uwsgi_temp_path", "scgi_temp_path")
+                   "proxy_temp_path", "fastcgi_temp_path", "uwsgi_temp_path", "scgi_temp_path",
+                   "proxy_cache_path")
 #: Where the container's logs go, and the file each becomes here.
 STREAMS = {"/dev/stdout": "access.log", "/dev/stderr": "error.log"}
 
@@ -111,6 +112,7 @@ class LogLine:
     upstreams: tuple[str, ...]   # the replicas tried, in order (the last one answered)
     upstream_statuses: tuple[str, ...]
     upstream_times: tuple[float, ...] = ()   # [s] spent on each of them
+    cache: str = "-"             # HIT: a shared answer given; MISS: asked for; "-": neither
 
     @property
     def answered_by(self) -> str | None:
@@ -130,7 +132,7 @@ class LogLine:
 
 _LOG = re.compile(r'^\S+ \[\S+\] (?P<msec>[\d.]+) "(?P<method>\S+) (?P<path>\S+) [^"]*" '
                   r"(?P<status>\d{3}) \d+ rt=\S+ upstream=(?P<up>.*?) us=(?P<us>.*?) "
-                  r"ut=(?P<ut>.*)$")
+                  r"ut=(?P<ut>.*?) cache=(?P<cache>\S+)$")
 
 
 def _list(text: str) -> tuple[str, ...]:
@@ -149,7 +151,8 @@ def access_log(text: str) -> list[LogLine]:
         ups = _list(m["up"])
         times = tuple(float(t) for t in _list(m["ut"]))
         out.append(LogLine(float(m["msec"]), m["method"], m["path"], int(m["status"]), ups,
-                           _list(m["us"]), times if len(times) == len(ups) else ()))
+                           _list(m["us"]), times if len(times) == len(ups) else (),
+                           m["cache"]))
     return out
 
 

@@ -41,17 +41,21 @@ class Replicas(Managed):
     """N gunicorn instances and nginx in front of them; a context manager."""
 
     def __init__(self, n: int = 3, *, workers: int | None = None,
-                 threads: int | None = None) -> None:
-        self.workers, self.threads = workers, threads
+                 threads: int | None = None, redis_url: str | None = None) -> None:
+        self.workers, self.threads, self.redis_url = workers, threads, redis_url
         self.instances = [self._server(i) for i in range(n)]
         self.retired: list[Gunicorn] = []   # stopped instances, their logs
         self.killed_cpu = 0.0               # [s] their CPU time, up to their end
         self.nginx: Nginx | None = None
 
     def _server(self, i: int, port: int | None = None) -> Gunicorn:
-        # as deploy/compose.yaml runs them: nginx in front
-        return Gunicorn({"SUSPDASH_PROXIES": "1"}, workers=self.workers, threads=self.threads,
-                        port=port, log_prefix=f"replica{i}-")
+        # as deploy/compose.yaml runs them: nginx in front (and the class rooms in one
+        # Redis, when given)
+        env = {"SUSPDASH_PROXIES": "1"}
+        if self.redis_url:
+            env["SUSPDASH_REDIS_URL"] = self.redis_url
+        return Gunicorn(env, workers=self.workers, threads=self.threads, port=port,
+                        log_prefix=f"replica{i}-")
 
     def start(self) -> None:
         for server in self.instances:   # all at once: the start-up is mostly imports

@@ -20,7 +20,9 @@ from urllib.parse import parse_qsl
 import pytest
 from playwright.sync_api import expect
 
+from harness.nginx import access_log
 from harness.redis import RedisServer
+from harness.replicas import Replicas
 from harness.server import serve_in_thread
 from suspdash.ui import ids
 from suspdash.ui.i18n import tr
@@ -37,6 +39,7 @@ from tests.browser import (
 )
 from tests.test_browser import check_accel, check_all, check_kappa, check_locus, press, url_params
 from tests.test_browser_a11y import axe_violations
+from tests.test_browser_family import record, wait_for_family
 
 pytestmark = [pytest.mark.browser]
 
@@ -316,3 +319,43 @@ def test_the_class_panel_meets_wcag_aa_for_the_teacher_and_a_student(browser, li
         assert axe_violations(student) == []
         for pg in (teacher, student):
             assert_console_clean(pg)
+
+
+
+def callback_bodies(pg) -> list[str]:
+    """The body of each callback request ``pg`` sends from now on."""
+    sent: list[str] = []
+    pg.on("request", lambda r: sent.append(r.post_data) if r.method == "POST"
+          and "/_dash-update-component" in r.url else None)
+    return sent
+
+
+def test_behind_nginx_the_followers_of_one_state_are_answered_once(browser):
+    """Through the shipped nginx to two replicas sharing one Redis: the students' pages
+    send the same callbacks for the teacher's step, and nginx gives the one that asks
+    second the answer it gave the first (its access log says HIT); both draw the
+    teacher's state right."""
+    with RedisServer() as redis, Replicas(2, redis_url=redis.url) as replicas, \
+            person(browser) as teacher, person(browser) as ana, person(browser) as ben:
+        link = start_class(teacher, f"http://127.0.0.1:{replicas.nginx.port}")
+        calls = {}
+        for pg in (ana, ben):
+            calls[pg] = record(pg)
+            join(pg, link)
+            follows(pg, search(teacher))
+            wait_for_family(pg, calls[pg])
+        sent = {pg: callback_bodies(pg) for pg in (ana, ben)}
+        before = len(access_log(replicas.nginx.access_log_text()))
+        calls = {pg: record(pg) for pg in (ana, ben)}
+        query = teacher_steps(teacher, (ana, ben), lambda: press(teacher, ids.SLIDER_ZETA))
+        for pg in (ana, ben):   # the live callback, then the b/a family of the new state
+            wait_for_family(pg, calls[pg])
+            check_all(pg, url_params(query))
+        assert len(sent[ana]) >= 2 and sorted(sent[ana]) == sorted(sent[ben]), sent
+        shared = [x.cache for x in access_log(replicas.nginx.access_log_text())[before:]
+                  if x.method == "POST" and "/_dash-update-component" in x.path]
+        # the teacher's own step and each of ana's asks reached a replica; ben's did not
+        assert shared.count("HIT") >= len(sent[ben]), shared
+        for pg in (teacher, ana, ben):
+            assert_console_clean(pg)
+        no_server_errors(teacher, ana, ben)

@@ -271,9 +271,9 @@ def test_adapt_refuses_a_config_it_cannot_adapt(tmp_path):
 def test_the_access_log_format_is_read_back():
     line = ('127.0.0.1 [1970-01-02T00:00:00+00:00] 86400.123 "POST /_dash-update-component'
             '?endId=x HTTP/1.1" 200 3021 rt=0.012 upstream=127.0.0.1:1, 127.0.0.1:2 '
-            'us=502, 200 ut=0.001, 0.011')
+            'us=502, 200 ut=0.001, 0.011 cache=MISS')
     (got,) = nginx.access_log(line)
-    assert (got.msec, got.method, got.status) == (86400.123, "POST", 200)
+    assert (got.msec, got.method, got.status, got.cache) == (86400.123, "POST", 200, "MISS")
     assert got.upstreams == ("127.0.0.1:1", "127.0.0.1:2")
     assert got.answered_by == "127.0.0.1:2" and got.upstream_statuses == ("502", "200")
     # each replica's attempt, back from the end: the first for 1 ms, then the second
@@ -282,12 +282,17 @@ def test_the_access_log_format_is_read_back():
     assert (a1, a2) == ("127.0.0.1:1", "127.0.0.1:2") and end2 == got.msec
     assert end1 == start2 == pytest.approx(got.msec - 0.011)
     assert start1 == pytest.approx(got.msec - 0.012)
+    # a shared answer nginx gave itself: no replica tried
+    (hit,) = nginx.access_log('127.0.0.1 [1970-01-02T00:00:00+00:00] 86400.5 "GET /_class/A'
+                              '?at=1 HTTP/1.1" 200 175 rt=0.000 upstream=- us=- ut=- cache=HIT')
+    assert hit.upstreams == () and hit.answered_by is None and hit.cache == "HIT"
     with pytest.raises(nginx.NginxError):
         nginx.access_log("127.0.0.1 - - [02/Jan/1970] \"GET / HTTP/1.1\" 200 12")
     # the shipped format has what this reads
     fmt = " ".join(one(shipped(), "log_format")[1:])
     for var in ("$msec", '"$request"', "$status", "upstream=$upstream_addr",
-                "us=$upstream_status", "ut=$upstream_response_time"):
+                "us=$upstream_status", "ut=$upstream_response_time",
+                "cache=$upstream_cache_status"):
         assert var in fmt, var
 
 

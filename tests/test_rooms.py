@@ -242,6 +242,28 @@ def test_bad_requests_get_4xx_never_5xx(client):
     assert all(r.get_json()["error"] for r in cases)
 
 
+def test_a_followers_read_is_the_same_for_the_class_and_marked_as_shared(client):
+    """A joined follower's plain read holds nothing of that follower: it says when it was
+    made (the page names the quarter second of its next read by it) and that a proxy may
+    give it to the others; what differs per page (the count a reporting poll gets, the
+    teacher's read, an error) is never marked."""
+    room = start(client)
+    read = f"/_class/{room['code']}?following=0&ticket={room['ticket']}"
+    answers = [client.get(read + "&at=7"), client.get(read + "&at=8")]
+    for r in answers:
+        assert r.status_code == 200 and r.headers["X-Accel-Expires"] == "1"
+        assert r.headers["Cache-Control"] == "no-store"          # browsers always ask
+    body = answers[0].get_json()
+    assert "followers" not in body and body["v"] == room["v"]
+    assert abs(body["now"] / 1000 - time.time()) < 60
+    for other in (client.get(f"/_class/{room['code']}"),
+                  client.get(f"/_class/{room['code']}?client=abcdefgh&following=1"
+                             f"&ticket={room['ticket']}"),
+                  client.get(f"/_class/{room['code']}?following=0&ticket=wrong"),
+                  client.get("/_class/AAAAAA")):
+        assert "X-Accel-Expires" not in other.headers, other.get_json()
+
+
 def test_unknown_codes_are_rate_limited(client):
     room = start(client)
     statuses = [client.get(f"/_class/{code}").status_code

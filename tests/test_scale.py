@@ -92,7 +92,9 @@ def test_the_stopped_replica_finished_its_requests_and_then_took_none(term_run):
     assert all(x.status in OK for x in held), held
     assert run.answered_by_after(run.events["exit"] + CLOCK_SLACK) == []
     # answered by the two others once it was gone
-    after = [x for x in run.log if run.t_of(x) > run.events["exit"] + CLOCK_SLACK]
+    # (a shared answer nginx gave itself names no replica)
+    after = [x for x in run.log if run.t_of(x) > run.events["exit"] + CLOCK_SLACK
+             and x.cache != "HIT"]
     assert after and {x.answered_by for x in after} <= set(run.addresses[1:])
 
 

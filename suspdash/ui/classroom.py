@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hmac
 import re
+import time
 from urllib.parse import urlsplit
 
 from dash import ClientsideFunction, Input, State, dcc, html
@@ -30,12 +31,15 @@ from .urlstate import (
     parse_query,
 )
 
-__all__ = ["JOIN_LIMIT", "JOIN_WINDOW", "create_room", "panel", "read_room", "register",
-           "room_state", "write_room"]
+__all__ = ["JOIN_LIMIT", "JOIN_WINDOW", "SHARED_READ_S", "create_room", "panel", "read_room",
+           "register", "room_state", "shared_read", "write_room"]
 
 #: Failed joins (no such code) one address may make per window before every join from it
 #: is refused (429): codes cannot be enumerated. [attempts], [s]
 JOIN_LIMIT, JOIN_WINDOW = 20, 60.0
+#: How long a proxy may give a follower's read to the others asking the same [s]
+#: (nginx's X-Accel-Expires: whole seconds, 1 the shortest).
+SHARED_READ_S = 1
 #: Rooms one address may create per window. [rooms], [s]
 CREATE_LIMIT, CREATE_WINDOW = 30, 3600.0
 _CLIENT = re.compile(r"[A-Za-z0-9_-]{8,40}")
@@ -96,7 +100,9 @@ def read_room(store, code: str, args, address: str) -> tuple[int, dict]:
     """(status, reply) of ``GET _class/<code>``: ``args`` may name the polling ``client``,
     whether it is ``following`` (0 or 1) and the room's ``ticket`` (it has joined: no
     join attempt is counted). Unknown codes count against ``address``. The reply holds
-    how many follow unless it is a joined page's plain read."""
+    how many follow unless it is a joined page's plain read, which is the same for every
+    follower of the room: it holds the server's time ``now`` [ms since the epoch]
+    instead, and :func:`shared_read` says a proxy may give it to the class."""
     client, following = args.get("client"), args.get("following", "0")
     if client is not None and not _CLIENT.fullmatch(client):
         return 400, {"error": "'client' must be 8 to 40 letters, digits, '-' or '_'"}
@@ -118,13 +124,19 @@ def read_room(store, code: str, args, address: str) -> tuple[int, dict]:
             return 404, {"error": "no class has this code"}
         if client and following == "1":
             count = store.seen(room.code, client)
-        elif joined:
-            return 200, room.public()       # a follower's read: one look at the store
+        elif joined:                        # a follower's read: one look at the store
+            return 200, {**room.public(), "now": int(time.time() * 1000)}
         else:
             count = store.followers(room.code)
     except rooms.StoreUnavailable:
         return UNAVAILABLE
     return 200, {**room.public(), "followers": count}
+
+
+def shared_read(status: int, reply: dict) -> bool:
+    """Whether a reply of :func:`read_room` is a joined follower's read (the same bytes
+    for every follower asking in the same moment)."""
+    return status == 200 and "now" in reply
 
 
 def _write_problem(body) -> str | None:
@@ -173,8 +185,13 @@ def _routes(app, store, prefix: str) -> None:
 
     def answer(reply: tuple[int, dict]) -> Response:
         status, body = reply
+        headers = {"Cache-Control": "no-store"}     # browsers: always ask
+        if shared_read(status, body):
+            # the shipped nginx gives it to every identical read for up to a second
+            # (nginx's header, not passed on; the page's URL names a quarter second)
+            headers["X-Accel-Expires"] = str(SHARED_READ_S)
         return Response(json.dumps(body), status=status, mimetype="application/json",
-                        headers={"Cache-Control": "no-store"})
+                        headers=headers)
 
     def body():
         return request.get_json(silent=True) if request.is_json else None

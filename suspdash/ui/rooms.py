@@ -37,7 +37,7 @@ CODE_LENGTH = 6
 #: A room unwritten for this long is gone. [s]
 IDLE_SECONDS = 12 * 3600
 #: A follower counts as following while it has polled within this. [s]
-SEEN_SECONDS = 10
+SEEN_SECONDS = 25
 _CODE = re.compile(f"[{ALPHABET}]{{{CODE_LENGTH}}}")
 
 

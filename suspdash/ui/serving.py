@@ -46,6 +46,10 @@ MAX_BODY_BYTES = 256 * 1024
 MAX_BODY_DEPTH = 64
 _MAX_INT = int(sys.float_info.max)   # a JSON integer a browser could have sent
 YEAR_S = 365 * 24 * 3600   #: how long a versioned URL may be cached [s]
+#: How long a proxy in front (the shipped nginx) may give a callback's answer to an
+#: identical request [s]: the pages of a class ask within a second of each other; short,
+#: so a new version of the app answers for itself soon after a rolling update.
+SHARED_S = 10
 #: Most proxies SUSPDASH_PROXIES may name (a chain longer than this is a mistake).
 MAX_PROXIES = 5
 
@@ -376,6 +380,7 @@ def harden(app, settings: Settings) -> None:
     csp = "; ".join(f"{k} {v}" for k, v in policy.items())
 
     favicon = f"{settings.url_prefix}_favicon.ico"
+    callback = f"{settings.url_prefix}_dash-update-component"
 
     @server.after_request
     def _headers(response):
@@ -383,6 +388,11 @@ def harden(app, settings: Settings) -> None:
         # browser asks for it again at every change of the link (each b/a step).
         if request.path == favicon and request.args.get("v") and response.status_code == 200:
             response.headers["Cache-Control"] = f"public, max-age={YEAR_S}, immutable"
+        # A callback's answer depends on its body alone (the state lives in the
+        # browser): a proxy may give it to every identical request for a while
+        # (nginx's header; nginx does not pass it on)
+        if request.path == callback and response.status_code == 200:
+            response.headers["X-Accel-Expires"] = str(SHARED_S)
         response.headers.setdefault("Content-Security-Policy", csp)
         response.headers.setdefault("X-Content-Type-Options", "nosniff")
         response.headers.setdefault("X-Frame-Options", "DENY")
