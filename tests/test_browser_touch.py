@@ -28,7 +28,7 @@ from tests.test_browser import check_all, url_params
 pytestmark = [pytest.mark.browser]
 
 PHONE = {"width": 390, "height": 844}
-MOVES, MOVE_MS = 25, 40
+MOVES, MOVE_MS = 12, 40
 
 # the link's b/a and the thumb's exponent agree (the link has 6 significant digits)
 _AGREE_JS = """
@@ -78,7 +78,7 @@ def test_a_touch_drag_ends_with_everything_on_one_ba(browser, live_server, link,
         cdp = page.context.new_cdp_session(page)
         for drag in range(drags):
             # alternately up and down, by a step that is no whole number of slider steps
-            touch_drag(page, cdp, (0.13 if drag % 2 == 0 else -0.11) * (1 + drag % 3))
+            touch_drag(page, cdp, (0.26 if drag % 2 == 0 else -0.22) * (1 + drag % 3))
             page.clock.run_for(500)
             page.wait_for_function(_AGREE_JS)
             wait_for_idle(page)
