@@ -306,7 +306,7 @@ VIEW_READY = {
              " const gd = f.querySelector('.js-plotly-plot');"
              " return gd && gd._fullData && gd._fullData.length > 0"
              " && f.querySelector('figcaption').innerText.length > 0; })",
-    "equations": "() => !!document.querySelector('#equations mjx-container')",
+    "equations": "() => !!document.querySelector('#equations math')",
     "design": "() => document.querySelectorAll('.design .js-plotly-plot').length === 4"
               " && Array.from(document.querySelectorAll('.design .js-plotly-plot'))"
               ".every((gd) => gd._fullData && gd._fullData.length > 1)"
@@ -334,7 +334,7 @@ _VISIBLE_TEXT_JS = """
 () => {
   const out = [];
   const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
-  const skip = 'script, style, mjx-container, .modebar, .xaxislayer-above, .yaxislayer-above';
+  const skip = 'script, style, math, .modebar, .xaxislayer-above, .yaxislayer-above';
   for (let n = walker.nextNode(); n; n = walker.nextNode()) {
     const t = n.textContent.trim();
     const el = n.parentElement;

@@ -57,7 +57,7 @@ JAPANESE_TAB_JS = """
   const ja = /[\u3040-\u30ff\u4e00-\u9fff]/;
   if (view === 'equations') {
     const p = document.querySelector('#equations p');
-    return !!p && ja.test(p.innerText) && !!document.querySelector('#equations mjx-container');
+    return !!p && ja.test(p.innerText) && !!document.querySelector('#equations math');
   }
   const gds = Array.from(document.querySelectorAll('.paper .js-plotly-plot'));
   return gds.length === 14 && gds.every((gd) => gd._fullData && gd._fullData.length
@@ -143,12 +143,17 @@ def test_switching_language_translates_every_visible_string_and_keeps_every_numb
     assert_console_clean(page)
 
 
+#: The equations the page shows (MathML).
+MATHS_JS = "() => document.querySelectorAll('math:not(#errata math)').length"
+
+
 @pytest.mark.parametrize("view", ["paper", "equations"])
 def test_the_paper_and_equations_tabs_keep_their_numbers_in_japanese(page, live_server, view):
     page.goto(live_server + "/" + LINK + f"&view={view}")
     wait_for_view(page, view)
     en = visible_text(page)
-    maths_en = page.evaluate("() => document.querySelectorAll('mjx-container').length")
+    maths_en = page.evaluate(MATHS_JS)
+    assert maths_en > 40 if view == "equations" else maths_en == 0
     choose_language(page, "ja")
     assert search(page) == LINK + f"&lang=ja&view={view}"
     wait_for_heading(page, "サスペンション")
@@ -157,7 +162,7 @@ def test_the_paper_and_equations_tabs_keep_their_numbers_in_japanese(page, live_
     ja = visible_text(page)
     assert not english_words(ja), english_words(ja)
     assert numbers(ja) == numbers(en), (numbers(ja) - numbers(en), numbers(en) - numbers(ja))
-    assert page.evaluate("() => document.querySelectorAll('mjx-container').length") == maths_en
+    assert page.evaluate(MATHS_JS) == maths_en
     assert_console_clean(page)
 
 

@@ -81,7 +81,7 @@ TAB_GRAPHS = {
 # sideways and is itself on the screen. A plot's SVG is the figure checks'.
 _CUT_OFF_JS = """
 (width) => {
-  const OWN_SCROLL = 'mjx-container, math, table';
+  const OWN_SCROLL = 'math, table';
   const problems = [];
   const name = (el) => el.tagName.toLowerCase() + (el.id ? '#' + el.id : '')
     + (typeof el.className === 'string' && el.className
@@ -92,8 +92,8 @@ _CUT_OFF_JS = """
     return st.visibility !== 'hidden' && st.display !== 'none';
   };
   for (const el of document.body.querySelectorAll('*')) {
-    // a plot's SVG, its toolbar, MathJax's MathML for screen readers (hidden on purpose)
-    if (el.closest('svg, .modebar-container, mjx-assistive-mml')) continue;
+    // a plot's SVG and its toolbar
+    if (el.closest('svg, .modebar-container')) continue;
     const r = el.getBoundingClientRect();
     if (!shown(el, r)) continue;
     let clip = null;

@@ -1,7 +1,7 @@
-r"""The Equations panel (suspdash/ui/equations.py): numbers, errata, Markdown structure, words.
+r"""The Equations panel (suspdash/ui/equations.py): numbers, errata, the panel's MathML, words.
 
 The numbers are checked on the TeX of each substituted equation, the one source the
-Equations tab (Markdown) and the report (MathML) both show: each is a chain
+Equations tab and the report both show as MathML: each is a chain
 ``LHS = expr = … = result [unit]``; every all-numeric expression of the chain is evaluated
 (a small reader of the TeX below: \frac, \sqrt, \cdot, powers, groups) and must agree with
 the result (the substitution is arithmetically right), and the result must equal, to its
@@ -28,11 +28,12 @@ from suspdash.ui import equations as eq
 from suspdash.ui.equations import (
     ERRATA,
     equation_sections,
-    equations_markdown,
+    equations_doc,
     errata_table_markdown,
     erratum_parts,
 )
 from suspdash.ui.i18n import TEXT, tr
+from suspdash.ui.mathml import mathml_tree
 from suspdash.ui.results import Bundle
 
 ERRATA_MD = Path(__file__).resolve().parent.parent / "docs" / "errata.md"
@@ -274,31 +275,71 @@ def test_substituted_numbers_are_the_cores(case):
     assert infinities == (0 if params["zeta"] else 1 + 2 * (params["ba"] > 0))
 
 
+def doc_texts(doc: dict) -> list[str]:
+    """Every string of an Equations panel (equations_doc): words, and the text of its
+    MathML elements."""
+    out: list[str] = []
+
+    def walk(x):
+        if isinstance(x, str):
+            out.append(x)
+        elif isinstance(x, list):
+            for child in x[2:] if x and isinstance(x[0], str) and len(x) > 1 \
+                    and isinstance(x[1], dict) else x:
+                walk(child)
+        elif isinstance(x, dict):
+            for key, value in x.items():
+                if key not in ("key",):
+                    walk(value)
+    walk(doc)
+    return out
+
+
 @pytest.mark.parametrize("case", CASES)
 @pytest.mark.parametrize("lang", LANGS)
-def test_the_markdown_shows_the_sections_tex(case, lang):
-    """The Equations tab's display blocks are the sections' TeX, in order, each tagged with
-    the paper's number where it has one; notes and errata follow their equations."""
+def test_the_panel_shows_the_sections_tex(case, lang):
+    """The Equations tab's equations are the sections' TeX as MathML, in order, each with
+    the paper's number where it has one; notes follow their equations, errata close each
+    section."""
     bundle = Bundle.of(CASES[case])
-    md_sections = markdown_sections(equations_markdown(bundle, lang))
+    doc = equations_doc(bundle, lang)
     sections = equation_sections(bundle, lang)
-    assert [title for title, _ in md_sections] == [sec.title for sec in sections]
-    for (_, body), sec in zip(md_sections, sections, strict=True):
-        blocks = re.findall(r"^\$\$\n(.*?)\n\$\$$", body, flags=re.M | re.S)
-        equations = sec.symbolic + sec.substituted
-        assert blocks == [e.tex + (r" \tag{" + e.tag + "}" if e.tag else "") for e in equations]
-        notes = [e.note for e in equations if e.note]
-        prose = [p for p in (x.strip() for x in body.split("\n\n"))
-                 if p and not p.startswith(("$$", "> "))]
-        assert prose == [eq._md(n) for n in notes]
+    assert doc["intro"] == tr(lang, "eq_intro")
+    assert [(d["key"], d["title"]) for d in doc["sections"]] == \
+        [(sec.key, sec.title) for sec in sections]
+    for d, sec in zip(doc["sections"], sections, strict=True):
+        expected = []
+        for e in sec.symbolic + sec.substituted:
+            expected.append({"math": mathml_tree(e.tex, "block"), "tag": e.tag})
+            if e.note:
+                expected.append({"note": e.note})
+        expected += [{"erratum": [mathml_tree(v) if kind == "tex" else v
+                                  for kind, v in erratum_parts(key, lang)]}
+                     for key in sec.errata]
+        assert d["items"] == expected
+
+
+@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("lang", LANGS)
+def test_every_equation_of_the_panel_is_mathml_the_browser_draws(case, lang):
+    """Each equation is one <math> in display, with no merror (latex2mathml's mark of a
+    TeX it could not read), and it survives the page's JSON (its text as characters)."""
+    doc = equations_doc(Bundle.of(CASES[case]), lang)
+    maths = [it["math"] for sec in doc["sections"] for it in sec["items"] if "math" in it]
+    assert len(maths) > 40
+    for tree in maths:
+        el = element(tree)
+        assert el.tag == "math" and el.get("display") == "block"
+        assert not el.findall(".//merror")
+        assert not any("&#" in t for t in doc_texts(tree))     # characters, no references
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_no_nan_or_stray_infinity(case):
     params = CASES[case]
     for lang in LANGS:
-        md = equations_markdown(Bundle.of(params), lang)
-        assert not re.search(r"\bnan\b|\binf\b", md, flags=re.I)
+        shown = " ".join(doc_texts(equations_doc(Bundle.of(params), lang)))
+        assert not re.search(r"\bnan\b|\binf\b", shown, flags=re.I)
         for tex in substituted(params, lang):
             assert "–" not in tex                 # fmt's placeholder for a missing number
             assert "nan" not in tex.lower()
@@ -321,7 +362,7 @@ def test_both_languages_show_the_same_mathematics():
 def test_unknown_language_reads_english():
     params = CASES["table4-1"]
     b = Bundle.of(params)
-    assert equations_markdown(b, "fr") == equations_markdown(b, "en")
+    assert equations_doc(b, "fr") == equations_doc(b, "en")
     assert equation_sections(Bundle.of(params), "xx") == equation_sections(Bundle.of(params))
 
 
@@ -341,9 +382,13 @@ def test_defaults_golden_values():
     poles = sections["poles"].substituted[-1]
     assert poles.tex.endswith(r" = {-4.055}\:{\pm}\:6.397\,i\ \text{rad/s}")
     assert poles.note.startswith("underdamped")
-    md = equations_markdown(Bundle.of(CASES["table4-1"]))
-    assert "$$\nR_1 = \\sqrt{1 + 1.111} = 1.453\n$$" in md
-    assert "= 3.62\\times10^{6}\\ \\text{kg}^2" in md
+    doc = equations_doc(Bundle.of(CASES["table4-1"]))
+    r = next(d for d in doc["sections"] if d["key"] == "R")
+    assert {"math": mathml_tree(r"R_1 = \sqrt{1 + 1.111} = 1.453", "block"), "tag": ""} \
+        in r["items"]
+    critical = next(d for d in doc["sections"] if d["key"] == "critical")
+    assert any(it.get("math") == mathml_tree(tex, "block") for it in critical["items"]
+               for tex in shown["critical"] if tex.endswith(r"3.62\times10^{6}\ \text{kg}^2"))
 
 
 def test_regimes_are_named():
@@ -411,7 +456,7 @@ def test_every_erratum_is_next_to_its_equation(case, lang):
     """Each erratum appears once, in the section that shows the equation it corrects."""
     params = CASES[case]
     sections = equation_sections(Bundle.of(params), lang)
-    md = dict(markdown_sections(equations_markdown(Bundle.of(params), lang)))
+    doc = {d["title"]: d["items"] for d in equations_doc(Bundle.of(params), lang)["sections"]}
     for key in errata_md_keys():
         e = ERRATA[key]
         holders = [sec for sec in sections if key in sec.errata]
@@ -419,9 +464,10 @@ def test_every_erratum_is_next_to_its_equation(case, lang):
         sec = holders[0]
         numbers = re.findall(r"\d·\d+", key)
         assert any(n in [s.tag for s in sec.symbolic] for n in numbers), (key, sec.key)
-        quote = [ln for ln in md[sec.title].splitlines() if ln.startswith("> ")]
-        assert any(f"${e.printed}$" in q and f"${e.correct}$" in q
-                   and eq._md(tr(lang, e.label)) in q for q in quote), key
+        quotes = [it["erratum"] for it in doc[sec.title] if "erratum" in it]
+        assert any(mathml_tree(e.printed) in q and mathml_tree(e.correct) in q
+                   and any(tr(lang, e.label) in p for p in q if isinstance(p, str))
+                   for q in quotes), key
 
 
 def element(node) -> ElementTree.Element:
@@ -479,40 +525,6 @@ def test_an_erratum_reads_as_one_sentence_of_words_and_tex(lang):
             label=tr(lang, e.label), printed="{}", correct="{}", why=tr(lang, e.why))
 
 
-# ------------------------------------------------------------------------------ Markdown
-
-def markdown_sections(md: str) -> list[tuple[str, str]]:
-    """(title, body) of each ``###`` section, the title unescaped."""
-    out = []
-    for chunk in md.split("\n### ")[1:]:
-        title, _, body = chunk.partition("\n")
-        out.append((re.sub(r"\\(.)", r"\1", title), body))
-    return out
-
-
-def math_and_prose(md: str) -> tuple[list[str], list[str]]:
-    """Split Markdown into its math (display blocks and inline ``$…$``) and its prose lines."""
-    maths, prose = [], []
-    lines = md.split("\n")
-    k = 0
-    while k < len(lines):
-        if lines[k] == "$$":
-            end = lines.index("$$", k + 1)          # ValueError: an unclosed block
-            block = lines[k + 1:end]
-            assert len(block) == 1 and block[0].strip()
-            maths.append(block[0])
-            k = end + 1
-            continue
-        line = re.sub(r"\\.", "\x00", lines[k])      # escaped characters are literal
-        pieces = line.split("$")
-        assert len(pieces) % 2 == 1, f"unbalanced $ in {lines[k]!r}"
-        maths += [p for p in pieces[1::2]]
-        assert all(p.strip() for p in pieces[1::2])
-        prose.append("".join(pieces[0::2]))
-        k += 1
-    return maths, prose
-
-
 def tex_balanced(tex: str) -> bool:
     t = re.sub(r"\\[{}]", "", tex)                   # \{ \} are literal braces
     depth = 0
@@ -526,26 +538,12 @@ def tex_balanced(tex: str) -> bool:
 
 
 @pytest.mark.parametrize("case", CASES)
-@pytest.mark.parametrize("lang", LANGS)
-def test_markdown_structure_survives(case, lang):
-    """$ delimiters balance, display math is a fenced block, no Markdown syntax leaks.
-
-    dcc.Markdown (mathjax=True) parses math with remark-math: ``$$`` fences on their own
-    lines are display math, ``$…$`` inline math, and neither's content is parsed as
-    Markdown. The prose around them must not start emphasis, links or HTML: every ``_``,
-    ``*`` (but the ``**`` of an erratum's label), ``[``, ``<`` and ``$`` there is escaped.
-    """
-    md = equations_markdown(Bundle.of(CASES[case]), lang)
-    maths, prose = math_and_prose(md)
-    assert maths and all(tex_balanced(t) for t in maths)
-    assert all("$" not in t and "\n" not in t for t in maths)
-    for line in prose:
-        body = line[2:] if line.startswith("> ") else line
-        body = body.replace("**", "", 2) if line.startswith("> **") else body
-        assert not re.search(r"[_*\[\]<>`|$#]", body.lstrip("#").lstrip()), line
-    headings = [ln for ln in md.splitlines() if ln.startswith("#")]
-    assert all(ln.startswith("### ") for ln in headings)
-    assert len(headings) == len(equation_sections(Bundle.of(CASES[case]), lang))
+def test_every_tex_is_balanced(case):
+    """Braces, \\left/\\right and environments pair up in every equation and erratum."""
+    sections = equation_sections(Bundle.of(CASES[case]))
+    texs = [e.tex for sec in sections for e in sec.symbolic + sec.substituted]
+    texs += [t for e in ERRATA.values() for t in (e.printed, e.correct)]
+    assert texs and all(tex_balanced(t) for t in texs)
 
 
 # ------------------------------------------------------------------------------ words
@@ -557,7 +555,9 @@ JA_ALLOWED = {"rad", "sin", "cos", "sinh", "cosh", "exp", "lim"}
 @pytest.mark.parametrize("case", CASES)
 def test_japanese_has_no_english_words(case):
     params = CASES[case]
-    _, prose = math_and_prose(equations_markdown(Bundle.of(params), "ja"))
+    doc = equations_doc(Bundle.of(params), "ja")
+    prose = [doc["intro"]] + [p for sec in doc["sections"] for it in sec["items"]
+                              for p in it.get("erratum", []) if isinstance(p, str)]
     sections = equation_sections(Bundle.of(params), "ja")
     texts = prose + [sec.title for sec in sections] + [
         e.note for sec in sections for e in sec.symbolic + sec.substituted if e.note] + [
@@ -568,8 +568,8 @@ def test_japanese_has_no_english_words(case):
 
 @pytest.mark.parametrize("case", ["table4-1", "zeta0", "overdamped"])
 def test_english_has_no_japanese(case):
-    md = equations_markdown(Bundle.of(CASES[case]), "en")
-    assert not re.search(r"[\u3040-\u30ff\u4e00-\u9fff]", md)
+    shown = " ".join(doc_texts(equations_doc(Bundle.of(CASES[case]), "en")))
+    assert not re.search(r"[\u3040-\u30ff\u4e00-\u9fff]", shown)
 
 
 def test_every_string_has_both_languages():

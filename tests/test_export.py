@@ -22,7 +22,7 @@ from latex2mathml.converter import convert
 
 import suspdash as sd
 from suspdash.ui.callbacks import export_download
-from suspdash.ui.equations import ERRATA, equations_markdown
+from suspdash.ui.equations import ERRATA, equations_doc
 from suspdash.ui.export import (
     csv_text,
     design_tables,
@@ -520,30 +520,38 @@ def report_parts(html: str, lang: str) -> tuple[str, str]:
     return equations, rest.partition("</ul>")[0]
 
 
-def markdown_math(md: str) -> tuple[list[tuple[str, str]], list[str]]:
-    """The Equations tab's display blocks as (TeX, tag) and the inline TeX of its errata."""
-    blocks = [re.fullmatch(r"(.*?)(?: \\tag\{(.*)\})?", b).groups("")
-              for b in re.findall(r"^\$\$\n(.*?)\n\$\$$", md, flags=re.M)]
-    inline = [t for line in md.splitlines() if line.startswith("> ")
-              for t in re.sub(r"\\\$", "", line).split("$")[1::2]]
-    return blocks, inline
+def as_tree(markup: str) -> list:
+    """A <math> element's markup as suspdash.ui.mathml.mathml_tree gives the page its
+    elements: [tag, attributes, *children], no namespace."""
+    def walk(el):
+        out = [el.tag.rpartition("}")[2], dict(el.attrib)]
+        if el.text:
+            out.append(el.text)
+        for child in el:
+            out.append(walk(child))
+            if child.tail:
+                out.append(child.tail)
+        return out
+    return walk(ElementTree.fromstring(markup))
 
 
 @pytest.mark.parametrize("case", [0, 2, 3])
 @pytest.mark.parametrize("lang", ["en", "ja"])
-def test_the_reports_mathml_is_the_equations_tabs_tex(case, lang):
-    """Every equation of the report is latex2mathml's MathML of the TeX the Equations tab
-    shows (the same numbers substituted), with the same tag, in the same order; so is
-    every erratum, next to its equation and in the list."""
+def test_the_reports_mathml_is_the_equations_tabs(case, lang):
+    """Every equation of the report is the MathML the Equations tab draws (latex2mathml's,
+    of the same TeX with the same numbers substituted), with the same tag, in the same
+    order; so is every erratum, next to its equation; the errata list's are the table's."""
     bundle = Bundle.of(CASES[case])
     equations, errata = report_parts(report_html(bundle, lang), lang)
-    blocks, inline = markdown_math(equations_markdown(bundle, lang))
-    assert len(blocks) > 40
+    items = [it for sec in equations_doc(bundle, lang)["sections"] for it in sec["items"]]
+    blocks = [(it["math"], it["tag"]) for it in items if "math" in it]
+    inline = [p for it in items for p in it.get("erratum", []) if not isinstance(p, str)]
+    assert len(blocks) > 40 and len(inline) == 2 * len(ERRATA)
     shown = re.findall(r"<div class='math'>(<math .*?</math>)</div>(?:<span class='tag'>"
                        r"\((.*?)\)</span>)?", equations)
-    assert shown == [(convert(tex, display="block"), tag) for tex, tag in blocks]
+    assert [(as_tree(m), tag) for m, tag in shown] == blocks
     beside = re.findall(r"<span class='m'>(<math .*?</math>)</span>", equations)
-    assert beside == [convert(tex) for tex in inline] and len(inline) == 2 * len(ERRATA)
+    assert [as_tree(m) for m in beside] == inline
     listed = re.findall(r"<span class='m'>(<math .*?</math>)</span>", errata)
     assert listed == [convert(tex) for e in ERRATA.values() for tex in (e.printed, e.correct)]
     assert errata.count("<li>") == len(ERRATA)

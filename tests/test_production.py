@@ -177,7 +177,7 @@ def test_every_control_under_csp_and_auth(browser, prod_server):
         button.click()
         expect(button).to_have_attribute("aria-pressed", "false")
 
-        # language, the paper figures and the equations (MathJax) under the CSP
+        # language, the paper figures and the equations (MathML) under the CSP
         act("日本語", page.locator("#lang-switch input[value=ja]").check,
             re.compile(r"[?&]lang=ja(&|$)"))
         page.locator("#tab-paper").click()
@@ -186,7 +186,7 @@ def test_every_control_under_csp_and_auth(browser, prod_server):
             '.paper .js-plotly-plot')).filter((gd) => gd._fullData && gd._fullData.length)
             .length === 14""")
         page.locator("#tab-equations").click()
-        expect(page.locator("#equations mjx-container").first).to_be_visible()
+        expect(page.locator("#equations math").first).to_be_visible()
         page.locator("#tab-live").click()
         expect(page.locator("#graph-locus .main-svg").first).to_be_visible()
 

@@ -32,7 +32,7 @@ from . import ids
 from . import present as present_style
 from .describe import DESIGN_GRAPHS, LIVE_GRAPHS, design_alts
 from .design import design_view
-from .equations import equations_markdown
+from .equations import equations_doc
 from .export import export_file
 from .family import b_a_family
 from .i18n import LANGS, tr
@@ -238,10 +238,11 @@ def paper_call(data, keys: tuple[str, ...]) -> dict:
     return paper_outputs(data, keys)
 
 
-def equations_output(data) -> str:
-    """The Equations tab's Markdown for the state in the view store."""
+def equations_output(data) -> dict:
+    """The Equations tab's MathML (equations.equations_doc) for the state in the view
+    store."""
     params, lang = params_from_store(data)
-    return equations_markdown(Bundle.of(params), lang)
+    return equations_doc(Bundle.of(params), lang)
 
 
 DESIGN_CONTROLS = {"form": (ids.DESIGN_FORM, "value"), "sigma": (ids.SLIDER_STROKE, "value"),
@@ -359,8 +360,12 @@ def _register_tabs(app) -> None:
                      for k in keys}
         app.callback(output=paper_out, inputs={"data": Input(ids.PAPER_STORE, "data")},
                      prevent_initial_call=True)(functools.partial(paper_call, keys=keys))
-    app.callback(Output(ids.EQUATIONS, "children"), Input(ids.EQUATIONS_STORE, "data"),
+    app.callback(Output(ids.EQUATIONS_DOC, "data"), Input(ids.EQUATIONS_STORE, "data"),
                  prevent_initial_call=True)(equations_output)
+    # drawn in the browser with the DOM's own MathML (assets/mathml.js)
+    app.clientside_callback(ClientsideFunction("mathml", "equations"),
+                            Input(ids.EQUATIONS_DOC, "data"), State(ids.EQUATIONS, "id"),
+                            prevent_initial_call=True)
 
     output = {
         "figures": {k: Output(ids.GRAPH_DESIGN[k], "figure") for k in DESIGN_GRAPHS},

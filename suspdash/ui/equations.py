@@ -1,12 +1,13 @@
 """The Equations panel: the closed form (2·6)–(4·4) with the current numbers, and the errata.
 
-Every equation is written once, as TeX (:func:`equation_sections`). The Equations tab
-shows it as Markdown for ``dcc.Markdown(..., mathjax=True)`` (:func:`equations_markdown`);
-the offline HTML report and the errata list at the foot of the page convert the same TeX
-to MathML (:mod:`.mathml`). The numbers come from one table (:func:`_numbers`), which takes
-every value from the core results of :class:`.results.EquationResults`
-(:func:`suspdash.regulate` and :func:`suspdash.critical_ba`, or the paper's definitions
-applied to their fields) and formats it with :func:`.format.fmt`.
+Every equation is written once, as TeX (:func:`equation_sections`). The Equations tab,
+the offline HTML report and the errata list at the foot of the page show it converted to
+MathML (:mod:`.mathml`), which the browser draws itself: the tab from
+:func:`equations_doc` (drawn by assets/mathml.js), the report as markup. The numbers come
+from one table (:func:`_numbers`), which takes every value from the core results of
+:class:`.results.EquationResults` (:func:`suspdash.regulate` and
+:func:`suspdash.critical_ba`, or the paper's definitions applied to their fields) and
+formats it with :func:`.format.fmt`.
 
 Each erratum is shown next to the equation it corrects: the printed form, the correct form
 and a short reason (:data:`ERRATA`, keyed by where it is; docs/errata.md's table is written
@@ -14,33 +15,29 @@ from it by scripts/errata_md.py). Words are in :data:`suspdash.ui.i18n.TEXT` (ke
 ``eq_…``; the sections and notes below name them without the prefix); the symbols are the
 same in both languages.
 
-TeX notes: the TeX is written in forms that MathJax and latex2mathml draw alike. Units
-are ``\\text{…}``; an inline slash is ``\\text{/}`` and ∞ is ``\\text{∞}`` (as operators,
+TeX notes: the TeX is written in forms that latex2mathml draws as the paper writes them.
+Units are ``\\text{…}``; an inline slash is ``\\text{/}`` and ∞ is ``\\text{∞}`` (as operators,
 MathML would space them); ± is ``\\:{\\pm}\\:`` (latex2mathml writes ``\\pm`` as an
 identifier); a unary minus after an operator or a fence, and ``|P|`` on the left, are
 grouped, ``{-x}``, ``{\\lvert P\\rvert}`` (else MathML spaces them as binary operators);
 big brackets are ``\\Bigl[ … \\Bigr]`` and braces ``\\left\\{ … \\right\\}``
 (latex2mathml writes ``\\Big\\{`` as text); the lines of (4·3) are a ``split``
 (latex2mathml reads no ``aligned``).
-
-Markdown notes: dcc.Markdown parses ``$...$`` and ``$$...$$`` with remark-math, which keeps
-the TeX raw (no emphasis inside), so display math is written as a ``$$`` fence on its own
-line. Prose around it is escaped, so an ``f_q`` or ``*`` in a title stays literal.
 """
 
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
 from string import Formatter
 
 from .format import fmt
 from .i18n import tr
+from .mathml import mathml_tree
 from .results import Bundle, EquationResults
 
-__all__ = ["ERRATA", "Equation", "Erratum", "Section", "equation_sections",
-           "equations_markdown", "errata_table_markdown", "erratum_parts"]
+__all__ = ["ERRATA", "Equation", "Erratum", "Section", "equation_sections", "equations_doc",
+           "errata_table_markdown", "erratum_parts"]
 
 
 # ------------------------------------------------------------------------------ errata
@@ -612,28 +609,9 @@ def erratum_parts(key: str, lang: str = "en") -> list[tuple[str, str]]:
     return out
 
 
-_MD_SPECIAL = re.compile(r"([\\`*_\[\]<>#|$~])")
-
-
-def _md(text: str) -> str:
-    """Prose for Markdown: every character Markdown could act on is escaped."""
-    return _MD_SPECIAL.sub(r"\\\1", text)
-
-
-def _display(tex: str, tag: str = "") -> str:
-    """A display-math block: ``$$`` fences on their own lines (remark-math's math flow)."""
-    return "$$\n" + tex + (r" \tag{" + tag + "}" if tag else "") + "\n$$"
-
-
-def _erratum_md(key: str, lang: str) -> str:
-    e = ERRATA[key]
-    return "> " + tr(lang, "eq_erratum_md").format(
-        label=_md(tr(lang, e.label)), printed="$" + e.printed + "$",
-        correct="$" + e.correct + "$", why=_md(tr(lang, e.why)))
-
-
-def equations_markdown(bundle: Bundle, lang: str = "en") -> str:
-    """The Equations panel as Markdown for ``dcc.Markdown(..., mathjax=True)``.
+def equations_doc(bundle: Bundle, lang: str = "en") -> dict:
+    """The Equations panel as the page draws it (assets/mathml.js): every equation of
+    :func:`equation_sections` as MathML elements (:func:`.mathml.mathml_tree`).
 
     Parameters
     ----------
@@ -644,21 +622,25 @@ def equations_markdown(bundle: Bundle, lang: str = "en") -> str:
 
     Returns
     -------
-    str
-        An intro paragraph, then one ``###`` section per :class:`Section` of
-        :func:`equation_sections`: each equation as a ``$$`` block (tagged with the
-        paper's number where it has one), its note, and a blockquote per erratum next to
-        the equation it corrects.
+    dict
+        ``intro`` (words) and ``sections``: per :class:`Section` its ``key``, ``title``
+        and ``items`` in reading order, each ``{"math": elements, "tag": "2·10"}`` (a
+        display equation and the paper's number, "" where it has none), ``{"note":
+        words}`` after its equation, or ``{"erratum": [words or elements, ...]}`` (the
+        sentence of :func:`erratum_parts`) after the equations it corrects.
     """
-    parts = [_md(tr(lang, "eq_intro"))]
+    sections = []
     for sec in equation_sections(bundle, lang):
-        parts.append("### " + _md(sec.title))
+        items: list[dict] = []
         for eq in sec.symbolic + sec.substituted:
-            parts.append(_display(eq.tex, eq.tag))
+            items.append({"math": mathml_tree(eq.tex, "block"), "tag": eq.tag})
             if eq.note:
-                parts.append(_md(eq.note))
-        parts += [_erratum_md(key, lang) for key in sec.errata]
-    return "\n\n".join(parts) + "\n"
+                items.append({"note": eq.note})
+        items += [{"erratum": [mathml_tree(value) if kind == "tex" else value
+                               for kind, value in erratum_parts(key, lang)]}
+                  for key in sec.errata]
+        sections.append({"key": sec.key, "title": sec.title, "items": items})
+    return {"intro": tr(lang, "eq_intro"), "sections": sections}
 
 
 # ------------------------------------------------------------------------------ docs/errata.md

@@ -503,8 +503,6 @@ _EQUATIONS: dict[str, tuple[str, str]] = {
                     "(4·3) の第一項と第三項の係数"),
     "eq_n_coef2": ("the coefficient of the second term of (4·3)", "(4·3) の第二項の係数"),
     # erratum notes: {label}, {printed}, {correct}, {why}
-    "eq_erratum_md": ("**Erratum {label}.** Printed: {printed}; correct: {correct}. {why}",
-                      "**正誤 {label}** 印刷: {printed}、正しくは {correct}。{why}"),
     "eq_erratum_text": ("Erratum {label}: printed {printed}; correct {correct}. {why}",
                         "正誤 {label}: 印刷 {printed}、正しくは {correct}。{why}"),
     # errata (equations.ERRATA): where, and one short reason

@@ -37,6 +37,7 @@ TAB_LIVE, TAB_PAPER, TAB_EQUATIONS = "tab-live", "tab-paper", "tab-equations"
 EQUATIONS = "equations"
 PAPER_STORE = "paper-store"          # the view store, passed on only while its tab is shown
 EQUATIONS_STORE = "equations-store"
+EQUATIONS_DOC = "equations-doc"      # the Equations tab's MathML (equations.equations_doc)
 SWEEP_BUTTON = "sweep-button"
 SWEEP_SPEED = "sweep-speed"
 SWEEP_INTERVAL = "sweep-interval"

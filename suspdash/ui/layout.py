@@ -212,7 +212,8 @@ def _paper_tab() -> list:
 
 def _equations_tab() -> list:
     return [html.Div(className="panel equations", children=[
-        dcc.Markdown(id=ids.EQUATIONS, mathjax=True, children="")])]
+        dcc.Store(id=ids.EQUATIONS_DOC),
+        html.Div(id=ids.EQUATIONS)])]
 
 
 def _design_tab() -> list:

@@ -1,12 +1,11 @@
-"""TeX → MathML Core (latex2mathml), for the places that show an equation without MathJax.
+"""TeX → MathML Core (latex2mathml): every equation the app shows, drawn by the browser.
 
-The Equations tab typesets its TeX with MathJax (dcc.Markdown). The offline HTML report
-and the errata list at the foot of the page show the same TeX as MathML, which Chromium
-draws natively: no script, no font download. :func:`mathml` gives the markup (the
-report), :func:`mathml_tree` the same elements as nested lists (the errata list's store,
-drawn by a clientside callback, assets/mathml.js, with the DOM's own functions). The TeX
-is written in forms that MathJax and latex2mathml draw alike
-(the notes of suspdash/ui/equations.py).
+The Equations tab, the errata list at the foot of the page and the offline HTML report
+show their TeX as MathML, which Chromium, Firefox and Safari draw natively: no script, no
+font download. :func:`mathml` gives the markup (the report), :func:`mathml_tree` the same
+elements as nested lists (the tab's and the errata list's stores, drawn by clientside
+callbacks, assets/mathml.js, with the DOM's own functions). The TeX is written in forms
+latex2mathml reads as the paper writes them (the notes of suspdash/ui/equations.py).
 """
 
 from __future__ import annotations
