@@ -391,7 +391,7 @@ def harden(app, settings: Settings) -> None:
         # A callback's answer depends on its body alone (the state lives in the
         # browser): a proxy may give it to every identical request for a while
         # (nginx's header; nginx does not pass it on)
-        if request.path == callback and response.status_code == 200:
+        if request.path == callback and response.status_code in (200, 204):
             response.headers["X-Accel-Expires"] = str(SHARED_S)
         response.headers.setdefault("Content-Security-Policy", csp)
         response.headers.setdefault("X-Content-Type-Options", "nosniff")
