@@ -113,6 +113,12 @@ class LogLine:
     upstream_statuses: tuple[str, ...]
     upstream_times: tuple[float, ...] = ()   # [s] spent on each of them
     cache: str = "-"             # HIT: a shared answer given; MISS: asked for; "-": neither
+    request_time: float = 0.0    # [s] from the request's first byte to the answer's last
+
+    @property
+    def began(self) -> float:
+        """When the request came [s since the epoch] (``$msec`` less ``$request_time``)."""
+        return self.msec - self.request_time
 
     @property
     def answered_by(self) -> str | None:
@@ -131,7 +137,7 @@ class LogLine:
 
 
 _LOG = re.compile(r'^\S+ \[\S+\] (?P<msec>[\d.]+) "(?P<method>\S+) (?P<path>\S+) [^"]*" '
-                  r"(?P<status>\d{3}) \d+ rt=\S+ upstream=(?P<up>.*?) us=(?P<us>.*?) "
+                  r"(?P<status>\d{3}) \d+ rt=(?P<rt>[\d.]+) upstream=(?P<up>.*?) us=(?P<us>.*?) "
                   r"ut=(?P<ut>.*?) cache=(?P<cache>\S+)$")
 
 
@@ -152,7 +158,7 @@ def access_log(text: str) -> list[LogLine]:
         times = tuple(float(t) for t in _list(m["ut"]))
         out.append(LogLine(float(m["msec"]), m["method"], m["path"], int(m["status"]), ups,
                            _list(m["us"]), times if len(times) == len(ups) else (),
-                           m["cache"]))
+                           m["cache"], float(m["rt"])))
     return out
 
 

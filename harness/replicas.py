@@ -254,9 +254,10 @@ class ScaleRun:
             for a, start, end in x.attempts())]
 
     def answered_by_after(self, t: float) -> list[LogLine]:
-        """Answers the stopped instance gave after t [s]."""
+        """Answers the stopped instance gave to requests that came after t [s] (an answer
+        it gave before can reach a slow reader later)."""
         address = self.addresses[self.killed]
-        return [x for x in self.log if x.answered_by == address and self.t_of(x) > t]
+        return [x for x in self.log if x.answered_by == address and x.began - self.wall0 > t]
 
     def statuses(self) -> dict[int, int]:
         out: dict[int, int] = {}

@@ -274,6 +274,7 @@ def test_the_access_log_format_is_read_back():
             'us=502, 200 ut=0.001, 0.011 cache=MISS')
     (got,) = nginx.access_log(line)
     assert (got.msec, got.method, got.status, got.cache) == (86400.123, "POST", 200, "MISS")
+    assert got.began == pytest.approx(86400.111)          # $msec less $request_time
     assert got.upstreams == ("127.0.0.1:1", "127.0.0.1:2")
     assert got.answered_by == "127.0.0.1:2" and got.upstream_statuses == ("502", "200")
     # each replica's attempt, back from the end: the first for 1 ms, then the second

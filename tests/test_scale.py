@@ -28,7 +28,7 @@ from harness.server import Gunicorn, free_port
 from suspdash.ui import classroom
 
 USERS, RATE = 50, 5.0
-FAULT_AT = 1.0          # [s] after the users' arrival
+FAULT_AT = 2.5          # [s] after the users' arrival (their pages open, all dragging)
 RESTART_AFTER = 2.0     # [s] the killed replica is started again this long after the kill
 AFTER = 1.0             # [s] of load after the stopped replica's exit, or its return
 BACK_WITHIN = 10.0      # [s] the restarted replica answers again
@@ -122,8 +122,10 @@ def test_the_killed_replica_was_down_and_nginx_passed_its_requests_on(killed_run
     address = run.addresses[0]
     kill, restart = run.events["kill"], run.events["restart"]
     assert FAULT_AT <= kill < restart and restart >= FAULT_AT + RESTART_AFTER
+    # requests that came while it was down (an answer it gave before can reach a slow
+    # reader later)
     while_down = [x for x in run.log if x.answered_by == address
-                  and kill + 0.5 < run.t_of(x) < restart]
+                  and kill + 0.5 < x.began - run.wall0 < restart]
     assert while_down == []
     passed_on = run.passed_on()       # a request tried on the dead replica, answered by another
     assert passed_on >= 1
@@ -213,13 +215,14 @@ def get_from(port: int, path: str, source: str, headers: str = "") -> int:
 
 
 @pytest.mark.server
-def test_behind_nginx_join_attempts_count_per_student_not_per_proxy():
+def test_behind_nginx_join_attempts_count_per_student_not_per_proxy(tmp_path):
     """A replica as deploy/compose.yaml runs it (SUSPDASH_PROXIES=1) behind the shipped
     nginx: a student who mistypes codes until refused (429) leaves the next student's
     joins alone, and a forged X-Forwarded-For does not lift the refusal (nginx adds the
     address it saw, the only one trusted)."""
-    with Gunicorn({"SUSPDASH_PROXIES": "1"}, workers=1, threads=2) as server, \
-            Nginx([server.port]) as proxy:
+    # a store of its own: the attempts of an earlier run do not count
+    with Gunicorn({"SUSPDASH_PROXIES": "1", "SUSPDASH_DATA_DIR": str(tmp_path)}, workers=1,
+                  threads=2) as server, Nginx([server.port]) as proxy:
         wrong = [get_from(proxy.port, "/_class/ZZZZZZ", "127.0.0.2")
                  for _ in range(classroom.JOIN_LIMIT + 1)]
         assert set(wrong[:classroom.JOIN_LIMIT]) == {404} and wrong[-1] == 429
