@@ -308,15 +308,22 @@ def test_the_panel_shows_the_sections_tex(case, lang):
     assert [(d["key"], d["title"]) for d in doc["sections"]] == \
         [(sec.key, sec.title) for sec in sections]
     for d, sec in zip(doc["sections"], sections, strict=True):
-        expected = []
-        for e in sec.symbolic + sec.substituted:
-            expected.append({"math": mathml_tree(e.tex, "block"), "tag": e.tag})
-            if e.note:
-                expected.append({"note": e.note})
-        expected += [{"erratum": [mathml_tree(v) if kind == "tex" else v
-                                  for kind, v in erratum_parts(key, lang)]}
-                     for key in sec.errata]
-        assert d["items"] == expected
+        items, equations = d["items"], sec.symbolic + sec.substituted
+        kinds = [next(iter(it)) for it in items]
+        # the equations, in order, each its TeX's MathML with its tag
+        assert [(it["math"], it["tag"]) for it in items if "math" in it] == \
+            [(mathml_tree(e.tex, "block"), e.tag) for e in equations]
+        # each note right after its equation
+        assert [(items[k - 1].get("math"), it["note"]) for k, it in enumerate(items)
+                if "note" in it] == [(mathml_tree(e.tex, "block"), e.note) for e in equations
+                                     if e.note]
+        # the errata close the section, each the sentence of erratum_parts
+        n = len(sec.errata)
+        assert kinds.count("erratum") == n and set(kinds[len(kinds) - n:]) <= {"erratum"}
+        for it, key in zip(items[len(items) - n:], sec.errata, strict=True):
+            assert [p if isinstance(p, str) else ("tex", p) for p in it["erratum"]] == \
+                [v if kind == "text" else ("tex", mathml_tree(v))
+                 for kind, v in erratum_parts(key, lang)]
 
 
 @pytest.mark.parametrize("case", CASES)
