@@ -17,8 +17,9 @@ import pytest
 from harness import revision
 from harness.server import ROOT
 
-BENCHES = ("core", "cpu", "family", "latency", "lighthouse", "load", "scale", "classroom")
-WITH_BASELINE = ("cpu", "latency", "lighthouse")
+BENCHES = ("core", "cpu", "family", "latency", "lighthouse", "load", "scale", "classroom",
+           "equations")
+WITH_BASELINE = ("cpu", "latency", "lighthouse", "equations")
 
 
 def _git(*args: str) -> subprocess.CompletedProcess:
