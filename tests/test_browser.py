@@ -13,7 +13,6 @@ import gc
 import json
 import math
 import warnings
-from pathlib import Path
 from urllib.parse import parse_qs
 
 import numpy as np
@@ -439,37 +438,49 @@ def test_back_button_restores_the_previous_state(browser, live_server):
         assert_console_clean(page)
 
 
-def test_back_after_a_run_of_key_presses_and_a_release_skips_them(page, live_server):
-    """Five b/a key presses and a drag release in a row are one history entry, holding the
-    last value; the address bar follows every press at once."""
-    js = (Path(__file__).resolve().parents[1] / "assets" / "suspdash.js").read_text()
-    assert f"var SETTLE_MS = {SETTLE_MS};" in js
-    open_defaults(page, live_server)
-    query0, history0 = search(page), page.evaluate("history.length")
-    seen = [press(page, "slider-ba") for _ in range(5)]          # each: the URL follows
-    assert len(set(seen)) == 5 and query0 not in seen
-    box = slider_thumb(page, "slider-ba").bounding_box()
-    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-    page.mouse.move(x, y)
-    page.mouse.down()
-    page.mouse.move(x + 30, y)
-    page.mouse.up()
-    last = wait_for_search_change(page, seen[-1])
-    wait_for_idle(page)
-    assert page.evaluate("history.length") == history0 + 1
-    before_back = fingerprint(page)
-    page.go_back()
-    wait_for_search(page, query0)
-    wait_for_plots_change(page, before_back, ("graph-kappa",))
-    wait_for_idle(page)
-    assert url_params(last)["ba"] > url_params(seen[-1])["ba"]
-    assert slider_value(page, "slider-ba") == pytest.approx(5.0)
-    check_all(page, defaults())
-    page.go_forward()
-    wait_for_search(page, last)
-    wait_for_idle(page)
-    check_all(page, url_params(last))
-    assert_console_clean(page)
+def test_back_after_a_run_of_key_presses_and_a_release_skips_them(browser, live_server):
+    """Five b/a key presses and a drag release in a row, each less than SETTLE_MS of the
+    page's time after the last (the run as a whole longer), are one history entry holding
+    the last value; the address bar follows every press at once."""
+    gap_ms = SETTLE_MS * 4 // 5
+    with clocked_page(browser) as page:
+        open_defaults(page, live_server)
+        query0, history0 = search(page), page.evaluate("history.length")
+        t = page.evaluate("Date.now()")
+
+        def after_a_gap():          # the page's Date.now() moves on; its timers still run
+            nonlocal t
+            t += gap_ms
+            page.clock.set_fixed_time(t / 1000)
+
+        seen = []
+        for _ in range(5):
+            after_a_gap()
+            seen.append(press(page, "slider-ba"))                 # each: the URL follows
+        assert len(set(seen)) == 5 and query0 not in seen
+        box = slider_thumb(page, "slider-ba").bounding_box()
+        x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        after_a_gap()
+        page.mouse.move(x, y)
+        page.mouse.down()
+        page.mouse.move(x + 30, y)
+        page.mouse.up()
+        last = wait_for_search_change(page, seen[-1])
+        wait_for_idle(page)
+        assert page.evaluate("history.length") == history0 + 1
+        before_back = fingerprint(page)
+        page.go_back()
+        wait_for_search(page, query0)
+        wait_for_plots_change(page, before_back, ("graph-kappa",))
+        wait_for_idle(page)
+        assert url_params(last)["ba"] > url_params(seen[-1])["ba"]
+        assert slider_value(page, "slider-ba") == pytest.approx(5.0)
+        check_all(page, defaults())
+        page.go_forward()
+        wait_for_search(page, last)
+        wait_for_idle(page)
+        check_all(page, url_params(last))
+        assert_console_clean(page)
 
 
 def pause_clock(pg, ahead_ms: int = 20) -> None:
