@@ -8,7 +8,7 @@ import os
 import flask
 from dash import Dash
 
-from suspdash.ui import classroom, plotlyjs, readouts
+from suspdash.ui import classroom, plotlyjs, polyfill, readouts
 from suspdash.ui.callbacks import register
 from suspdash.ui.i18n import lang_or_default, tr
 from suspdash.ui.layout import build_layout
@@ -20,8 +20,9 @@ from suspdash.ui.static import compress_assets
 class SuspdashApp(Dash):
     """Dash with this app's page: in the link's language (``?lang=ja``), so ``<html lang>``
     and the title are right from the first paint (assets/suspdash.js keeps them so after a
-    switch on the page), and with its readout tables drawn in the browser from their store
-    (:func:`suspdash.ui.readouts.register`)."""
+    switch on the page), with its readout tables drawn in the browser from their store
+    (:func:`suspdash.ui.readouts.register`), and without Dash's polyfill
+    (:mod:`suspdash.ui.polyfill`)."""
 
     #: The page, from the parts Dash hands :meth:`interpolate_index` (Dash's own index
     #: with ``lang``).
@@ -49,7 +50,9 @@ class SuspdashApp(Dash):
 
     def interpolate_index(self, **kwargs) -> str:
         lang = lang_or_default(flask.request.args.get("lang"))
-        parts = dict(kwargs, lang=lang, title=html.escape(tr(lang, "page_title")))
+        scripts = polyfill.page_scripts(kwargs["scripts"], self.config.requests_pathname_prefix)
+        parts = dict(kwargs, scripts=scripts, lang=lang,
+                     title=html.escape(tr(lang, "page_title")))
         return self.PAGE.format(**parts)
 
 
