@@ -8,7 +8,6 @@ from . import ids
 from .classroom import panel as class_panel
 from .design import DESIGN_DEFAULTS, FORMS
 from .equations import ERRATA, erratum_parts
-from .figures import accel_base, kappa_base, locus_base
 from .format import fmt
 from .i18n import LANG_NAMES, tr
 from .mathml import mathml_tree
@@ -176,7 +175,13 @@ def _controls() -> html.Section:
     ])
 
 
-def graph(gid: str, figure: dict, config: dict = GRAPH_CONFIG, named: bool = True) -> html.Div:
+#: A graph's figure until its callback draws it whole: a blank area of its box's size (a
+#: frame of titles and axes drawn first would cost each page load a second drawing).
+BLANK = {"data": [], "layout": {"xaxis": {"visible": False}, "yaxis": {"visible": False}}}
+
+
+def graph(gid: str, figure: dict = BLANK, config: dict = GRAPH_CONFIG,
+          named: bool = True) -> html.Div:
     """A graph in a box of fixed height: a responsive dcc.Graph fills its parent
     (``height: 100%``), so the box, not the graph, sets the height (assets/style.css).
 
@@ -190,9 +195,9 @@ def graph(gid: str, figure: dict, config: dict = GRAPH_CONFIG, named: bool = Tru
 
 def _live_tab() -> list:
     return [html.Div(className="plots", children=[
-        html.Div(className="panel", children=[graph(ids.GRAPH_LOCUS, locus_base())]),
-        html.Div(className="panel", children=[graph(ids.GRAPH_KAPPA, kappa_base())]),
-        html.Div(className="panel wide", children=[graph(ids.GRAPH_ACCEL, accel_base())]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_LOCUS)]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_KAPPA)]),
+        html.Div(className="panel wide", children=[graph(ids.GRAPH_ACCEL)]),
         html.Div(className="panel wide", children=[
             html.H2(text("readouts")), *live_tables()]),
     ])]
@@ -203,8 +208,7 @@ def _paper_tab() -> list:
     return [html.Div(className="plots paper", children=[
         html.Figure(className="panel", **{"aria-labelledby": ids.paper_graph(key) + "-caption"},
                     children=[
-                        graph(ids.paper_graph(key), {"data": [], "layout": {}},
-                              PAPER_GRAPH_CONFIG, named=False),
+                        graph(ids.paper_graph(key), config=PAPER_GRAPH_CONFIG, named=False),
                         html.Figcaption(id=ids.paper_graph(key) + "-caption",
                                         className="caption"),
                     ]) for key in ids.PAPER_KEYS])]
@@ -220,7 +224,6 @@ def _design_tab() -> list:
     """The Design tab: its own controls, four graphs and a readout table (filled by the
     design callback while the tab is shown)."""
     d = DESIGN_DEFAULTS
-    empty = {"data": [], "layout": {}}
     controls = html.Div(className="panel design-controls", children=[
         html.P(text("d_intro"), className="caption"),
         html.Div(className="control", children=[
@@ -252,10 +255,10 @@ def _design_tab() -> list:
     ])
     return [html.Div(className="plots design", children=[
         controls,
-        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["locus"], empty)]),
-        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["frequency"], empty)]),
-        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["accel"], empty)]),
-        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["weighted"], empty)]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["locus"])]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["frequency"])]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["accel"])]),
+        html.Div(className="panel", children=[graph(ids.GRAPH_DESIGN["weighted"])]),
         html.Div(className="panel wide", children=[
             # focusable: on a phone the table scrolls sideways, from the keyboard too
             html.Div(id=ids.DESIGN_READOUTS, className="readouts", tabIndex=0)]),
