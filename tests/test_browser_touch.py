@@ -65,9 +65,10 @@ def touch_drag(pg, cdp, decades_per_move: float) -> None:
     cdp.send("Input.dispatchTouchEvent", {"type": "touchEnd", "touchPoints": []})
 
 
-# Ten drags where a class drags (the family's path), four on the server's: its drags differ
-# from the family's only in who draws each move.
-@pytest.mark.parametrize(("link", "drags"), [("?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42", 10),
+# Six drags where a class drags (the family's path: each direction with each of the three
+# lengths), four on the server's: its drags differ from the family's only in who draws
+# each move.
+@pytest.mark.parametrize(("link", "drags"), [("?zeta=0.3&m=300&fn=1&ba=1e5&fin=2&Z=29.42", 6),
                                              ("?zeta=0&m=300&fn=1&ba=1e5&fin=2&Z=29.42", 4)],
                          ids=["family", "server"])
 def test_a_touch_drag_ends_with_everything_on_one_ba(browser, live_server, link, drags):
