@@ -17,7 +17,8 @@ ENV PATH=/opt/venv/bin:$PATH \
     PIP_NO_CACHE_DIR=1 \
     PIP_DISABLE_PIP_VERSION_CHECK=1 \
     SUSPDASH_BIND_HOST=0.0.0.0 \
-    SUSPDASH_PORT=8050
+    SUSPDASH_PORT=8050 \
+    SUSPDASH_PRECOMPRESSED_DIR=/app/.precompressed
 
 # Dependencies first (their layer is reused while requirements.txt is unchanged),
 # from binary wheels only: no compiler in the image. pip itself and numpy's own test
@@ -37,6 +38,8 @@ WORKDIR /app
 COPY app.py gunicorn.conf.py /app/
 COPY suspdash /app/suspdash
 COPY assets /app/assets
+# The page's scripts at Brotli's highest quality, made once here (suspdash/ui/static.py).
+RUN python3 -m suspdash.ui.static /app/.precompressed
 
 USER ${APP_UID}:${APP_UID}
 EXPOSE 8050

@@ -30,7 +30,9 @@ run: $(STAMP)            ## Dash's own server on http://127.0.0.1:8050
 	$(BIN)/python app.py
 
 serve: $(STAMP)          ## the production server: the image's command, on 127.0.0.1:8050
-	$(BIN)/gunicorn --config gunicorn.conf.py --no-control-socket app:server
+	$(BIN)/python -m suspdash.ui.static .precompressed
+	SUSPDASH_PRECOMPRESSED_DIR=.precompressed \
+	    $(BIN)/gunicorn --config gunicorn.conf.py --no-control-socket app:server
 
 #: pytest keeps the test modules it rewrote (their asserts) as bytecode, so the next run
 #: reads them instead of rewriting them again (a machine may turn bytecode off globally).

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import html
 import os
+from pathlib import Path
 
 import flask
 from dash import Dash
@@ -77,7 +78,8 @@ def create_app(settings: Settings | None = None) -> Dash:
         external_scripts=plotlyjs.scripts(settings.url_prefix),
         assets_path_ignore=plotlyjs.ASSETS_PATH_IGNORE,
     )
-    compress_assets(app.server)
+    compress_assets(app.server, settings.url_prefix,
+                    Path(settings.precompressed_dir) if settings.precompressed_dir else None)
     app.layout = build_layout
     register(app)
     classroom.register(app, open_store(settings.redis_url, settings.data_dir),

@@ -149,6 +149,11 @@ def check_container(p: Probe) -> None:
     p.ok(s == 200 and h.get("Content-Encoding") == "gzip",
          f"compressed response: {big.split('?')[0]} Content-Encoding "
          f"{h.get('Content-Encoding')}, {len(body)} bytes")
+    plotly = next((x for x in scripts if "plotly-basic" in x), scripts[0])
+    s, h, body = p.fetch(plotly, headers={"Accept-Encoding": "gzip, deflate, br, zstd"})
+    p.ok(s == 200 and h.get("Content-Encoding") == "br" and len(body) < 340_000,
+         f"precompressed when the image was built: {plotly.split('?')[0]} Content-Encoding "
+         f"{h.get('Content-Encoding')}, {len(body)} bytes (Brotli 11)")
     s, h, body = p.fetch(UPDATE_PATH, body=json.dumps({
         "output": "no-such.children", "outputs": {"id": "no-such", "property": "children"},
         "inputs": [], "state": []}).encode())

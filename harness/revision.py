@@ -15,7 +15,7 @@ import tempfile
 from pathlib import Path
 
 from . import HarnessError
-from .server import ROOT, Gunicorn
+from .server import ROOT, Gunicorn, precompress
 
 
 class RevisionError(HarnessError):
@@ -50,7 +50,8 @@ def side_by_side(stack: contextlib.ExitStack, baseline: str | None,
                  log_prefix: str) -> list[tuple[str, Gunicorn]]:
     """("current", server) of this checkout and, with ``baseline``, ("baseline <commit>",
     server) of that revision checked out, each as the image runs it (2 workers × 4
-    threads), started; ``stack`` stops them (and removes the checkout) on leaving."""
+    threads, its scripts precompressed as the image's build does), started; ``stack``
+    stops them (and removes the checkout) on leaving."""
     servers = [("current", Gunicorn(workers=2, threads=4, log_prefix=f"{log_prefix}-gunicorn-"))]
     stack.callback(servers[0][1].stop)
     if baseline:
@@ -60,6 +61,7 @@ def side_by_side(stack: contextlib.ExitStack, baseline: str | None,
         stack.callback(server.stop)
         servers.append((f"baseline {commit[:7]}", server))
     for _, server in servers:
+        precompress(server.root)
         server.start()
     return servers
 

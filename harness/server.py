@@ -34,6 +34,9 @@ DOCKER_CMD = ("gunicorn", "--config", "/app/gunicorn.conf.py", "--no-control-soc
 #: The Dockerfile's ENV that still matters here (PATH and PIP_* are the image's own; the
 #: address and port are set per server).
 DOCKER_ENV = {"PYTHONDONTWRITEBYTECODE": "1", "PYTHONUNBUFFERED": "1"}
+#: The image's precompressed scripts (ENV SUSPDASH_PRECOMPRESSED_DIR=/app/.precompressed),
+#: in the checkout served: made by :func:`precompress` (the image makes them when built).
+PRECOMPRESSED = ".precompressed"
 #: Inherited variables that would change the app or gunicorn: never passed on (a caller
 #: sets what it wants through ``env``).
 UNINHERITED_PREFIX = "SUSPDASH_"
@@ -50,6 +53,14 @@ def command(root: Path = ROOT) -> list[str]:
     for word in DOCKER_CMD[1:]:
         cmd.append(str(root / word[len("/app/"):]) if word.startswith("/app/") else word)
     return cmd
+
+
+def precompress(root: Path = ROOT) -> None:
+    """The Dockerfile's ``RUN python3 -m suspdash.ui.static``, in the checkout ``root``:
+    the page's scripts at Brotli 11 where :class:`Gunicorn` tells the app they are (a file
+    compressed before is kept: its name is its content's hash)."""
+    subprocess.run([sys.executable, "-m", "suspdash.ui.static", str(Path(root) / PRECOMPRESSED)],
+                   cwd=root, check=True, capture_output=True, timeout=600)
 
 
 def free_port() -> int:
@@ -187,7 +198,8 @@ class Gunicorn(Managed):
         self.env = {k: v for k, v in os.environ.items()
                     if not k.startswith(UNINHERITED_PREFIX) and k not in UNINHERITED}
         self.env.update(DOCKER_ENV, SUSPDASH_BIND_HOST="127.0.0.1",
-                        SUSPDASH_PORT=str(self.port))
+                        SUSPDASH_PORT=str(self.port),
+                        SUSPDASH_PRECOMPRESSED_DIR=str(self.root / PRECOMPRESSED))
         if workers is not None:
             self.env["SUSPDASH_WORKERS"] = str(workers)
         if threads is not None:

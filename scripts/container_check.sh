@@ -272,7 +272,7 @@ if content=$(podman_q run --rm --network none --user 0 --entrypoint python3 "$IM
 import os, shutil, sys
 bad = []
 app = sorted(os.listdir("/app"))
-if app != ["app.py", "assets", "gunicorn.conf.py", "requirements.txt", "suspdash"]:
+if app != [".precompressed", "app.py", "assets", "gunicorn.conf.py", "requirements.txt", "suspdash"]:
     bad.append(f"/app holds {app}")
 for d, dirs, files in os.walk("/app"):
     bad += [os.path.join(d, x) for x in dirs if x in ("tests", "testing", ".git", ".venv", "__pycache__")]

@@ -37,10 +37,14 @@ def test_the_server_environment_is_the_dockerfiles_env():
         env.update(word.split("=", 1) for word in shlex.split(line))
     for name, value in server.DOCKER_ENV.items():
         assert env[name] == value, name
+    # the image's /app is the checkout served
+    assert env["SUSPDASH_PRECOMPRESSED_DIR"] == "/app/" + server.PRECOMPRESSED
+    assert server.Gunicorn().env["SUSPDASH_PRECOMPRESSED_DIR"] == \
+        str(server.ROOT / server.PRECOMPRESSED)
     # what the harness does not take over: the image's own paths, pip, the address
     left = set(env) - set(server.DOCKER_ENV)
     assert left == {"PATH", "PIP_NO_CACHE_DIR", "PIP_DISABLE_PIP_VERSION_CHECK",
-                    "SUSPDASH_BIND_HOST", "SUSPDASH_PORT"}, left
+                    "SUSPDASH_BIND_HOST", "SUSPDASH_PORT", "SUSPDASH_PRECOMPRESSED_DIR"}, left
 
 
 def test_the_server_environment_is_clean(monkeypatch):

@@ -12,7 +12,7 @@ import pytest
 
 from app import create_app
 from harness.dash_client import decode
-from suspdash.ui import plotlyjs
+from suspdash.ui import plotlyjs, static
 from suspdash.ui.serving import Settings
 
 ASSETS = plotlyjs.ASSETS
@@ -93,3 +93,78 @@ def test_the_versioned_favicon_is_cached_for_good(client):
     assert response.headers["Cache-Control"] == "public, max-age=31536000, immutable"
     unversioned, _ = get(client, "/_favicon.ico")
     assert "immutable" not in unversioned.headers.get("Cache-Control", "")
+
+
+# ----------------------------------------- the page's scripts at Brotli 11, made ahead of serving
+
+@pytest.fixture(scope="module")
+def precompressed(tmp_path_factory):
+    """An app told of a folder of copies, and the page's files (one of each kind) copied
+    into it by :func:`suspdash.ui.static.build` through that app."""
+    folder = tmp_path_factory.mktemp("precompressed")
+    client = create_app(Settings(precompressed_dir=str(folder))).server.test_client()
+    files = static.page_files(client)
+    chosen = [next(u for u in files if plotlyjs.BUNDLE_PATH in u),          # an asset
+              next(u for u in files if "/dash_renderer." in u),              # Dash's
+              next(u for u in files if u.endswith("/async-graph.js")),       # dcc's chunk
+              next(u for u in files if "/style.css" in u)]
+    assert static.build(client, folder, chosen) == dict.fromkeys(chosen, True)
+    assert static.build(client, folder, chosen) == dict.fromkeys(chosen, False)  # kept
+    return client, chosen, folder
+
+
+def test_the_page_files_are_its_scripts_style_and_dccs_chunks(client):
+    files = static.page_files(client)
+    page = client.get("/").get_data(as_text=True)
+    assert all(u in page for u in files if "/async-" not in u)
+    assert any(plotlyjs.BUNDLE_PATH in u for u in files)
+    assert any(u.endswith("/async-slider.js") for u in files)
+
+
+def test_a_copied_file_goes_at_brotli_11_and_decodes_to_the_file(precompressed):
+    client, chosen, _ = precompressed
+    for url in chosen:
+        _, plain = get(client, url, **{"Accept-Encoding": "identity"})
+        _, usual = get(create_app(Settings()).server.test_client(), url,
+                       **{"Accept-Encoding": "br"})
+        served, body = get(client, url, **{"Accept-Encoding": CHROMIUM})
+        assert served.status_code == 200 and served.headers["Content-Encoding"] == "br", url
+        assert "accept-encoding" in served.headers["Vary"].lower(), url
+        assert brotli.decompress(body) == plain, url
+        assert len(body) < len(usual), (url, len(body), len(usual))   # smaller than usual
+
+
+def test_without_brotli_a_copied_file_goes_as_the_browser_asks(precompressed):
+    client, chosen, _ = precompressed
+    _, plain = get(client, chosen[0], **{"Accept-Encoding": "identity"})
+    for accept, expected in (("gzip", "gzip"), ("br;q=0, gzip", "gzip"), ("identity", None)):
+        served, body = get(client, chosen[0], **{"Accept-Encoding": accept})
+        assert served.headers.get("Content-Encoding") == expected, accept
+        assert decode(body, expected) == plain, accept
+
+
+def test_a_copy_is_revalidated_by_its_own_etag(precompressed):
+    client, chosen, _ = precompressed
+    first, _ = get(client, chosen[0], **{"Accept-Encoding": "br"})
+    etag = first.headers["ETag"]
+    assert etag.endswith(':br"'), etag
+    again, body = get(client, chosen[0], **{"Accept-Encoding": "br", "If-None-Match": etag})
+    assert again.status_code == 304 and body == b""
+
+
+def test_a_file_without_its_copy_goes_compressed_as_before(precompressed):
+    """A file that changed has another hash, so no copy: flask-compress answers it."""
+    client, chosen, folder = precompressed
+    style = next(u for u in static.page_files(client) if "classroom.css" in u)
+    assert style not in chosen
+    served, body = get(client, style, **{"Accept-Encoding": CHROMIUM})
+    assert served.headers["Content-Encoding"] == "zstd"
+    plain = decode(body, "zstd")
+    assert not (folder / static.Precompressed.name(plain)).exists()
+
+
+@pytest.mark.parametrize(("header", "takes"), [
+    ("br", True), ("gzip, deflate, br, zstd", True), ("BR;q=0.5", True), ("br;q=0", False),
+    ("gzip", False), ("", False), ("brotli", False), ("br;q=x", False)])
+def test_accepts_brotli(header, takes):
+    assert static.accepts_brotli(header) is takes

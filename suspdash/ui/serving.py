@@ -68,6 +68,8 @@ class Settings:
     #: where the class rooms live: Redis at this URL, else a SQLite file in data_dir
     redis_url: str = field(default="", repr=False)
     data_dir: str = ""
+    #: where the page's scripts at Brotli 11 are (suspdash/ui/static.py); "": none
+    precompressed_dir: str = ""
     #: how many proxies in front (nginx, an Ingress) add the client's address to
     #: X-Forwarded-For; 0: the peer's address is the client's (a header could be forged)
     proxies: int = 0
@@ -98,12 +100,14 @@ class Settings:
             raise SettingsError("SUSPDASH_REDIS_URL must be a redis://, rediss:// or unix:// "
                                 f"URL, got {redis_url[:40]!r}")
         data_dir = env.get("SUSPDASH_DATA_DIR", "").strip()    # "": the temporary directory
+        precompressed_dir = env.get("SUSPDASH_PRECOMPRESSED_DIR", "").strip()
         proxies = env.get("SUSPDASH_PROXIES", "0").strip() or "0"
         if not (proxies.isascii() and proxies.isdigit() and int(proxies) <= MAX_PROXIES):
             raise SettingsError(f"SUSPDASH_PROXIES must be a whole number of proxies from 0 "
                                 f"to {MAX_PROXIES}, got {proxies[:20]!r}")
         return cls(url_prefix=prefix, users=users, secret_key=secret, redis_url=redis_url,
-                   data_dir=data_dir, proxies=int(proxies))
+                   data_dir=data_dir, precompressed_dir=precompressed_dir,
+                   proxies=int(proxies))
 
 
 def _parse_users(text: str, source: str) -> dict:
