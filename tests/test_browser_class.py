@@ -332,7 +332,7 @@ def callback_bodies(pg) -> list[str]:
 
 def test_behind_nginx_the_followers_of_one_state_are_answered_once(browser):
     """Through the shipped nginx to two replicas sharing one Redis: the students' pages
-    send the same callbacks for the teacher's step, and nginx gives the one that asks
+    send the same callbacks for the teacher's state, and nginx gives the one that asks
     second the answer it gave the first (its access log says HIT); both draw the
     teacher's state right."""
     with RedisServer() as redis, Replicas(2, redis_url=redis.url) as replicas, \
@@ -351,11 +351,18 @@ def test_behind_nginx_the_followers_of_one_state_are_answered_once(browser):
         for pg in (ana, ben):   # the live callback, then the b/a family of the new state
             wait_for_family(pg, calls[pg])
             check_all(pg, url_params(query))
-        assert len(sent[ana]) >= 2 and sorted(sent[ana]) == sorted(sent[ben]), sent
+        # for the teacher's state, the same bytes from both pages: the live callback and
+        # the b/a family (a page whose poll also caught a state the teacher passed
+        # through sent that one's callbacks too)
+        for asks in ('"output":"family-store.data"', '"output":"..graph-locus.figure'):
+            last = [[b for b in sent[pg] if b.startswith("{" + asks)][-1:] for pg in (ana, ben)]
+            assert last[0] and last[0] == last[1], (asks, sent)
+        common = set(sent[ana]) & set(sent[ben])
         shared = [x.cache for x in access_log(replicas.nginx.access_log_text())[before:]
                   if x.method == "POST" and "/_dash-update-component" in x.path]
-        # the teacher's own step and each of ana's asks reached a replica; ben's did not
-        assert shared.count("HIT") >= len(sent[ben]), shared
+        # each request both pages sent reached a replica once: the one asking second got
+        # nginx's answer to the first
+        assert len(common) >= 2 and shared.count("HIT") >= len(common), (shared, sent)
         for pg in (teacher, ana, ben):
             assert_console_clean(pg)
         no_server_errors(teacher, ana, ben)
