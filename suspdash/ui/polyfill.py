@@ -13,9 +13,10 @@ in the polyfill's place, before React and Dash's renderer.
 
 Saves, per page load in headless Chromium on a 2-core machine (a CPU profile of the
 page's main thread, warm HTTP cache): the polyfill's 260 ms of script of 2.2 s, and
-37 kB of the first load on the wire. tests/test_shims.py pins the Dash version and
-fails when Dash's scripts no longer start with this polyfill or its code no longer
-calls ``regeneratorRuntime`` (then remove this module).
+28 kB of the first load on the wire (its 37 kB less the runtime's 8 kB).
+tests/test_shims.py pins the Dash version and fails when Dash's scripts no longer start
+with this polyfill or its code no longer calls ``regeneratorRuntime`` (then remove this
+module).
 """
 
 from __future__ import annotations
