@@ -121,13 +121,13 @@ def test_the_page_files_are_its_scripts_style_and_dccs_chunks(client):
     assert any(u.endswith("/async-slider.js") for u in files)
 
 
-def test_a_copied_file_goes_at_brotli_11_and_decodes_to_the_file(precompressed):
-    client, chosen, _ = precompressed
+def test_a_copied_file_goes_at_brotli_11_and_decodes_to_the_file(precompressed, client):
+    """``client``: the app told of no copies, as flask-compress answers."""
+    copied, chosen, _ = precompressed
     for url in chosen:
-        _, plain = get(client, url, **{"Accept-Encoding": "identity"})
-        _, usual = get(create_app(Settings()).server.test_client(), url,
-                       **{"Accept-Encoding": "br"})
-        served, body = get(client, url, **{"Accept-Encoding": CHROMIUM})
+        _, plain = get(copied, url, **{"Accept-Encoding": "identity"})
+        _, usual = get(client, url, **{"Accept-Encoding": "br"})
+        served, body = get(copied, url, **{"Accept-Encoding": CHROMIUM})
         assert served.status_code == 200 and served.headers["Content-Encoding"] == "br", url
         assert "accept-encoding" in served.headers["Vary"].lower(), url
         assert brotli.decompress(body) == plain, url

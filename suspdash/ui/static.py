@@ -90,10 +90,15 @@ def accepts_brotli(accept_encoding: str) -> bool:
     return False
 
 
-def _is_static(url_prefix: str) -> bool:
+def _is_asset() -> bool:
+    """Whether the request is for a file Flask serves (/assets/)."""
     endpoint = request.endpoint or ""
-    return (endpoint == "static" or endpoint.endswith(".static")
-            or request.path.startswith(url_prefix + _COMPONENT_SUITES))
+    return endpoint == "static" or endpoint.endswith(".static")
+
+
+def _is_static(url_prefix: str) -> bool:
+    """An asset, or a file of Dash's own packages."""
+    return _is_asset() or request.path.startswith(url_prefix + _COMPONENT_SUITES)
 
 
 def compress_assets(server: Flask, url_prefix: str = "/",
@@ -127,9 +132,7 @@ def compress_assets(server: Flask, url_prefix: str = "/",
 
     @server.after_request
     def _buffer_static_file(response: Response) -> Response:
-        endpoint = request.endpoint or ""
-        if response.status_code == 200 and response.is_streamed and (
-                endpoint == "static" or endpoint.endswith(".static")):
+        if response.status_code == 200 and response.is_streamed and _is_asset():
             response.direct_passthrough = False
             response.make_sequence()
         return response
