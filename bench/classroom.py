@@ -12,15 +12,17 @@ family once the state has stayed 0.4 s) and writes the room, as in class.
 1. **One user's step.** Before the class starts, the teacher steps alone ``--solo``
    times (10): the servers' CPU per step is what one user's ζ step costs.
 2. **The class.** The teacher starts a class; ``--pages`` (1) real follower pages join
-   by its link; ``--followers`` (200) in all follow, the rest simulated, each a thread
-   on one keep-alive connection to nginx: it polls the room as assets/classroom.js does
-   (every 0.4 s; its read names the server's quarter second; every 25th poll tells who
-   follows), and when a poll brings a new version it sends what the real follower pages
-   sent to draw that version (the same bodies, with Chromium's headers): the live
+   by its link; ``--followers`` (200) in all follow, the rest simulated, each two
+   threads on a keep-alive connection to nginx each, as a browser polls and draws on
+   connections of their own: one polls the room as assets/classroom.js does (every
+   0.4 s; its read names the server's tenth of a second; every 25th poll tells who
+   follows); when a poll brings a new version, the other sends what the real follower
+   pages sent to draw that version (the same bodies, with Chromium's headers): the live
    callback, then, 0.4 s later unless a newer version came, the b/a family. The teacher
    steps for ``--duration`` seconds (30).
 
-Measured: teacher's write sent → each follower has the new state (median/p95/max);
+Measured: teacher's write sent → a follower's poll brings the new state, and → the
+answer that draws its plots has come (median/p95/max; the target is on the plots);
 errors (a poll or a drawing request not answered 200, a write that failed); the servers'
 CPU per teacher step for everything the class adds (the run's CPU less the teacher's own
 steps, from 1), and its ratio to one user's step; how many of the class's requests nginx
@@ -28,7 +30,7 @@ answered itself (a shared answer, HIT in its log); nginx's own CPU. With ``--kil
 replica 0 gets SIGKILL at ``--kill-at`` (10 s) and the longest time any simulated follower
 then went without a fresh state (target ≤ 5 s).
 
-Targets (PASS/MISS; a MISS exits 1): p95 ≤ 1 s, no errors, the class's CPU per teacher
+Targets (PASS/MISS; a MISS exits 1): p95 (plots) ≤ 1 s, no errors, the class's CPU per teacher
 step ≤ 10 × one user's step; with --kill every follower back within 5 s.
 
 Run (take the lock the other benchmarks take)::
@@ -59,7 +61,7 @@ from suspdash.ui import ids
 
 POLL_S = 0.4            # assets/classroom.js: POLL_MS
 REPORT_EVERY = 25       # assets/classroom.js: REPORT_EVERY
-SHARE_S = 0.25          # assets/classroom.js: SHARE_MS
+SHARE_S = 0.1            # assets/classroom.js: SHARE_MS
 ASK_AFTER_S = 0.4       # assets/family.js: ASK_AFTER_MS
 TARGET_P95_S = 1.0
 TARGET_BACK_S = 5.0
@@ -118,7 +120,8 @@ def request(conn, method: str, path: str, body=None, headers=None):
 
 
 class Follower(threading.Thread):
-    """One student's page: polls the room and draws each new version it sees."""
+    """One student's page: polls the room, and (as the page's drawing goes on its own
+    connection, beside the polls) a :class:`Drawer` draws each new version it sees."""
 
     def __init__(self, port: int, code: str, drawings: Drawings, stop: threading.Event):
         super().__init__(daemon=True)
@@ -129,7 +132,11 @@ class Follower(threading.Thread):
         self.seen: dict[int, float] = {}    # version → when a poll first brought it
         self.fresh: list[float] = []        # when each poll answered 200
         self.errors: list[tuple[float, str, int]] = []
-        self.drawn = 0
+        self.drawer = Drawer(self)
+
+    @property
+    def drawn(self) -> int:
+        return self.drawer.sent
 
     def poll_path(self, n: int) -> str:
         if n % REPORT_EVERY == 0 or not self.ticket:
@@ -141,57 +148,84 @@ class Follower(threading.Thread):
         return path
 
     def run(self) -> None:
+        self.drawer.start()
         conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=10)
         time.sleep(random.random() * POLL_S)     # the pages opened at different moments
-        n, next_poll, latest = 0, 0.0, 0
-        live_due: int | None = None              # a version to draw, its live callback
-        family_due: tuple[int, float] | None = None
+        n = 0
         while not self.stop.is_set():
-            now = time.time()
-            if now >= next_poll:
-                status, raw = request(conn, "GET", self.poll_path(n))
-                n += 1
-                got = time.time()
-                next_poll = got + POLL_S
-                room = json.loads(raw) if status == 200 and raw else None
-                if room and "v" in room:
-                    self.fresh.append(got)
-                    self.ticket = room.get("ticket", self.ticket)
-                    if "now" in room:
-                        skew = room["now"] / 1000 - got
-                        self.skew = skew if self.skew is None else max(self.skew, skew)
-                    self.seen.setdefault(room["v"], got)
-                    if room["v"] > latest:
-                        latest = live_due = room["v"]
-                        family_due = None
-                else:
-                    self.errors.append((got, "poll", status))
-            if live_due is not None:
-                body = self.drawings.get("live", live_due)
-                if body is not None:
-                    self.draw(conn, body)
-                    family_due, live_due = (latest, time.time() + ASK_AFTER_S), None
-            if family_due is not None and time.time() >= family_due[1] and \
-                    family_due[0] == latest:
-                body = self.drawings.get("family", family_due[0])
-                if body is not None:
-                    self.draw(conn, body)
-                    family_due = None
-            # asleep until the next poll, or the next look for what to draw
-            wake = next_poll
-            if live_due is not None:
-                wake = min(wake, time.time() + 0.05)
-            elif family_due is not None:
-                wake = min(wake, max(family_due[1], time.time() + 0.05)
-                           if self.drawings.get("family", family_due[0]) is None
-                           else family_due[1])
-            self.stop.wait(max(0.0, wake - time.time()))
+            status, raw = request(conn, "GET", self.poll_path(n))
+            n += 1
+            got = time.time()
+            room = json.loads(raw) if status == 200 and raw else None
+            if room and "v" in room:
+                self.fresh.append(got)
+                self.ticket = room.get("ticket", self.ticket)
+                if "now" in room:
+                    skew = room["now"] / 1000 - got
+                    self.skew = skew if self.skew is None else max(self.skew, skew)
+                self.seen.setdefault(room["v"], got)
+                self.drawer.show(room["v"])
+            else:
+                self.errors.append((got, "poll", status))
+            self.stop.wait(max(0.0, got + POLL_S - time.time()))
+        self.drawer.join(timeout=15)
 
-    def draw(self, conn, body: str) -> None:
-        status, _ = request(conn, "POST", CALLBACK, body, self.drawings.headers)
-        self.drawn += 1
+
+class Drawer(threading.Thread):
+    """What a follower's page sends to draw the newest version its polls brought: the
+    live callback, then, :data:`ASK_AFTER_S` later unless a newer version came, the b/a
+    family (the bodies the real follower pages sent). ``drawn``: version → when its
+    plots' answer came."""
+
+    def __init__(self, follower: Follower) -> None:
+        super().__init__(daemon=True)
+        self.f = follower
+        self.cond = threading.Condition()
+        self.latest = 0
+        self.drawn: dict[int, float] = {}
+        self.sent = 0
+
+    def show(self, v: int) -> None:
+        with self.cond:
+            if v > self.latest:
+                self.latest = v
+                self.cond.notify()
+
+    def run(self) -> None:
+        f = self.f
+        conn = http.client.HTTPConnection("127.0.0.1", f.port, timeout=10)
+        done = 0
+        while not f.stop.is_set():
+            with self.cond:
+                self.cond.wait_for(lambda d=done: self.latest > d or f.stop.is_set(), 0.5)
+                v = self.latest
+            if v <= done:
+                continue
+            body = f.drawings.get("live", v)
+            # the real page not there yet (it skips a version a newer one overtook)
+            while body is None and self.latest == v and not f.stop.wait(0.05):
+                body = f.drawings.get("live", v)
+            if body is None:
+                continue
+            if self.draw(conn, body):
+                self.drawn.setdefault(v, time.time())
+            done = v
+            with self.cond:        # the family once the state has stayed ASK_AFTER_S
+                if self.cond.wait_for(lambda v=v: self.latest != v or f.stop.is_set(),
+                                      ASK_AFTER_S):
+                    continue
+            body = f.drawings.get("family", v)
+            while body is None and not f.stop.wait(0.05) and self.latest == v:
+                body = f.drawings.get("family", v)
+            if body is not None and self.latest == v:
+                self.draw(conn, body)
+
+    def draw(self, conn, body: str) -> bool:
+        status, _ = request(conn, "POST", CALLBACK, body, self.f.drawings.headers)
+        self.sent += 1
         if status != 200:
-            self.errors.append((time.time(), "draw", status))
+            self.f.errors.append((time.time(), "draw", status))
+        return status == 200
 
 
 def quantile(values: list[float], q: float) -> float:
@@ -312,17 +346,20 @@ def run(followers: int, pages: int, duration: float, rate: float, solo: int,
 
     written = {v: t for v, t in teacher.writes.items() if v > first_v}
     steps = len(written)
-    latencies, missed = [], 0
+    latencies, plotted, missed = [], [], 0
     for f in crowd:
-        ordered = sorted(f.seen.items())
+        seen, drawn = sorted(f.seen.items()), sorted(f.drawer.drawn.items())
         for v, t in written.items():
-            later = [seen for w, seen in ordered if w >= v]
+            later = [at for w, at in seen if w >= v]
             if later:
                 latencies.append(min(later) - t)
             else:
                 missed += 1
+            # its plots show it, or a later state that replaced it
+            later = [at for w, at in drawn if w >= v]
+            plotted.append(min(later) - t if later else float("inf"))
     errors = sum(len(f.errors) for f in crowd) + teacher.write_errors
-    p95 = quantile(latencies, 0.95)
+    p95 = quantile(plotted, 0.95)
     class_cpu = (cpu3 - cpu2) / max(steps, 1) - one_step   # the teacher's own step less
     ratio = class_cpu / one_step if one_step > 0 else float("inf")
     hits = sum(x.cache == "HIT" for x in lines)
@@ -336,8 +373,12 @@ def run(followers: int, pages: int, duration: float, rate: float, solo: int,
           f"of the servers' CPU")
     print(f"teacher steps written: {steps}, follower-steps reached: {len(latencies)}, "
           f"never reached: {missed}; drawing requests sent: {drawn}")
-    print(f"teacher step -> follower has it: median {quantile(latencies, 0.5):.3f} s, "
-          f"p95 {p95:.3f} s, max {max(latencies, default=float('nan')):.3f} s")
+    print(f"teacher step -> a follower's poll brings it: median "
+          f"{quantile(latencies, 0.5):.3f} s, p95 {quantile(latencies, 0.95):.3f} s, "
+          f"max {max(latencies, default=float('nan')):.3f} s")
+    print(f"teacher step -> the follower's plots show it: median "
+          f"{quantile(plotted, 0.5):.3f} s, p95 {p95:.3f} s, "
+          f"max {max(plotted, default=float('nan')):.3f} s")
     kinds: dict[str, int] = {}
     for f in crowd:
         for _, kind, status in f.errors:
@@ -350,7 +391,7 @@ def run(followers: int, pages: int, duration: float, rate: float, solo: int,
     print(f"servers' CPU per teacher step for the class (its polls and drawing): "
           f"{class_cpu * 1000:.1f} ms = {ratio:.1f} × one user's step")
     ok = p95 <= TARGET_P95_S and errors == 0 and missed == 0 and ratio <= TARGET_RATIO
-    print(f"{verdict(p95 <= TARGET_P95_S)} p95 <= {TARGET_P95_S:g} s")
+    print(f"{verdict(p95 <= TARGET_P95_S)} p95 (plots) <= {TARGET_P95_S:g} s")
     print(f"{verdict(errors == 0)} no errors")
     print(f"{verdict(ratio <= TARGET_RATIO)} the class costs <= {TARGET_RATIO:g} × one "
           f"user's step")
