@@ -10,10 +10,10 @@
   // who follows is told every REPORT_EVERY polls (10 s; the count holds for 25 s) and at
   // once when it changes; the other polls only read
   var REPORT_EVERY = 25;      // polls [1]
-  // A follower's read names the server's quarter second (SHARE_MS) it is made in: the
-  // reads of one class in one quarter second are one URL, which nginx answers once for
-  // all (the reply may be as old as that quarter second).
-  var SHARE_MS = 250;
+  // A follower's read names the server's tenth of a second (SHARE_MS) it is made in: the
+  // reads of one class in one tenth are one URL, which nginx answers once for all (the
+  // reply may be as old as that tenth; a class of 200 makes 50 reads in one).
+  var SHARE_MS = 100;
   var KEY = "suspdash-class"; // sessionStorage: the teacher's {code, secret}
   var opened = new URLSearchParams(window.location.search).get("class");
   var me = {

@@ -244,7 +244,7 @@ def test_bad_requests_get_4xx_never_5xx(client):
 
 def test_a_followers_read_is_the_same_for_the_class_and_marked_as_shared(client):
     """A joined follower's plain read holds nothing of that follower: it says when it was
-    made (the page names the quarter second of its next read by it) and that a proxy may
+    made (the page names the tenth of a second of its next read by it) and that a proxy may
     give it to the others; what differs per page (the count a reporting poll gets, the
     teacher's read, an error) is never marked."""
     room = start(client)

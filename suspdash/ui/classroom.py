@@ -188,7 +188,7 @@ def _routes(app, store, prefix: str) -> None:
         headers = {"Cache-Control": "no-store"}     # browsers: always ask
         if shared_read(status, body):
             # the shipped nginx gives it to every identical read for up to a second
-            # (nginx's header, not passed on; the page's URL names a quarter second)
+            # (nginx's header, not passed on; the page's URL names a tenth of a second)
             headers["X-Accel-Expires"] = str(SHARED_READ_S)
         return Response(json.dumps(body), status=status, mimetype="application/json",
                         headers=headers)
