@@ -13,8 +13,9 @@ from suspdash.ui import classroom, plotlyjs, polyfill, readouts
 from suspdash.ui.callbacks import register
 from suspdash.ui.i18n import lang_or_default, tr
 from suspdash.ui.layout import build_layout
+from suspdash.ui.replies import share_replies
 from suspdash.ui.rooms import open_store
-from suspdash.ui.serving import Settings, harden
+from suspdash.ui.serving import MAX_BODY_BYTES, Settings, harden
 from suspdash.ui.static import compress_assets
 
 
@@ -58,8 +59,8 @@ class SuspdashApp(Dash):
 
 
 def create_app(settings: Settings | None = None) -> Dash:
-    """A fresh app: layout, the callbacks, security headers, the request guard and
-    optional auth.
+    """A fresh app: layout, the callbacks, security headers, the request guard,
+    optional auth and the shared replies (:mod:`suspdash.ui.replies`).
 
     ``settings`` default to the environment (see README "Deploy"); assets/ is
     found next to this file.
@@ -85,6 +86,8 @@ def create_app(settings: Settings | None = None) -> Dash:
     classroom.register(app, open_store(settings.redis_url, settings.data_dir),
                        settings.url_prefix)
     harden(app, settings)
+    # the followers of one state share its reply (where no proxy's cache does)
+    share_replies(app.server, settings.url_prefix + "_dash-update-component", MAX_BODY_BYTES)
     return app
 
 
