@@ -24,7 +24,12 @@ class SuspdashApp(Dash):
     and the title are right from the first paint (assets/suspdash.js keeps them so after a
     switch on the page), with its readout tables drawn in the browser from their store
     (:func:`suspdash.ui.readouts.register`), and without Dash's polyfill
-    (:mod:`suspdash.ui.polyfill`)."""
+    (:mod:`suspdash.ui.polyfill`).
+
+    The page's first paint is its header (the title and the introduction, in the link's
+    language) and a line saying the plots load: a phone reads them while the scripts
+    load and run. assets/style.css hides it the moment Dash has drawn the page, whose
+    header then stands where it stood."""
 
     #: The page, from the parts Dash hands :meth:`interpolate_index` (Dash's own index
     #: with ``lang``).
@@ -37,6 +42,7 @@ class SuspdashApp(Dash):
         {css}
     </head>
     <body>
+        {skeleton}
         {app_entry}
         <footer>
             {config}
@@ -54,8 +60,19 @@ class SuspdashApp(Dash):
         lang = lang_or_default(flask.request.args.get("lang"))
         scripts = polyfill.page_scripts(kwargs["scripts"], self.config.requests_pathname_prefix)
         parts = dict(kwargs, scripts=scripts, lang=lang,
-                     title=html.escape(tr(lang, "page_title")))
+                     title=html.escape(tr(lang, "page_title")),
+                     skeleton=self.skeleton(lang, flask.request.args.get("present") == "1"))
         return self.PAGE.format(**parts)
+
+    @staticmethod
+    def skeleton(lang: str, present: bool) -> str:
+        """The header the page paints first (presentation mode shows no introduction)."""
+        intro = "" if present else f"<p>{html.escape(tr(lang, 'intro'))}</p>"
+        return (f'<div class="page skeleton{" present" if present else ""}">'
+                f'<header class="header"><div class="header-text">'
+                f'<h1>{html.escape(tr(lang, "title"))}</h1>{intro}</div></header>'
+                f'<p class="skeleton-status" role="status">{html.escape(tr(lang, "loading"))}'
+                f'</p></div>')
 
 
 def create_app(settings: Settings | None = None) -> Dash:

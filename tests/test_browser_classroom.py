@@ -84,8 +84,9 @@ def choose_language(pg, lang: str) -> None:
 
 
 def wait_for_heading(pg, part: str) -> None:
-    pg.wait_for_function("(p) => { const h = document.querySelector('h1');"
-                         " return !!h && h.innerText.includes(p); }", arg=part)
+    """Until the page's heading on the screen reads ``part``."""
+    pg.wait_for_function("(p) => Array.from(document.querySelectorAll('h1')).some("
+                         "(h) => h.checkVisibility() && h.innerText.includes(p))", arg=part)
 
 
 def show_tab(pg, view: str, label: str) -> None:

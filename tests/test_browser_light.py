@@ -2,6 +2,9 @@
 
 - Only the vendored partial plotly.js bundle (and its Japanese locale) is fetched (never
   Dash's plotly.min.js), and it draws the live plots, the paper figures and the Design tab.
+- The first paint, before any script has run, is the page's header in the link's
+  language (the title, the introduction but in presentation mode, a line saying the plots
+  load), and it gives way to the page Dash draws: one header on the screen, then as before.
 - No layout shift while loading (Cumulative Layout Shift, the ``layout-shift`` entries of
   a PerformanceObserver, buffered, summed as Chromium scores them): ≤ 0.1 at a desk's
   1280×720 and a phone's 390×844, with the plots' and sliders' code held back until the
@@ -18,6 +21,7 @@ import time
 import pytest
 
 from suspdash.ui import ids, plotlyjs
+from suspdash.ui.i18n import tr
 from tests.browser import (
     GRAPHS,
     TIMEOUT_MS,
@@ -97,6 +101,31 @@ def test_the_page_loads_only_the_partial_bundle_and_it_draws(browser, live_serve
         assert len(plotly) == len(vendored) and all(
             path in url for path, url in zip(vendored, plotly, strict=True)), plotly
         assert not any("plotly.min.js" in u for u in urls)
+        assert_console_clean(page)
+
+
+@pytest.mark.parametrize(("lang", "present"), [("en", False), ("ja", True)])
+def test_the_first_paint_is_the_header_in_the_links_language(browser, live_server, lang,
+                                                              present):
+    with fresh_page(browser, {"width": 390, "height": 844}) as page:
+        held, released = [], []
+        # no script runs until released
+        page.route("**/*.js", lambda r: r.continue_() if released else held.append(r))
+        page.goto(f"{live_server}/?lang={lang}" + ("&present=1" if present else ""),
+                  wait_until="commit")     # the scripts held: "load" never comes
+        page.get_by_role("status").wait_for()
+        shown = page.locator("h1:visible, p:visible")
+        expected = [tr(lang, "title"), *([] if present else [tr(lang, "intro")]),
+                    tr(lang, "loading")]
+        assert shown.all_inner_texts() == expected
+        assert page.get_by_role("status").inner_text() == tr(lang, "loading")
+        released.append(True)
+        for route in held:
+            route.continue_()
+        wait_for_first_render(page)
+        # Dash's page in place of the first paint: one title, and no loading line
+        assert page.locator("h1:visible").all_inner_texts() == [tr(lang, "title")]
+        assert page.get_by_text(tr(lang, "loading")).is_hidden()
         assert_console_clean(page)
 
 

@@ -39,6 +39,8 @@ _LIVE: dict[str, tuple[str, str]] = {
               "正弦半波の車軸力を受ける 1 自由度ばね上質量と、J = ∫(yᵀWy + uᵀRu)dt "
               "(R = a, W = b·I) を最小にする最適レギュレータ。スライダを動かすと全ての"
               "グラフが追従します。"),
+    # the page's header in its first paint, while the scripts load (app.py)
+    "loading": ("Loading the plots…", "グラフを読み込んでいます…"),
     "footer": ("Equations (2·1)–(4·4) as derived, with the paper's misprints corrected: each "
                "next to its equation on the Equations tab, and all in the errata below.",
                "式 (2·1)–(4·4) は導出どおりに計算し、論文の誤植は訂正しています。"
