@@ -104,7 +104,8 @@ def precompressed(tmp_path_factory):
     folder = tmp_path_factory.mktemp("precompressed")
     client = create_app(Settings(precompressed_dir=str(folder))).server.test_client()
     files = static.page_files(client)
-    chosen = [next(u for u in files if plotlyjs.BUNDLE_PATH in u),          # an asset
+    # an asset (a vendored one: plotly.js's bundle takes seconds at quality 11)
+    chosen = [next(u for u in files if "/vendor/regenerator-runtime.js" in u),
               next(u for u in files if "/dash_renderer." in u),              # Dash's
               next(u for u in files if u.endswith("/async-graph.js")),       # dcc's chunk
               next(u for u in files if "/style.css" in u)]
