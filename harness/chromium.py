@@ -57,9 +57,17 @@ def version() -> str:
     return out.strip() or "unknown"
 
 
+#: The test suite's pages of one origin share one renderer process (Chromium's own
+#: process model switch): a page opened beside a live one of its site starts in that
+#: process, whose scripts are compiled already, instead of a new one (half a page load's
+#: time here). What a page runs and draws is the same.
+SHARED_PROCESS = ("--process-per-site",)
+
+
 @contextlib.contextmanager
-def launch(**options):
-    """A headless Chromium (Playwright's ``Browser``), closed with the ``with`` block.
+def launch(extra_args: tuple = (), **options):
+    """A headless Chromium (Playwright's ``Browser``) with :data:`ARGS` and ``extra_args``,
+    closed with the ``with`` block.
 
     Raises :class:`ChromiumMissing` without it."""
     why = missing()
@@ -68,8 +76,8 @@ def launch(**options):
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=CHROMIUM, args=list(ARGS), headless=True,
-                                     **options)
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=[*ARGS, *extra_args],
+                                     headless=True, **options)
         try:
             yield browser
         finally:

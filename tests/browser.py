@@ -46,7 +46,7 @@ def browser():
     why = chromium.missing()
     if why:
         pytest.fail(f"browser tests need Debian's Chromium: {why}", pytrace=False)
-    with chromium.launch() as b:
+    with chromium.launch(chromium.SHARED_PROCESS) as b:
         yield b
 
 
@@ -67,8 +67,11 @@ _PENDING_JS = """
 
 
 @pytest.fixture(scope="session")
-def browser_context(browser):
-    """One context for the session: its HTTP cache spares each page Plotly's 4.8 MB.
+def browser_context(browser, live_server):
+    """One context for the session: its HTTP cache spares each page Plotly's 4.8 MB, and
+    a page of the server's origin kept open (its health check) keeps the origin's
+    renderer process alive, so each test's page starts in it
+    (:data:`harness.chromium.SHARED_PROCESS`).
 
     Nothing else is shared between pages: the app keeps its state in the URL and in a
     memory dcc.Store, and sets no cookies.
@@ -76,6 +79,8 @@ def browser_context(browser):
     context = browser.new_context(viewport=VIEWPORT)
     context.set_default_timeout(TIMEOUT_MS)
     context.add_init_script(_PENDING_JS)
+    keeper = context.new_page()
+    keeper.goto(f"{live_server}/health")
     try:
         yield context
     finally:
