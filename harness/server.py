@@ -58,7 +58,10 @@ def command(root: Path = ROOT) -> list[str]:
 def precompress(root: Path = ROOT) -> None:
     """The Dockerfile's ``RUN python3 -m suspdash.ui.static``, in the checkout ``root``:
     the page's scripts at Brotli 11 where :class:`Gunicorn` tells the app they are (a file
-    compressed before is kept: its name is its content's hash)."""
+    compressed before is kept: its name is its content's hash). A revision without that
+    module (its image had no such step) is served as it was."""
+    if not (Path(root) / "suspdash" / "ui" / "static.py").exists():
+        return
     subprocess.run([sys.executable, "-m", "suspdash.ui.static", str(Path(root) / PRECOMPRESSED)],
                    cwd=root, check=True, capture_output=True, timeout=600)
 

@@ -133,3 +133,11 @@ def test_urls_are_split_as_given():
     assert dash_client._split("http://127.0.0.1:8050") == ("127.0.0.1", 8050, "/")
     assert dash_client._split("http://h:1/a/b?x=%zz&y") == ("h", 1, "/a/b?x=%zz&y")
     assert dash_client.basic_auth("u", "p") == "Basic dTpw"
+
+
+def test_a_revision_without_precompressed_scripts_is_served_as_it_was(tmp_path):
+    """A baseline checkout from before ``suspdash.ui.static``: nothing to precompress,
+    and no error (its image had no such step)."""
+    (tmp_path / "suspdash" / "ui").mkdir(parents=True)
+    server.precompress(tmp_path)
+    assert not (tmp_path / server.PRECOMPRESSED).exists()
