@@ -10,6 +10,7 @@ computed is the behaviour under test); the real app's through its production sta
 from __future__ import annotations
 
 import http.client
+import io
 import json
 import threading
 from urllib.parse import urlsplit
@@ -51,8 +52,6 @@ class Counting:
 
 def call(app, body: bytes = b'{"x": 1}', path: str = PATH, method: str = "POST",
          **headers) -> tuple[str, dict, bytes]:
-    import io
-
     environ = {"REQUEST_METHOD": method, "PATH_INFO": path, "QUERY_STRING": "",
                "CONTENT_LENGTH": str(len(body)), "CONTENT_TYPE": "application/json",
                "wsgi.input": io.BytesIO(body)}
@@ -165,8 +164,7 @@ def test_a_request_whose_computation_fails_lets_the_next_compute():
 
 # --------------------------------------------------------------- the app, in production
 
-def _live_body() -> bytes:
-    client = create_app(Settings()).server.test_client()
+def _live_body(client) -> bytes:
     page = DashPage(client, "?zeta=0.45&m=350&fn=1.2&ba=1e6&fin=2&Z=29.42", initial=False)
     cb = page.callback("graph-locus.figure")
     return json.dumps(page.body(cb, [])).encode()     # the first render
@@ -189,9 +187,10 @@ def test_the_apps_followers_of_one_state_get_one_replys_bytes():
     """Ten pages ask the real app, on a threaded server, for the same state at once:
     one reply's bytes for all, and the same bytes as a fresh app computes (Brotli's:
     gzip's hold the second they were made in)."""
-    body = _live_body()
-    fresh = create_app(Settings()).server.test_client().post(
-        PATH, data=body, content_type="application/json", headers={"Accept-Encoding": "br"})
+    client = create_app(Settings()).server.test_client()
+    body = _live_body(client)
+    fresh = client.post(PATH, data=body, content_type="application/json",
+                        headers={"Accept-Encoding": "br"})
     with serve_in_thread(create_app(Settings()).server) as base:
         got = concurrently(10, lambda i: _post(base, body))
     assert {status for status, _ in got} == {200}
