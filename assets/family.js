@@ -47,6 +47,8 @@
     }
     accel.assign(["data", 1, "y"], a.rows[k]).assign(["data", 1, "name"], family.name);
     set("graph-accel", {figure: accel.build()});
+    // the tables now, not after the plots (the store's callback runs after them)
+    window.dash_clientside.readouts.draw(family.readouts[k], "live", "readout-tables");
     set("readouts", {data: family.readouts[k]});
     var alts = family.alts[k];
     set("graph-locus-box", {"aria-label": alts.locus});

@@ -28,16 +28,23 @@
     t.rows.forEach(function (r) { body.appendChild(row(r)); });
     return node;
   }
+  var shown = new WeakMap();      // container → the data drawn in it (as JSON)
   window.dash_clientside = Object.assign({}, window.dash_clientside, {
     readouts: {
       // the tables' data (readouts.readout_data), the tab shown, the container's id; a
-      // container not in the page yet (the tab just shown) is drawn once it is
+      // container not in the page yet (the tab just shown) is drawn once it is. A b/a
+      // step drawn from the b/a family calls this at once, and its store's callback
+      // then finds the tables drawn already.
       draw: function (data, view, container) {
-        var tries = 0;
+        var tries = 0, json = JSON.stringify(data || []);
         (function fill() {
           var box = document.getElementById(container);
-          if (box) box.replaceChildren.apply(box, (data || []).map(table));
-          else if (view === "live" && ++tries < 30) window.requestAnimationFrame(fill);
+          if (box && shown.get(box) !== json) {
+            box.replaceChildren.apply(box, (data || []).map(table));
+            shown.set(box, json);
+          } else if (!box && view === "live" && ++tries < 30) {
+            window.requestAnimationFrame(fill);
+          }
         })();
       }
     }
