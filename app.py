@@ -5,12 +5,13 @@ from __future__ import annotations
 import html
 import os
 from pathlib import Path
+from urllib.parse import parse_qs, urlsplit
 
 import flask
 from dash import Dash
 
 from suspdash.ui import classroom, plotlyjs, polyfill, readouts
-from suspdash.ui.callbacks import register
+from suspdash.ui.callbacks import localize, register
 from suspdash.ui.i18n import lang_or_default, tr
 from suspdash.ui.layout import build_layout
 from suspdash.ui.replies import share_replies
@@ -75,6 +76,18 @@ class SuspdashApp(Dash):
                 f'</p></div>')
 
 
+def page_layout():
+    """The page in the language and presentation mode of the link that asks for it: Dash's
+    layout request comes from that page, and names it in its Referer (sent to this origin
+    only, Referrer-Policy ``same-origin``). Without one, English."""
+    page = build_layout()
+    referrer = flask.request.referrer if flask.has_request_context() else None
+    query = parse_qs(urlsplit(referrer or "").query)
+    lang = lang_or_default((query.get("lang") or [None])[0])
+    present = (query.get("present") or [None])[0] == "1"
+    return localize(page, lang, present) if lang != "en" or present else page
+
+
 def create_app(settings: Settings | None = None) -> Dash:
     """A fresh app: layout, the callbacks, security headers, the request guard,
     optional auth and the shared replies (:mod:`suspdash.ui.replies`).
@@ -98,7 +111,7 @@ def create_app(settings: Settings | None = None) -> Dash:
     )
     compress_assets(app.server, settings.url_prefix,
                     Path(settings.precompressed_dir) if settings.precompressed_dir else None)
-    app.layout = build_layout
+    app.layout = page_layout
     register(app)
     classroom.register(app, open_store(settings.redis_url, settings.data_dir),
                        settings.url_prefix)

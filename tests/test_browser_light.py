@@ -21,7 +21,7 @@ import time
 import pytest
 
 from suspdash.ui import ids, plotlyjs
-from suspdash.ui.i18n import tr
+from suspdash.ui.i18n import LANG_NAMES, tr
 from tests.browser import (
     GRAPHS,
     TIMEOUT_MS,
@@ -127,6 +127,39 @@ def test_the_first_paint_is_the_header_in_the_links_language(browser, live_serve
         assert page.locator("h1:visible").all_inner_texts() == [tr(lang, "title")]
         assert page.get_by_text(tr(lang, "loading")).is_hidden()
         assert_console_clean(page)
+
+
+# Every different reading of Dash's page, one a frame: its class, title and tab labels.
+_READINGS_JS = """
+(() => {
+  window.__readings = [];
+  const look = () => {
+    const page = document.querySelector('#react-entry-point .page');
+    if (page) {
+      const tabs = [...page.querySelectorAll('[id^="tab-"]')].map((t) => t.textContent);
+      const now = [page.className, page.querySelector('h1').textContent, ...tabs].join(' | ');
+      const seen = window.__readings;
+      if (seen[seen.length - 1] !== now) seen.push(now);
+    }
+    requestAnimationFrame(look);
+  };
+  requestAnimationFrame(look);
+})()
+"""
+
+
+@pytest.mark.parametrize("present", [False, True], ids=["page", "present"])
+def test_a_links_language_and_mode_are_the_pages_from_dashs_first_render(page, live_server,
+                                                                         present):
+    page.add_init_script(_READINGS_JS)
+    page.goto(f"{live_server}/?lang=ja" + ("&present=1" if present else ""))
+    wait_for_first_render(page)
+    wait_for_idle(page)
+    tabs = [tr("ja", "tab_" + v) for v in ("live", "paper", "equations", "design")]
+    first = " | ".join(["page present" if present else "page", tr("ja", "title"), *tabs])
+    assert page.evaluate("window.__readings") == [first]
+    assert page.get_by_role("radio", name=LANG_NAMES["ja"]).is_checked()
+    assert_console_clean(page)
 
 
 @pytest.mark.parametrize("viewport", [{"width": 1280, "height": 720},

@@ -85,6 +85,52 @@ def test_the_language_callback_translates_every_span_of_the_layout():
             assert "Parameters" in everything and "Fig. 4-2" in labels
 
 
+def _nodes(tree):
+    """Every component of a layout as Dash sends it (JSON), through every property."""
+    if isinstance(tree, list):
+        for item in tree:
+            yield from _nodes(item)
+    elif isinstance(tree, dict):
+        if "props" in tree and "type" in tree:
+            yield tree
+        for value in tree.values():
+            yield from _nodes(value)
+
+
+@pytest.mark.parametrize("present", [False, True], ids=["page", "present"])
+def test_the_layout_a_japanese_link_asks_for_is_in_japanese(present):
+    client = create_app(Settings()).server.test_client()
+    link = "https://class.example/?lang=ja&ba=1e3" + ("&present=1" if present else "")
+    answer = client.get("/_dash-layout", headers={"Referer": link})
+    assert "Referer" in answer.headers["Vary"]
+    nodes = list(_nodes(answer.get_json()))
+    by_id = {n["props"]["id"]: n["props"] for n in nodes
+             if isinstance(n["props"].get("id"), str)}
+    spans = [n["props"] for n in nodes
+             if isinstance(n["props"].get("id"), dict) and n["props"]["id"]["type"] == ids.I18N]
+    keys = [p["id"]["key"] for p in spans]
+    presets = [n["props"]["id"]["index"] for n in nodes
+               if isinstance(n["props"].get("id"), dict)
+               and n["props"]["id"]["type"] == ids.PRESET]
+    # what the language callback would write, already written
+    out = translate("ja", keys, presets)
+    assert len(spans) >= 15 and [p["children"] for p in spans] == out["texts"]
+    assert [by_id[t]["label"] for t in (ids.TAB_LIVE, ids.TAB_PAPER, ids.TAB_EQUATIONS,
+                                        ids.TAB_DESIGN)] == list(out["tabs"].values())
+    assert by_id[ids.TOGGLE_CONTROL]["options"] == out["toggle"]
+    assert by_id[ids.PRESENT_BUTTON]["title"] == out["present_title"]
+    assert by_id[ids.LANG_SWITCH]["value"] == "ja"
+    assert by_id[ids.PAGE]["className"] == ("page present" if present else "page")
+    assert by_id[ids.PRESENT_BUTTON]["aria-pressed"] == ("true" if present else "false")
+    # without a page that asks (or from an English one): English, as the callback's default
+    for headers in ({}, {"Referer": "https://class.example/?zeta=0.4"}):
+        plain = list(_nodes(client.get("/_dash-layout", headers=headers).get_json()))
+        texts = [n["props"]["children"] for n in plain
+                 if isinstance(n["props"].get("id"), dict)
+                 and n["props"]["id"]["type"] == ids.I18N]
+        assert texts == [tr("en", k) for k in keys]
+
+
 def test_choices_in_the_link():
     assert parse_choices("?lang=ja&view=paper&present=1") == (
         {"lang": "ja", "view": "paper", "present": "1"}, [])

@@ -186,6 +186,65 @@ def preset_apply(component_id, link, history) -> dict:
 
 
 
+#: The language callback's outputs, by name (:func:`translate` gives their values).
+LANGUAGE_OUTPUTS = {
+    "texts": Output({"type": ids.I18N, "key": ALL}, "children"),
+    "preset_labels": Output({"type": ids.PRESET, "index": ALL}, "children"),
+    "preset_titles": Output({"type": ids.PRESET, "index": ALL}, "title"),
+    "tabs": {"live": Output(ids.TAB_LIVE, "label"), "paper": Output(ids.TAB_PAPER, "label"),
+             "equations": Output(ids.TAB_EQUATIONS, "label"),
+             "design": Output(ids.TAB_DESIGN, "label")},
+    "toggle": Output(ids.TOGGLE_CONTROL, "options"),
+    "speed": Output(ids.SWEEP_SPEED, "options"),
+    "form": Output(ids.DESIGN_FORM, "options"), "wk": Output(ids.CHECK_WK, "options"),
+    "present_title": Output(ids.PRESENT_BUTTON, "title"),
+    "errata": Output(ids.ERRATA_STORE, "data"),
+}
+
+
+def _components(node):
+    """``node`` and every component under it (through ``children``)."""
+    if isinstance(node, (list, tuple)):
+        for item in node:
+            yield from _components(item)
+    elif hasattr(node, "to_plotly_json"):
+        yield node
+        yield from _components(getattr(node, "children", None))
+
+
+def localize(page, lang: str, present: bool = False):
+    """``page`` (:func:`.layout.build_layout`'s, in English) as the first callbacks of a
+    link in ``lang`` and presentation mode leave it: the language callback's outputs
+    (:data:`LANGUAGE_OUTPUTS`, :func:`translate`), the language switch, the page's class
+    and the presentation button. A link's page is then drawn in its language from Dash's
+    first render. Returns ``page``, changed in place."""
+    by_id, by_type = {}, {}
+    for node in _components(page):
+        cid = getattr(node, "id", None)
+        if isinstance(cid, dict):
+            by_type.setdefault(cid.get("type"), []).append(node)
+        elif isinstance(cid, str):
+            by_id[cid] = node
+    texts, presets = by_type.get(ids.I18N, []), by_type.get(ids.PRESET, [])
+    values = translate(lang, [n.id["key"] for n in texts], [n.id["index"] for n in presets])
+
+    def put(spec, value):
+        if isinstance(spec, dict):
+            for name, inner in spec.items():
+                put(inner, value[name])
+        elif isinstance(spec.component_id, dict):      # a wildcard: its nodes, in order
+            for node, v in zip(by_type[spec.component_id["type"]], value, strict=True):
+                setattr(node, spec.component_property, v)
+        else:
+            setattr(by_id[spec.component_id], spec.component_property, value)
+
+    put(LANGUAGE_OUTPUTS, values)
+    by_id[ids.LANG_SWITCH].value = lang
+    by_id[ids.PAGE].className = "page present" if present else "page"
+    setattr(by_id[ids.PRESENT_BUTTON], "aria-pressed", "true" if present else "false")
+    return page
+
+
 def translate(lang: str, keys: list[str], presets: list[str]) -> dict:
     """The language callback's outputs, by name: every translatable span, the preset
     buttons' labels and tooltips, the tab labels, and the option labels of the toggle,
@@ -329,21 +388,7 @@ def page_href(opened_href, link) -> str | None:
 
 
 def _register_language(app) -> None:
-    output = {
-        "texts": Output({"type": ids.I18N, "key": ALL}, "children"),
-        "preset_labels": Output({"type": ids.PRESET, "index": ALL}, "children"),
-        "preset_titles": Output({"type": ids.PRESET, "index": ALL}, "title"),
-        "tabs": {"live": Output(ids.TAB_LIVE, "label"), "paper": Output(ids.TAB_PAPER, "label"),
-                 "equations": Output(ids.TAB_EQUATIONS, "label"),
-                 "design": Output(ids.TAB_DESIGN, "label")},
-        "toggle": Output(ids.TOGGLE_CONTROL, "options"),
-        "speed": Output(ids.SWEEP_SPEED, "options"),
-        "form": Output(ids.DESIGN_FORM, "options"), "wk": Output(ids.CHECK_WK, "options"),
-        "present_title": Output(ids.PRESENT_BUTTON, "title"),
-        "errata": Output(ids.ERRATA_STORE, "data"),
-    }
-
-    @app.callback(output=output, inputs={"lang": Input(ids.LANG_SWITCH, "value")},
+    @app.callback(output=LANGUAGE_OUTPUTS, inputs={"lang": Input(ids.LANG_SWITCH, "value")},
                   prevent_initial_call=True)
     def on_language(lang):
         outs = ctx.outputs_grouping
@@ -476,6 +521,7 @@ __all__ = [
     "equations_output",
     "export_download",
     "live_call",
+    "localize",
     "page_href",
     "paper_outputs",
     "params_from_store",

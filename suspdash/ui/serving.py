@@ -385,6 +385,7 @@ def harden(app, settings: Settings) -> None:
 
     favicon = f"{settings.url_prefix}_favicon.ico"
     callback = f"{settings.url_prefix}_dash-update-component"
+    layout = f"{settings.url_prefix}_dash-layout"
 
     @server.after_request
     def _headers(response):
@@ -397,10 +398,16 @@ def harden(app, settings: Settings) -> None:
         # (nginx's header; nginx does not pass it on)
         if request.path == callback and response.status_code in (200, 204):
             response.headers["X-Accel-Expires"] = str(SHARED_S)
+        # the layout is the asking page's language (app.page_layout): no cache may give
+        # one link's to another
+        if request.path == layout:
+            response.vary.add("Referer")
         response.headers.setdefault("Content-Security-Policy", csp)
         response.headers.setdefault("X-Content-Type-Options", "nosniff")
         response.headers.setdefault("X-Frame-Options", "DENY")
-        response.headers.setdefault("Referrer-Policy", "no-referrer")
+        # the page's own requests name it (the layout is drawn in the link's language:
+        # app.page_layout); no other site learns an address of this one
+        response.headers.setdefault("Referrer-Policy", "same-origin")
         response.headers.setdefault("Cross-Origin-Opener-Policy", "same-origin")
         return response
 
