@@ -34,6 +34,7 @@ from tests.browser import (
     wait_for_search_change,
 )
 from tests.test_browser_family import record, wait_for_family
+from tests.test_every_figure import contrast as over_contrast
 
 pytestmark = [pytest.mark.browser]
 
@@ -50,13 +51,62 @@ def _axe_script() -> str:
     return (Path(axe_playwright_python.__file__).parent / "axe.min.js").read_text("utf-8")
 
 
+# axe-core's WCAG rules; its colour-contrast rule over MathML's thousands of elements
+# (the Equations tab) takes seconds, so it runs outside <math>, and MATH_COLOURS_JS
+# reads what each MathML element stands on instead.
+_AXE_JS = """
+async (tags) => {
+  const only = {type: 'tag', values: tags};
+  const rest = await axe.run(document, {runOnly: only, resultTypes: ['violations'],
+                                        rules: {'color-contrast': {enabled: false}}});
+  const contrast = await axe.run({exclude: [['math']]}, {
+    runOnly: {type: 'rule', values: ['color-contrast']}, resultTypes: ['violations']});
+  return [...rest.violations, ...contrast.violations];
+}
+"""
+
+# Each shown MathML element's text colour and the background it stands on (the first
+# opaque one up its ancestors; the page's white at the top), once per pair.
+MATH_COLOURS_JS = """
+() => {
+  const seen = new Map();
+  const ground = (el) => {
+    for (let e = el; e; e = e.parentElement) {
+      const bg = getComputedStyle(e).backgroundColor;
+      if (bg !== 'rgba(0, 0, 0, 0)' && bg !== 'transparent') return bg;
+    }
+    return 'rgb(255, 255, 255)';
+  };
+  for (const m of document.querySelectorAll('math')) {
+    if (!m.getClientRects().length) continue;            // not shown
+    for (const el of [m, ...m.querySelectorAll('*')]) {
+      const s = getComputedStyle(el);
+      if (!el.textContent.trim() || s.visibility !== 'visible') continue;
+      const key = s.color + '|' + ground(el) + '|' + s.opacity;
+      if (!seen.has(key)) seen.set(key, {color: s.color, bg: ground(el), opacity: s.opacity,
+                                         text: el.textContent.trim().slice(0, 40)});
+    }
+  }
+  return [...seen.values()];
+}
+"""
+
+
 def axe_violations(pg) -> list[dict]:
-    """axe-core's WCAG 2.1 A/AA violations on the page as it is now."""
+    """axe-core's WCAG 2.1 A/AA violations on the page as it is now, and MathML text that
+    stands less than 4.5:1 against its background (WCAG 1.4.3, read as axe would)."""
     pg.add_script_tag(content=_axe_script())
-    result = pg.evaluate("(tags) => axe.run(document, {runOnly: {type: 'tag', values: tags},"
-                         " resultTypes: ['violations']})", WCAG_AA)
-    return [{"id": v["id"], "impact": v["impact"], "help": v["help"],
-             "nodes": [n["target"] for n in v["nodes"]]} for v in result["violations"]]
+    found = [{"id": v["id"], "impact": v["impact"], "help": v["help"],
+              "nodes": [n["target"] for n in v["nodes"]]}
+             for v in pg.evaluate(_AXE_JS, WCAG_AA)]
+    for c in pg.evaluate(MATH_COLOURS_JS):
+        ratio = over_contrast(c["color"], c["bg"])     # a translucent colour composited
+        if ratio < 4.5 or float(c["opacity"]) < 1:
+            found.append({"id": "color-contrast", "impact": "serious",
+                          "help": f"MathML text in {c['color']} stands {ratio:.2f}:1 on "
+                                  f"{c['bg']} (opacity {c['opacity']})",
+                          "nodes": [c["text"]]})
+    return found
 
 
 # ------------------------------------------------------------------ language and names
