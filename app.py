@@ -112,6 +112,10 @@ def create_app(settings: Settings | None = None) -> Dash:
     compress_assets(app.server, settings.url_prefix,
                     Path(settings.precompressed_dir) if settings.precompressed_dir else None)
     app.layout = page_layout
+    # Dash embeds the layout of a layout function in every page for the browser to check
+    # the callbacks against (74 kB of JSON, 30 ms to write a page); without it, the
+    # browser checks them against the layout it is sent, which is the whole page too
+    app.validation_layout = None
     register(app)
     classroom.register(app, open_store(settings.redis_url, settings.data_dir),
                        settings.url_prefix)

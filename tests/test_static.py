@@ -169,3 +169,18 @@ def test_a_file_without_its_copy_goes_compressed_as_before(precompressed):
     ("gzip", False), ("", False), ("brotli", False), ("br;q=x", False)])
 def test_accepts_brotli(header, takes):
     assert static.accepts_brotli(header) is takes
+
+
+def test_the_page_carries_no_second_copy_of_the_layout(client):
+    """The layout comes once, by its own request: the page's Dash configuration holds no
+    copy of it for the browser to check the callbacks against (the browser checks them
+    against the layout it is sent)."""
+    import json
+    import re
+
+    page = client.get("/").get_data(as_text=True)
+    config = json.loads(re.search(r'<script id="_dash-config" type="application/json">'
+                                  r'(.*?)</script>', page, re.S).group(1))
+    assert "validation_layout" not in config
+    assert len(page.encode()) < 16_000          # the layout alone is about 65 kB
+    assert len(client.get("/_dash-layout").data) > 40_000
