@@ -74,6 +74,24 @@ def test_too_fast_a_waveform_gets_no_positions(p):
                                                   p["Z"]]
 
 
+def test_a_familys_memo_is_what_a_fresh_computation_gives_and_forgets_no_key():
+    """The memo (FAMILIES) answers a state's family as make_family computes it afresh, for
+    any b/a of the state, and a family of another language, style or ζ is its own."""
+    from plotly.io.json import to_json_plotly
+
+    from suspdash.ui.family import FAMILIES, make_family
+
+    p = dict(defaults(), zeta=0.37)
+    FAMILIES.clear()
+    fam = b_a_family(p, "en")
+    assert b_a_family(dict(p, ba=3.0), "en") is fam and len(FAMILIES) == 1
+    assert to_json_plotly(fam) == to_json_plotly(make_family(dict(p, ba=7.0), "en"))
+    for other in (b_a_family(p, "ja"), b_a_family(p, "en", present=True),
+                  b_a_family(dict(p, zeta=0.38), "en")):
+        assert other is not fam and other["key"] != fam["key"]
+    assert len(FAMILIES) == 4
+
+
 def ops(items: list) -> dict:
     return {tuple(path): value for path, value in items}
 

@@ -20,6 +20,7 @@ import pytest
 import suspdash as sd
 from suspdash.ui import callbacks, results
 from suspdash.ui.export import export_file
+from suspdash.ui.family import FAMILIES
 from suspdash.ui.results import Bundle, Params
 from suspdash.ui.urlstate import defaults, encode_query
 
@@ -67,6 +68,7 @@ def calls(monkeypatch):
     """Every call of a core function made through the results step: name → [args]."""
     seen = Seen()
     results.PASSIVE.clear()     # a memo filled by an earlier test would hide calls
+    FAMILIES.clear()
     for name in COMPUTING & set(vars(results)):
         real = getattr(results, name)
 
