@@ -12,7 +12,7 @@ from dash import Dash
 
 from suspdash.ui import classroom, plotlyjs, polyfill, readouts
 from suspdash.ui.callbacks import localize, register
-from suspdash.ui.i18n import lang_or_default, tr
+from suspdash.ui.i18n import LANG_NAMES, lang_or_default, tr
 from suspdash.ui.layout import build_layout
 from suspdash.ui.replies import share_replies
 from suspdash.ui.rooms import open_store
@@ -67,13 +67,27 @@ class SuspdashApp(Dash):
 
     @staticmethod
     def skeleton(lang: str, present: bool) -> str:
-        """The header the page paints first (presentation mode shows no introduction)."""
-        intro = "" if present else f"<p>{html.escape(tr(lang, 'intro'))}</p>"
+        """The header the page paints first (presentation mode shows no introduction),
+        beside the room its language switch takes (hidden and inert: its controls come
+        with Dash), so the title and the introduction stand as they will."""
+        t = {k: html.escape(tr(lang, k)) for k in ("intro", "title", "loading", "present",
+                                                    "language")}
+        intro = "" if present else f"<p>{t['intro']}</p>"
+        # the markup of layout.py's switch as Dash draws it, without ids or names
+        options = "".join(
+            f'<label class="dash-options-list-option dash-radioitems-inline">'
+            f'<span class="dash-options-list-option-wrapper"><input type="radio" '
+            f'class="dash-options-list-option-checkbox" tabindex="-1" disabled></span>'
+            f'<span class="dash-options-list-option-text"><span>{html.escape(name)}</span>'
+            f'</span></label>' for name in LANG_NAMES.values())
+        switch = (f'<div class="lang" aria-hidden="true"><button class="present-button" '
+                  f'tabindex="-1" disabled><span>{t["present"]}</span></button>'
+                  f'<label><span>{t["language"]}</span></label>'
+                  f'<div class="dash-options-list dash-radioitems">{options}</div></div>')
         return (f'<div class="page skeleton{" present" if present else ""}">'
                 f'<header class="header"><div class="header-text">'
-                f'<h1>{html.escape(tr(lang, "title"))}</h1>{intro}</div></header>'
-                f'<p class="skeleton-status" role="status">{html.escape(tr(lang, "loading"))}'
-                f'</p></div>')
+                f'<h1>{t["title"]}</h1>{intro}</div>{switch}</header>'
+                f'<p class="skeleton-status" role="status">{t["loading"]}</p></div>')
 
 
 def page_layout():

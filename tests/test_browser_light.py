@@ -129,6 +129,40 @@ def test_the_first_paint_is_the_header_in_the_links_language(browser, live_serve
         assert_console_clean(page)
 
 
+_BOXES_JS = """
+(root) => [...document.querySelectorAll(root + ' .header h1, ' + root + ' .header p')]
+  .filter((e) => e.getClientRects().length)          // shown
+  .map((e) => { const b = e.getBoundingClientRect(); return [b.x, b.y, b.width, b.height]; })
+"""
+
+
+@pytest.mark.parametrize(("width", "height", "lang", "present"),
+                         [(1280, 720, "en", False), (1024, 768, "ja", False),
+                          (1280, 720, "ja", True)],
+                         ids=["1280x720-en", "1024x768-ja", "1280x720-ja-present"])
+def test_the_first_paints_header_stands_where_dashs_will(page, live_server, width, height,
+                                                         lang, present):
+    """Beside the language switch's room: the title and the introduction are not laid
+    out again when Dash draws the page (in presentation mode, the row's height may grow
+    by the switch's few pixels: the title keeps its lines)."""
+    page.set_viewport_size({"width": width, "height": height})
+    held, released = [], []
+    page.route("**/*.js", lambda r: r.continue_() if released else held.append(r))
+    page.goto(f"{live_server}/?lang={lang}" + ("&present=1" if present else ""),
+              wait_until="commit")
+    page.get_by_role("status").wait_for()
+    first = page.evaluate(_BOXES_JS, ".skeleton")
+    released.append(True)
+    for route in held:
+        route.continue_()
+    wait_for_first_render(page)
+    drawn = page.evaluate(_BOXES_JS, "#react-entry-point")
+    assert len(first) == len(drawn) == (1 if present else 2)
+    for (x0, y0, w0, h0), (x1, y1, w1, h1) in zip(first, drawn, strict=True):
+        assert (x0, w0, h0) == pytest.approx((x1, w1, h1), abs=0.5), (first, drawn)
+        assert y0 == pytest.approx(y1, abs=3 if present else 0.5), (first, drawn)
+
+
 # Every different reading of Dash's page, one a frame: its class, title and tab labels.
 _READINGS_JS = """
 (() => {
