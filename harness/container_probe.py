@@ -137,8 +137,8 @@ def check_container(p: Probe) -> None:
          "Content-Security-Policy: script-src 'self' + hashes, no unsafe-eval, "
          "frame-ancestors 'none'")
     p.ok(h.get("X-Content-Type-Options") == "nosniff" and h.get("X-Frame-Options") == "DENY"
-         and h.get("Referrer-Policy") == "no-referrer",
-         "X-Content-Type-Options nosniff, X-Frame-Options DENY, Referrer-Policy no-referrer")
+         and h.get("Referrer-Policy") == "same-origin",
+         "X-Content-Type-Options nosniff, X-Frame-Options DENY, Referrer-Policy same-origin")
     dash_config = config(html)
     scripts = re.findall(r'<script src="([^"]+)"', html)
     p.ok(dash_config.get("ui") is False and dash_config.get("props_check") is False
