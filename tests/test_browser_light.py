@@ -151,6 +151,9 @@ def test_the_first_paints_header_stands_where_dashs_will(page, live_server, widt
     page.goto(f"{live_server}/?lang={lang}" + ("&present=1" if present else ""),
               wait_until="commit")
     page.get_by_role("status").wait_for()
+    # laid out with the style sheet (a layout read before it comes has none)
+    page.wait_for_function("() => getComputedStyle(document.querySelector('.skeleton .lang'))"
+                           ".visibility === 'hidden'")
     first = page.evaluate(_BOXES_JS, ".skeleton")
     released.append(True)
     for route in held:
