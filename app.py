@@ -5,10 +5,11 @@ from __future__ import annotations
 import html
 import os
 from pathlib import Path
-from urllib.parse import parse_qs, urlsplit
+from urllib.parse import parse_qsl, urlsplit
 
 import flask
 from dash import Dash
+from werkzeug.datastructures import MultiDict
 
 from suspdash.ui import classroom, plotlyjs, polyfill, readouts
 from suspdash.ui.callbacks import localize, register
@@ -18,6 +19,12 @@ from suspdash.ui.replies import share_replies
 from suspdash.ui.rooms import open_store
 from suspdash.ui.serving import MAX_BODY_BYTES, Settings, harden
 from suspdash.ui.static import compress_assets
+
+
+def link_mode(query) -> tuple[str, bool]:
+    """The language and the presentation mode a link's query (a ``MultiDict``) names:
+    ``lang`` (else English) and ``present=1``."""
+    return lang_or_default(query.get("lang")), query.get("present") == "1"
 
 
 class SuspdashApp(Dash):
@@ -58,11 +65,11 @@ class SuspdashApp(Dash):
         readouts.register(self)
 
     def interpolate_index(self, **kwargs) -> str:
-        lang = lang_or_default(flask.request.args.get("lang"))
+        lang, present = link_mode(flask.request.args)
         scripts = polyfill.page_scripts(kwargs["scripts"], self.config.requests_pathname_prefix)
         parts = dict(kwargs, scripts=scripts, lang=lang,
                      title=html.escape(tr(lang, "page_title")),
-                     skeleton=self.skeleton(lang, flask.request.args.get("present") == "1"))
+                     skeleton=self.skeleton(lang, present))
         return self.PAGE.format(**parts)
 
     @staticmethod
@@ -96,9 +103,7 @@ def page_layout():
     only, Referrer-Policy ``same-origin``). Without one, English."""
     page = build_layout()
     referrer = flask.request.referrer if flask.has_request_context() else None
-    query = parse_qs(urlsplit(referrer or "").query)
-    lang = lang_or_default((query.get("lang") or [None])[0])
-    present = (query.get("present") or [None])[0] == "1"
+    lang, present = link_mode(MultiDict(parse_qsl(urlsplit(referrer or "").query)))
     return localize(page, lang, present) if lang != "en" or present else page
 
 

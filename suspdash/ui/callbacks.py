@@ -45,7 +45,7 @@ from .layout import (
     toggle_options,
     wk_options,
 )
-from .live import TAB_VIEWS, live_update, message
+from .live import TAB_VIEWS, live_update, message, mode_props
 from .paper import paper_figures
 from .plotkit import graph_config
 from .results import Bundle, DesignSettings
@@ -212,12 +212,9 @@ def _components(node):
         yield from _components(getattr(node, "children", None))
 
 
-def localize(page, lang: str, present: bool = False):
-    """``page`` (:func:`.layout.build_layout`'s, in English) as the first callbacks of a
-    link in ``lang`` and presentation mode leave it: the language callback's outputs
-    (:data:`LANGUAGE_OUTPUTS`, :func:`translate`), the language switch, the page's class
-    and the presentation button. A link's page is then drawn in its language from Dash's
-    first render. Returns ``page``, changed in place."""
+def _index(page) -> tuple[dict, dict]:
+    """The components of ``page`` by string id, and those of a dictionary id by its type
+    (in the page's order)."""
     by_id, by_type = {}, {}
     for node in _components(page):
         cid = getattr(node, "id", None)
@@ -225,6 +222,16 @@ def localize(page, lang: str, present: bool = False):
             by_type.setdefault(cid.get("type"), []).append(node)
         elif isinstance(cid, str):
             by_id[cid] = node
+    return by_id, by_type
+
+
+def localize(page, lang: str, present: bool = False):
+    """``page`` (:func:`.layout.build_layout`'s, in English) as the first callbacks of a
+    link in ``lang`` and presentation mode leave it: the language callback's outputs
+    (:data:`LANGUAGE_OUTPUTS`, :func:`translate`), the language switch, the page's class
+    and the presentation button. A link's page is then drawn in its language from Dash's
+    first render. Returns ``page``, changed in place."""
+    by_id, by_type = _index(page)
     texts, presets = by_type.get(ids.I18N, []), by_type.get(ids.PRESET, [])
     values = translate(lang, [n.id["key"] for n in texts], [n.id["index"] for n in presets])
 
@@ -239,9 +246,9 @@ def localize(page, lang: str, present: bool = False):
             setattr(by_id[spec.component_id], spec.component_property, value)
 
     put(LANGUAGE_OUTPUTS, values)
-    by_id[ids.LANG_SWITCH].value = lang
-    by_id[ids.PAGE].className = "page present" if present else "page"
-    setattr(by_id[ids.PRESENT_BUTTON], "aria-pressed", "true" if present else "false")
+    for cid, props in {ids.LANG_SWITCH: {"value": lang}, **mode_props(present)}.items():
+        for name, value in props.items():
+            setattr(by_id[cid], name, value)
     return page
 
 

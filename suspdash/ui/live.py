@@ -33,7 +33,7 @@ from .results import Bundle
 from .state import SLIDER_ORDER, Controls, Step, ba_label, ba_off_text, ba_to_exponent
 from .urlstate import defaults, format_number, validate
 
-__all__ = ["TAB_VIEWS", "Update", "live_update", "message", "notice", "tab_stores"]
+__all__ = ["TAB_VIEWS", "Update", "live_update", "message", "mode_props", "notice", "tab_stores"]
 
 #: The views whose tab has a store of its own (see :func:`tab_stores`).
 TAB_VIEWS = ("paper", "equations", "design")
@@ -147,6 +147,13 @@ def _controls(step: Step, params: dict, controls: Controls, before: dict) -> dic
     return {cid: props for cid, props in want.items() if props["value"] != have[cid]}
 
 
+def mode_props(present: bool) -> dict:
+    """The page's class and the presentation button's state in presentation mode or not,
+    by component id (the first step sets them; a page sent in that mode has them)."""
+    return {ids.PAGE: {"className": "page present" if present else "page"},
+            ids.PRESENT_BUTTON: {"aria-pressed": "true" if present else "false"}}
+
+
 def live_update(step: Step, controls: Controls) -> Update:
     """The live callback's outputs and the other components it sets, for a resolved
     state.
@@ -202,10 +209,9 @@ def live_update(step: Step, controls: Controls) -> Update:
         if page.view != step.view:
             sets[ids.TABS] = {"value": step.view}
     if first:              # only a change of style restyles the page
-        sets[ids.PAGE] = {"className": "page present" if step.present else "page"}
+        sets.update(mode_props(step.present))
         # the toolbars in the language (dcc.Graph takes it with the whole figure)
         sets.update({gid: {"config": graph_config(step.lang)} for gid in LIVE_GRAPH_IDS})
-        sets[ids.PRESENT_BUTTON] = {"aria-pressed": "true" if step.present else "false"}
     out = {
         "figures": figs,
         "alt": live_alts(res, step.lang),
