@@ -22,6 +22,7 @@ from playwright.sync_api import TimeoutError as PlaywrightTimeout
 from playwright.sync_api import expect
 
 import suspdash as sd
+from suspdash.ui import ids
 from suspdash.ui.export import _component_html
 from suspdash.ui.format import fmt
 from suspdash.ui.readouts import readouts
@@ -310,17 +311,30 @@ def answered(calls: list[dict], callback: str) -> list[dict]:
     return [c for c in calls if c["callback"] == callback and c["status"] == 200]
 
 
+def wait_for_answer(pg, calls: list[dict], callback: str) -> None:
+    """Until ``callback`` has answered (200) since ``calls`` began, and nothing is in
+    flight (Playwright hands events over only during its own calls: none is missed
+    between the look at ``calls`` and the wait)."""
+    if not answered(calls, callback):
+        pg.wait_for_event("response", predicate=lambda r: (
+            "/_dash-update-component" in r.url and r.status == 200
+            and json.loads(r.request.post_data or "{}").get("output", "") == callback))
+    wait_for_idle(pg)
+
+
 def test_a_key_press_is_one_request_that_draws(page, live_server):
     """A step draws once: a b/a key press is drawn in the browser (no answered request);
     a ζ key press, the toggle it ticks and the box it writes make one answered request of
     the live callback (the controls it moves call it again only to learn that nothing
     changed: 204); a typed value is a step too, and a preset is its link applied, drawn
     once."""
+    calls = callback_calls(page)
     open_defaults(page, live_server)
     page.locator("#toggle-control input[type=checkbox]").uncheck()   # the regulator off
     wait_for_search(page, encode_query({**defaults(), "ba": 0.0}))
-    wait_for_idle(page)
-    calls = callback_calls(page)
+    # the page is idle once the b/a family has come (asked once the state has stayed)
+    wait_for_answer(page, calls, f"{ids.FAMILY}.data")
+    calls.clear()
     for _ in range(3):
         press(page, "slider-ba")       # the first one ticks the toggle again
         wait_for_idle(page)

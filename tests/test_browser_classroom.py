@@ -182,8 +182,10 @@ def test_the_sweep_moves_plots_and_url_is_one_history_entry_and_pause_stops_both
         # frames, each a tick on from the last, over more than two of the link's settle
         # windows: the URL and the plots keep moving, and the frames after the first
         # replace the history entry it made
-        start, seen = page.evaluate("Date.now()"), set()
-        while page.evaluate("Date.now()") - start <= 2 * SETTLE_MS:
+        # (counted in ticks: the page's clock also flows with real time, which a loaded
+        # machine stretches)
+        seen = set()
+        for _ in range(2 * SETTLE_MS // SWEEP_TICK_MS + 1):
             page.clock.run_for(SWEEP_TICK_MS)
             before_url = wait_for_search_change(page, before_url)
             seen.add(parse_query(before_url)[0]["ba"])
