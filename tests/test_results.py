@@ -12,13 +12,15 @@ import collections
 import dataclasses
 import hashlib
 import inspect
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
+import orjson
 import pytest
 
 import suspdash as sd
-from suspdash.ui import callbacks, results
+from suspdash.ui import callbacks, ids, results
 from suspdash.ui.export import export_file
 from suspdash.ui.family import FAMILIES
 from suspdash.ui.results import Bundle, Params
@@ -68,6 +70,7 @@ def calls(monkeypatch):
     """Every call of a core function made through the results step: name → [args]."""
     seen = Seen()
     results.PASSIVE.clear()     # a memo filled by an earlier test would hide calls
+    results.PAPERS.clear()
     FAMILIES.clear()
     for name in COMPUTING & set(vars(results)):
         real = getattr(results, name)
@@ -203,6 +206,30 @@ def test_each_tab_runs_its_part_once(calls):
     callbacks.equations_output(store)
     assert _counts(calls) == EQUATIONS
     _no_repeats(calls)
+
+
+def test_the_paper_tabs_figures_asked_at_once_run_its_part_once(calls):
+    """The paper tab asks for each figure in a callback of its own, all at once (as the
+    browser does, each callback on a thread of its own): the core's paper part runs once
+    for them all, each figure is the one a single call for every figure builds, and the
+    results they share are read-only."""
+    store = {"params": dict(defaults(), zeta=0.41), "lang": "ja"}
+    with ThreadPoolExecutor(len(callbacks.PAPER_GROUPS)) as pool:
+        parts = list(pool.map(lambda keys: callbacks.paper_outputs(store, keys),
+                              callbacks.PAPER_GROUPS))
+    assert _counts(calls) == PAPER
+    _no_repeats(calls)
+    each = {key: out for part in parts for key, out in part.items()}
+    assert list(each) == list(ids.PAPER_KEYS)
+    dump = lambda x: orjson.dumps(x, option=orjson.OPT_SERIALIZE_NUMPY)   # noqa: E731
+    assert dump(each) == dump(callbacks.paper_outputs(store))
+    core = Bundle.of(store["params"]).paper
+    with pytest.raises(ValueError, match="read-only"):
+        core.sweep.kappa1[0] = 0.0
+    with pytest.raises(ValueError, match="read-only"):
+        core.cases["4-2"].controlled.acceleration[0] = 0.0
+    with pytest.raises(TypeError):
+        core.cases["4-2"] = None
 
 
 @pytest.mark.parametrize(("kind", "parts"), [("csv", (LIVE, DESIGN, PAPER)),

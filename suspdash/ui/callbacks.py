@@ -279,9 +279,11 @@ def params_from_store(data) -> tuple[dict, str]:
     return params, lang if lang in LANGS else "en"
 
 
-#: The paper figures in two callbacks (each with its figures and their captions), so
-#: that two workers draw them at once.
-PAPER_GROUPS = (ids.PAPER_KEYS[:7], ids.PAPER_KEYS[7:])
+#: The paper figures, each in a callback of its own (its figure and its caption): the
+#: browser draws each as it comes, in a task of its own, so the page answers a tap or a
+#: scroll between figures (two groups of seven were two main-thread tasks of 0.7–0.8 s
+#: on a desk CPU); the core's part is computed once for all (results.PAPERS).
+PAPER_GROUPS = tuple((k,) for k in ids.PAPER_KEYS)
 
 
 def paper_outputs(data, keys: tuple[str, ...] = ids.PAPER_KEYS) -> dict:

@@ -204,7 +204,8 @@ def _live_tab() -> list:
 
 
 def _paper_tab() -> list:
-    """One panel per paper figure; the paper callback fills them while the tab is shown."""
+    """One panel per paper figure; the paper callbacks (one a figure) fill them while the tab
+    is shown."""
     return [html.Div(className="plots paper", children=[
         html.Figure(className="panel", **{"aria-labelledby": ids.paper_graph(key) + "-caption"},
                     children=[

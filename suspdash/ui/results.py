@@ -13,8 +13,9 @@ keeps it, so one callback or one export runs each core computation once.
 from __future__ import annotations
 
 import math
+import threading
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields, is_dataclass, replace
 from functools import cached_property, lru_cache
 from types import MappingProxyType
 
@@ -331,6 +332,55 @@ def _wave_case(s: Suspension, pair: RegulatorResult, f_in: float, Z: float,
     return WaveCase(ba, f_in, t, ctrl, unc, response_metrics(ctrl), m_unc)
 
 
+def _freeze(obj) -> None:
+    """Every array reachable through ``obj`` (dataclass fields, mappings, tuples) made
+    read-only: results shared between requests, that nothing may write into."""
+    if isinstance(obj, np.ndarray):
+        obj.flags.writeable = False
+    elif is_dataclass(obj) and not isinstance(obj, type):
+        for f in fields(obj):
+            _freeze(getattr(obj, f.name))
+    elif isinstance(obj, Mapping):
+        for v in obj.values():
+            _freeze(v)
+    elif isinstance(obj, tuple | list):
+        for v in obj:
+            _freeze(v)
+
+
+class PaperParts:
+    """The paper's core results, memoised per worker process.
+
+    The one owner of that memo (:data:`PAPERS`): the paper tab asks for each figure in a
+    callback of its own, all at once, so :meth:`get` computes a state's results once,
+    under a lock (the other requests for it wait, then share them). The results are
+    frozen (read-only arrays and mappings): requests in any thread may share them.
+    """
+
+    def __init__(self, maxsize: int = 4) -> None:
+        self._lock = threading.Lock()
+        self._get = lru_cache(maxsize=maxsize)(_compute_paper)
+
+    def get(self, p: Params) -> PaperResults:
+        """The paper's results for ``p``."""
+        with self._lock:
+            return self._get(p)
+
+    def clear(self) -> None:
+        """Forget every result (a test that counts core calls starts from none)."""
+        with self._lock:
+            self._get.cache_clear()
+
+    def __len__(self) -> int:
+        return self._get.cache_info().currsize
+
+
+def _compute_paper(p: Params) -> PaperResults:
+    res = _paper(p)
+    _freeze(res)
+    return res
+
+
 def _paper(p: Params) -> PaperResults:
     s = p.suspension
     crit = critical_ba(s)
@@ -343,15 +393,18 @@ def _paper(p: Params) -> PaperResults:
     pairs = {ba: regulate(s, np.array([0.0, ba]))       # 4-2…4-4 share b/a = 10⁵
              for ba in dict.fromkeys(case["ba"] for case in PRESETS.values())}
     passive = {}
-    cases = {name.removeprefix("Fig. "): _wave_case(s, pairs[case["ba"]], case["f_in"], p.Z,
-                                                    passive)
-             for name, case in PRESETS.items()}
+    cases = MappingProxyType({
+        name.removeprefix("Fig. "): _wave_case(s, pairs[case["ba"]], case["f_in"], p.Z, passive)
+        for name, case in PRESETS.items()})
     return PaperResults(
         params=p, s=s, reg=reg, passive=regulate(s, 0.0), crit=crit, grid=grid,
         sweep=regulate(s, grid), kappa_axis=axis,
         kappa_sweep=regulate(s, axis * (axis + 2.0) * s.m * s.m),
         undamped=regulate(undamped, SWEEP_BA), undamped_now=regulate(undamped, p.ba),
         zeta_sweep=regulate_zeta(s.m, s.f_n, ZETA_SWEEP, p.ba), cases=cases)
+
+
+PAPERS = PaperParts()
 
 
 # -- the Design tab -------------------------------------------------------------------------
@@ -453,8 +506,8 @@ class Bundle:
 
     @cached_property
     def paper(self) -> PaperResults:
-        """The paper's figures."""
-        return _paper(self.params)
+        """The paper's figures (:data:`PAPERS`: once per worker process and state)."""
+        return PAPERS.get(self.params)
 
     @cached_property
     def design(self) -> DesignResults:
