@@ -18,8 +18,8 @@ from harness import revision
 from harness.server import ROOT
 
 BENCHES = ("core", "cpu", "family", "latency", "lighthouse", "load", "scale", "classroom",
-           "equations")
-WITH_BASELINE = ("cpu", "latency", "lighthouse", "equations")
+           "equations", "tabs")
+WITH_BASELINE = ("cpu", "latency", "lighthouse", "equations", "tabs")
 
 
 def _git(*args: str) -> subprocess.CompletedProcess:
