@@ -206,6 +206,21 @@ _SIZED_JS = """
 })
 """
 
+# Each shown slider's tick labels apart from each other (4 px at least: read as numbers,
+# not run together).
+_MARKS_JS = """
+() => Array.from(document.querySelectorAll('.slider')).flatMap((s) => {
+  const r = Array.from(s.querySelectorAll('.dash-slider-mark'))
+    .filter((m) => m.textContent.trim() && m.getBoundingClientRect().width > 0)
+    .map((m) => [m.textContent.trim(), m.getBoundingClientRect()])
+    .sort((a, b) => a[1].left - b[1].left);
+  return r.slice(1).map(([t, b], i) => [r[i][0], t, b.left - r[i][1].right])
+    .filter(([, , gap]) => gap < 4)
+    .map(([a, b, gap]) => `#${s.id}: its tick labels ${a} and ${b} stand `
+                          + `${gap.toFixed(2)} px apart`);
+})
+"""
+
 # Each shown text box wide enough for its whole text.
 _BOXES_JS = """
 () => Array.from(document.querySelectorAll('input[type=text]'))
@@ -249,7 +264,8 @@ def check_tab(pg, tab: str, width: int, axe: bool) -> tuple[list[str], list[str]
     """What is wrong on the tab shown (with axe-core's findings if ``axe``), and its
     visible text."""
     problems = [*pg.evaluate(_CUT_OFF_JS, width), *pg.evaluate(_CHOICES_JS),
-                *pg.evaluate(_TAB_LABELS_JS), *pg.evaluate(_BOXES_JS)]
+                *pg.evaluate(_TAB_LABELS_JS), *pg.evaluate(_BOXES_JS),
+                *pg.evaluate(_MARKS_JS)]
     graphs = TAB_GRAPHS[tab]
     if graphs:
         # each graph resized to its box (a change of layout resizes the plots after it)
