@@ -530,6 +530,24 @@ def print_replays(cap: Captured, reps: list[Replay]) -> None:
     print(f"    largest reply ({kb(len(largest))}) {where_bytes(largest)}")
 
 
+def _throttle_rate(text: str) -> float:
+    try:
+        rate = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"a number at least 1, not {text!r}") from None
+    if not rate >= 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, not {text}")
+    return rate
+
+
+def add_cpu_throttle(ap: argparse.ArgumentParser) -> None:
+    """``--cpu-throttle N``: the timed pages' CPU slowed N ≥ 1 times (:func:`new_page`)."""
+    ap.add_argument("--cpu-throttle", type=_throttle_rate, default=1.0, metavar="N",
+                    help="slow the timed pages' CPU N times (CDP "
+                         "Emulation.setCPUThrottlingRate; 4 is Lighthouse's mobile; "
+                         "default 1: not slowed)")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
     ap.add_argument("--requests", type=int, default=None,
@@ -541,9 +559,7 @@ def main(argv=None) -> int:
     ap.add_argument("--baseline", metavar="REV", default=None,
                     help="also measure the browser steps of REV (a git branch, tag or "
                          "commit, e.g. main), interleaved")
-    ap.add_argument("--cpu-throttle", type=float, default=1.0, metavar="N",
-                    help="slow the timed pages' CPU N times (CDP "
-                         "Emulation.setCPUThrottlingRate; default 1: not slowed)")
+    add_cpu_throttle(ap)
     ap.add_argument("--rounds", type=int, default=None,
                     help="interleaved rounds of the browser steps (default 3 with --baseline, "
                          "else 1)")
@@ -555,8 +571,6 @@ def main(argv=None) -> int:
     n_steps = args.steps if args.steps is not None else (10 if args.quick else 50)
     if n_req < 1 or n_steps < 1:
         ap.error("--requests and --steps must be at least 1")
-    if args.cpu_throttle < 1:
-        ap.error("--cpu-throttle must be at least 1")
     revision.baseline_argument(ap, args.baseline)
     warm_req = 10 if args.quick else 30
     warm_steps = 2 if args.quick else 5

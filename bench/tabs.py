@@ -28,7 +28,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # this checkout's harness
 sys.path.insert(0, str(Path(__file__).resolve().parent))       # bench/latency.py
 
-from latency import SETTLE_JS, new_page
+from latency import SETTLE_JS, add_cpu_throttle, new_page
 
 from harness import HarnessError, chromium, revision
 from harness.server import exit_on_signals
@@ -96,14 +96,10 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=5, help="clicks per revision (default 5)")
     ap.add_argument("--baseline", metavar="REV", default=None,
                     help="also measure REV (a git branch, tag or commit), interleaved")
-    ap.add_argument("--cpu-throttle", type=float, default=1.0, metavar="N",
-                    help="slow the pages' CPU N times (CDP Emulation.setCPUThrottlingRate; "
-                         "default 1: not slowed)")
+    add_cpu_throttle(ap)
     args = ap.parse_args(argv)
     if args.repeats < 1:
         ap.error("--repeats must be at least 1")
-    if args.cpu_throttle < 1:
-        ap.error("--cpu-throttle must be at least 1")
     revision.baseline_argument(ap, args.baseline)
     if chromium.missing():
         print(chromium.missing(), file=sys.stderr)

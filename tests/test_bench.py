@@ -59,6 +59,7 @@ def test_a_revision_is_checked_out_with_its_own_app():
     assert not root.exists()
 
 
-def test_a_cpu_throttle_below_one_is_an_argument_error():
-    run = _bench("latency", "--cpu-throttle", "0.5")
+@pytest.mark.parametrize("bench", ["latency", "tabs"])
+def test_a_cpu_throttle_below_one_is_an_argument_error(bench):
+    run = _bench(bench, "--cpu-throttle", "0.5")
     assert run.returncode == 2 and "--cpu-throttle" in run.stderr
