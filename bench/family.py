@@ -23,7 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # this checkout's
 
 from plotly.io.json import to_json_plotly
 
-from suspdash.ui.family import MAX_BYTES, b_a_family
+from suspdash.ui.family import MAX_BYTES, make_family
 from suspdash.ui.results import PASSIVE
 from suspdash.ui.urlstate import PRESETS, defaults
 
@@ -41,7 +41,7 @@ def main(argv=None) -> int:
         for _ in range(args.repeats):
             PASSIVE.clear()
             t0 = time.process_time()
-            fam = b_a_family(p, "en")
+            fam = make_family(p, "en")   # made afresh: b_a_family would answer from its memo
             times.append(1e3 * (time.process_time() - t0))
         wire = len(gzip.compress(to_json_plotly(fam).encode()))
         worst = max(worst, wire)

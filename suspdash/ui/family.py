@@ -20,21 +20,20 @@ steps stay the server's, drawn exactly, rather than drawn wrong.
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 import numpy as np
 
 from . import present as present_style
 from .describe import live_alts
 from .figures import kappa_updates, locus_updates
 from .i18n import tr
+from .memo import Memo
 from .plotkit import pack, pack2
 from .readouts import readout_data
 from .results import Bundle
 from .state import BA_SLIDER_STEP, ba_from_exponent, ba_label
 from .urlstate import format_number
 
-__all__ = ["EXPONENTS", "FAMILIES", "MAX_BYTES", "MAX_SAMPLES", "TOLERANCE", "Families",
+__all__ = ["EXPONENTS", "FAMILIES", "MAX_BYTES", "MAX_SAMPLES", "TOLERANCE",
            "b_a_family", "decimate", "family_key", "make_family"]
 
 #: The b/a slider's positions, log₁₀(b/a / kg²).
@@ -94,39 +93,18 @@ def _ops(items: list, present: bool) -> list:
 def b_a_family(params: dict, lang: str = "en", present: bool = False) -> dict:
     """The b/a family of a state (its b/a is not used), as the browser selects from it
     (:func:`make_family`, once per worker process and state: :data:`FAMILIES`)."""
-    return FAMILIES.get(params, lang, present)
+    return FAMILIES.get(tuple(family_key(params, lang, present)))
 
 
-class Families:
-    """The b/a families made, memoised per worker process: every page that opens one link
-    (a class following its teacher, each visit of the default state) asks for the same.
-
-    The one owner of that memo (:data:`FAMILIES`): :meth:`get` is a pure function of the
-    family's key (:func:`family_key`), and a family is only read after it is made (the
-    callback's answer is written from it), so requests in any thread may share it.
-    """
-
-    def __init__(self, maxsize: int = 4) -> None:    # about 2 MB a family
-        self._get = lru_cache(maxsize=maxsize)(self._make)
-
-    @staticmethod
-    def _make(key: tuple) -> dict:
-        m, f_n, zeta, f_in, Z, lang, present = key
-        return make_family({"m": m, "f_n": f_n, "zeta": zeta, "f_in": f_in, "Z": Z},
-                           lang, present)
-
-    def get(self, params: dict, lang: str = "en", present: bool = False) -> dict:
-        return self._get(tuple(family_key(params, lang, present)))
-
-    def clear(self) -> None:
-        """Forget every family (a test that counts core calls starts from none)."""
-        self._get.cache_clear()
-
-    def __len__(self) -> int:
-        return self._get.cache_info().currsize
+def _make_from_key(key: tuple) -> dict:
+    m, f_n, zeta, f_in, Z, lang, present = key
+    return make_family({"m": m, "f_n": f_n, "zeta": zeta, "f_in": f_in, "Z": Z}, lang, present)
 
 
-FAMILIES = Families()
+#: The b/a families made, per worker process (about 2 MB a family): every page that opens
+#: one link (a class following its teacher, each visit of the default state) asks for the
+#: same; a family is only read once made (the callback's answer is written from it).
+FAMILIES: Memo[dict] = Memo(_make_from_key, maxsize=4)
 
 
 def make_family(params: dict, lang: str = "en", present: bool = False) -> dict:

@@ -13,10 +13,9 @@ keeps it, so one callback or one export runs each core computation once.
 from __future__ import annotations
 
 import math
-import threading
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields, is_dataclass, replace
-from functools import cached_property, lru_cache
+from dataclasses import dataclass, field, fields, replace
+from functools import cached_property
 from types import MappingProxyType
 
 import numpy as np
@@ -44,6 +43,7 @@ from .. import (
     wk_response,
 )
 from ..errors import check_scalar
+from .memo import Memo, freeze
 from .urlstate import DESIGN_DEFAULTS, PRESETS
 
 __all__ = ["FREQS", "KAPPA_POINTS", "SWEEP_BA", "WAVE_SAMPLES", "ZETA_SWEEP", "Bundle",
@@ -169,11 +169,6 @@ class _Passive:
     display_tails: Mapping       #: see LiveResults.display_tails
 
 
-def _frozen(*arrays: np.ndarray) -> None:
-    for a in arrays:
-        a.flags.writeable = False    # shared between calls: nothing may write into it
-
-
 def display_index(t: np.ndarray, tau: float, step: int = 1) -> np.ndarray:
     """Samples drawn: all of the pulse and its aftermath (t <= 2τ, where the grid clusters)
     and every ``step``-th of the uniform tail, with the last sample."""
@@ -217,37 +212,15 @@ def _compute_passive(s: Suspension, f_in: float, Z: float) -> _Passive:
     tau, T = unc.tau, float(t[-1])
     tf = np.concatenate([np.linspace(0.0, min(tau, T), 101), [T]])
     force = half_sine_force(tf, f_in, Z)
-    _frozen(t, tf, force, unc.t, unc.force, unc.control, unc.displacement, unc.velocity,
+    freeze(t, tf, force, unc.t, unc.force, unc.control, unc.displacement, unc.velocity,
             unc.acceleration)
     return _Passive(sweep, t, unc, crit,
                     float(regulate(s, crit).omega_q) if on_locus else None, tf, force,
                     response_metrics(unc, ba=1.0), _display_tails(t, unc))
 
 
-class PassiveParts:
-    """The passive parts of the live results, memoised per worker process.
-
-    The one owner of that memo (:data:`PASSIVE`): :meth:`get` is a pure function of its
-    arguments whose results are frozen (read-only arrays and mappings), so requests in
-    any thread may share them and nothing writes into them after they are made.
-    """
-
-    def __init__(self, maxsize: int = 64) -> None:
-        self._get = lru_cache(maxsize=maxsize)(_compute_passive)
-
-    def get(self, s: Suspension, f_in: float, Z: float) -> _Passive:
-        """The passive part of ``s`` under a half-sine of ``f_in`` [Hz] and ``Z`` [N]."""
-        return self._get(s, f_in, Z)
-
-    def clear(self) -> None:
-        """Forget every passive part (a test that counts core calls starts from none)."""
-        self._get.cache_clear()
-
-    def __len__(self) -> int:
-        return self._get.cache_info().currsize
-
-
-PASSIVE = PassiveParts()
+#: The passive parts of the live results (:func:`_compute_passive`), per worker process.
+PASSIVE: Memo[_Passive] = Memo(_compute_passive, maxsize=64)
 
 
 def _passive_metrics(base: _Passive, ba: float) -> ResponseMetrics:
@@ -332,52 +305,9 @@ def _wave_case(s: Suspension, pair: RegulatorResult, f_in: float, Z: float,
     return WaveCase(ba, f_in, t, ctrl, unc, response_metrics(ctrl), m_unc)
 
 
-def _freeze(obj) -> None:
-    """Every array reachable through ``obj`` (dataclass fields, mappings, tuples) made
-    read-only: results shared between requests, that nothing may write into."""
-    if isinstance(obj, np.ndarray):
-        obj.flags.writeable = False
-    elif is_dataclass(obj) and not isinstance(obj, type):
-        for f in fields(obj):
-            _freeze(getattr(obj, f.name))
-    elif isinstance(obj, Mapping):
-        for v in obj.values():
-            _freeze(v)
-    elif isinstance(obj, tuple | list):
-        for v in obj:
-            _freeze(v)
-
-
-class PaperParts:
-    """The paper's core results, memoised per worker process.
-
-    The one owner of that memo (:data:`PAPERS`): the paper tab asks for each figure in a
-    callback of its own, all at once, so :meth:`get` computes a state's results once,
-    under a lock (the other requests for it wait, then share them). The results are
-    frozen (read-only arrays and mappings): requests in any thread may share them.
-    """
-
-    def __init__(self, maxsize: int = 4) -> None:
-        self._lock = threading.Lock()
-        self._get = lru_cache(maxsize=maxsize)(_compute_paper)
-
-    def get(self, p: Params) -> PaperResults:
-        """The paper's results for ``p``."""
-        with self._lock:
-            return self._get(p)
-
-    def clear(self) -> None:
-        """Forget every result (a test that counts core calls starts from none)."""
-        with self._lock:
-            self._get.cache_clear()
-
-    def __len__(self) -> int:
-        return self._get.cache_info().currsize
-
-
 def _compute_paper(p: Params) -> PaperResults:
     res = _paper(p)
-    _freeze(res)
+    freeze(res)
     return res
 
 
@@ -404,7 +334,9 @@ def _paper(p: Params) -> PaperResults:
         zeta_sweep=regulate_zeta(s.m, s.f_n, ZETA_SWEEP, p.ba), cases=cases)
 
 
-PAPERS = PaperParts()
+#: The paper's core results (:func:`_paper`), per worker process: the paper tab asks for
+#: each figure in a callback of its own, all at once, and they share one computation.
+PAPERS: Memo[PaperResults] = Memo(_compute_paper, maxsize=4, once=True)
 
 
 # -- the Design tab -------------------------------------------------------------------------
