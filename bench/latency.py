@@ -28,7 +28,11 @@ plotly.js), gunicorn, orjson, flask-compress, playwright and Chromium.
     p95, the share of it that is the server round trip from (a), and a breakdown: when the
     request left and its response arrived (resource timing), when the readouts changed,
     how long each ``Plotly.react`` call took (the page's Plotly.react is wrapped to time it)
-    and how many points each trace has.
+    and how many points each trace has; and the phases around the plots: when the key
+    press was handled (the slider's own update), when the task that made the first
+    ``Plotly.react`` call began and what invoked it (the Long Animation Frames API, for
+    the steps whose frame was longer than 50 ms: a timer of Dash's, or a server's
+    response), and when the next frame began (it paints the new plots).
 
 (c) With ``--baseline REV``: REV is checked out to a temporary directory (``git archive``)
     and served by a second gunicorn started the same way from there. The browser part (b)
@@ -121,24 +125,36 @@ WRAP_JS = """
 }
 """
 
-# Arms the listeners for one step; the result is awaited with DONE_JS after the key press.
+# Arms the listeners for one step; the result is awaited with DONE_JS after the key press,
+# the frames with FRAMES_JS once the page has settled.
 ARM_JS = """
 ([graphs, timeoutMs, readouts]) => {
-  const bench = {t0: null, marks: {}, reacts: []};
+  const bench = {t0: null, keyDone: null, marks: {}, reacts: [], frame: null, frames: []};
   window.__bench = bench;
   performance.clearResourceTimings();
   const pending = new Set([...graphs, 'readouts']);
   const offs = [];
+  // the long animation frames (over 50 ms) with their scripts: which task ran the step
+  try {
+    const po = new PerformanceObserver((list) => list.getEntries().forEach((e) =>
+      bench.frames.push({start: e.startTime, duration: e.duration,
+                         scripts: e.scripts.map((x) => ({invoker: x.invoker,
+                           start: x.startTime, duration: x.duration}))})));
+    po.observe({type: 'long-animation-frame'});
+    bench.stopFrames = () => po.disconnect();
+  } catch (err) { bench.stopFrames = () => {}; }   // no Long Animation Frames API
   bench.done = new Promise((resolve) => {
     let timer = null;
     const finish = () => {
       offs.forEach((off) => off());
       clearTimeout(timer);
+      // the next frame begins: it paints what was drawn
+      requestAnimationFrame(() => { bench.frame = performance.now(); });
       const net = performance.getEntriesByType('resource')
         .filter((e) => e.name.includes('/_dash-update-component'))
         .map((e) => ({start: e.startTime, responseEnd: e.responseEnd}));
-      resolve({t0: bench.t0, marks: bench.marks, missing: [...pending], net,
-               reacts: bench.reacts.map((r) => ({...r}))});
+      resolve({t0: bench.t0, keyDone: bench.keyDone, marks: bench.marks,
+               missing: [...pending], net, reacts: bench.reacts.map((r) => ({...r}))});
     };
     const mark = (k) => {
       if (bench.t0 === null || !pending.has(k)) return;
@@ -157,12 +173,22 @@ ARM_JS = """
                {childList: true, subtree: true, characterData: true});
     offs.push(() => mo.disconnect());
     const kd = () => { if (bench.t0 === null) bench.t0 = performance.now(); };
+    // on window, bubbling: after the handlers React delegates to its root (the slider's)
+    const handled = () => { if (bench.keyDone === null) bench.keyDone = performance.now(); };
     window.addEventListener('keydown', kd, {capture: true});
+    window.addEventListener('keydown', handled);
     offs.push(() => window.removeEventListener('keydown', kd, {capture: true}));
+    offs.push(() => window.removeEventListener('keydown', handled));
     timer = setTimeout(finish, timeoutMs);
   });
   return true;
 }
+"""
+
+# After the settle: the next frame's start and the long frames seen since the key press.
+FRAMES_JS = """
+() => { const b = window.__bench; b.stopFrames();
+        return {frame: b.frame, frames: b.frames}; }
 """
 
 DONE_JS = "() => window.__bench.done"
@@ -413,6 +439,10 @@ class Steps:
     graph_done: dict = field(default_factory=dict)     # graph → ms after keydown
     react_sync: dict = field(default_factory=dict)     # graph → ms in Plotly.react (sync)
     react_start: dict = field(default_factory=dict)    # graph → ms after keydown
+    key_done: list = field(default_factory=list)       # the key press handled
+    script: list = field(default_factory=list)         # the first react's task begins
+    invokers: list = field(default_factory=list)       # ... and what invoked it
+    frame: list = field(default_factory=list)          # the next frame begins
     timeouts: list = field(default_factory=list)
 
 
@@ -426,6 +456,7 @@ def browser_steps(page, label: str, slider: str, steps: int, warmup: int) -> Ste
         page.keyboard.press("ArrowRight")
         r = page.evaluate(DONE_JS)
         page.evaluate(SETTLE_JS)
+        seen = page.evaluate(FRAMES_JS)
         if i < warmup:
             continue
         t0 = r["t0"]
@@ -445,7 +476,27 @@ def browser_steps(page, label: str, slider: str, steps: int, warmup: int) -> Ste
                 continue
             out.react_sync.setdefault(rec["id"], []).append(rec["sync"])
             out.react_start.setdefault(rec["id"], []).append(rec["start"] - t0)
+        add_phases(out, r, seen)
     return out
+
+
+def add_phases(out: Steps, r: dict, seen: dict) -> None:
+    """The step's phases after its keydown: the key press handled, the task (a script
+    of a long animation frame) that made the first Plotly.react call, the next frame."""
+    t0 = r["t0"]
+    if r["keyDone"] is not None:
+        out.key_done.append(r["keyDone"] - t0)
+    if seen.get("frame") is not None:
+        out.frame.append(seen["frame"] - t0)
+    starts = [rec["start"] for rec in r["reacts"]]
+    if not starts:
+        return
+    first = min(starts)
+    script = next((x for f in seen.get("frames") or [] for x in f["scripts"]
+                   if x["start"] <= first <= x["start"] + x["duration"]), None)
+    if script is not None:
+        out.script.append(script["start"] - t0)
+        out.invokers.append(script["invoker"])
 
 
 def merge(into: Steps | None, more: Steps) -> Steps:
@@ -682,6 +733,7 @@ def print_steps(v: Variant, chromium_rep: dict | None) -> None:
                   f"response in {median(st.arrived):.1f} ms "
                   f"(in flight {median(st.arrived) - median(st.sent):.1f} ms), "
                   f"readouts {median(st.readouts):.1f} ms, last afterplot {tot:.1f} ms")
+        print_phases(st)
         react = ", ".join(
             f"{g[6:]} starts {median(st.react_start[g]):.1f} ms, takes "
             f"{median(st.react_sync[g]):.1f} ms" for g in GRAPHS if g in st.react_sync)
@@ -695,6 +747,22 @@ def print_steps(v: Variant, chromium_rep: dict | None) -> None:
     print(f"  first load: three plots drawn {median(v.load_ms):.0f} ms after navigation "
           f"(median of {len(v.load_ms)}), {kb(median(v.drawn_bytes))} on the wire by then, "
           f"{kb(median(v.load_bytes))} once the network is idle")
+
+
+def print_phases(st: Steps) -> None:
+    """Where the browser's time goes before and after the plots (medians after keydown)."""
+    parts = []
+    if st.key_done:
+        parts.append(f"key press handled {median(st.key_done):.1f} ms")
+    if st.script:
+        invoker = max(set(st.invokers), key=st.invokers.count)
+        parts.append(f"the task of the first Plotly.react begins {median(st.script):.1f} ms "
+                     f"({invoker}; {len(st.script)} of {len(st.total)} steps in a long "
+                     "animation frame)")
+    if st.frame:
+        parts.append(f"the next frame begins {median(st.frame):.1f} ms")
+    if parts:
+        print("      phases after keydown: " + ", ".join(parts))
 
 
 def print_ratios(variants: list[Variant]) -> None:

@@ -63,3 +63,20 @@ def test_a_revision_is_checked_out_with_its_own_app():
 def test_a_cpu_throttle_below_one_is_an_argument_error(bench):
     run = _bench(bench, "--cpu-throttle", "0.5")
     assert run.returncode == 2 and "--cpu-throttle" in run.stderr
+
+
+def test_a_steps_phases_come_from_its_key_press_first_react_and_frames():
+    sys.path.insert(0, str(ROOT / "bench"))
+    from latency import Steps, add_phases
+
+    st = Steps("b/a")
+    timer = {"invoker": "TimerHandler:setTimeout", "start": 112.0, "duration": 50.0}
+    r = {"t0": 100.0, "keyDone": 106.0, "reacts": [{"start": 140.0}, {"start": 125.0}]}
+    frames = [{"start": 95.0, "duration": 80.0,
+               "scripts": [{"invoker": "keydown", "start": 100.0, "duration": 6.0}, timer]}]
+    add_phases(st, r, {"frame": 170.0, "frames": frames})
+    assert (st.key_done, st.script, st.invokers, st.frame) == (
+        [6.0], [12.0], ["TimerHandler:setTimeout"], [70.0])
+    # a step in frames too short to be listed: no task, the rest still read
+    add_phases(st, {**r, "reacts": [{"start": 300.0}]}, {"frame": 330.0, "frames": frames})
+    assert (st.key_done, st.script, st.frame) == ([6.0, 6.0], [12.0], [70.0, 230.0])
