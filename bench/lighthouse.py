@@ -27,6 +27,7 @@ It needs Node ≥ 18.16 and npm. Run from the checkout::
     .venv/bin/python bench/lighthouse.py                      # about 2 min
     .venv/bin/python bench/lighthouse.py --runs 3 --baseline main
     .venv/bin/python bench/lighthouse.py --form-factor mobile --json-dir /tmp/lh
+    .venv/bin/python bench/lighthouse.py --block '*plotly*'   # the page without plotly.js
 """
 
 from __future__ import annotations
@@ -113,23 +114,27 @@ def warm_up(browser, base: str) -> None:
         page.close()
 
 
-def lighthouse(cmd: str, url: str, form_factor: str, out: Path, attempts: int = 2) -> Run:
-    """One Lighthouse run; one that fails (Lighthouse's own words: "Something went wrong
-    with recording the trace over your page load. Please run Lighthouse again") is run
-    again, up to ``attempts`` times."""
+def lighthouse(cmd: str, url: str, form_factor: str, out: Path, attempts: int = 2,
+               blocked: tuple = ()) -> Run:
+    """One Lighthouse run (the requests matching a pattern of ``blocked`` refused); one
+    that fails (Lighthouse's own words: "Something went wrong with recording the trace
+    over your page load. Please run Lighthouse again") is run again, up to ``attempts``
+    times."""
     for _ in range(attempts - 1):
         try:
-            return lighthouse_once(cmd, url, form_factor, out)
+            return lighthouse_once(cmd, url, form_factor, out, blocked)
         except Failure as err:
             print(f"    (the run failed, run again: {str(err).splitlines()[-1][:160]})",
                   flush=True)
-    return lighthouse_once(cmd, url, form_factor, out)
+    return lighthouse_once(cmd, url, form_factor, out, blocked)
 
 
-def lighthouse_once(cmd: str, url: str, form_factor: str, out: Path) -> Run:
+def lighthouse_once(cmd: str, url: str, form_factor: str, out: Path,
+                    blocked: tuple = ()) -> Run:
     out.unlink(missing_ok=True)
     args = [cmd, url, "--output=json", f"--output-path={out}", "--quiet",
-            "--only-categories=performance,accessibility", f"--chrome-flags={CHROME_FLAGS}"]
+            "--only-categories=performance,accessibility", f"--chrome-flags={CHROME_FLAGS}",
+            *(f"--blocked-url-patterns={pattern}" for pattern in blocked)]
     if form_factor == "desktop":
         args.append("--preset=desktop")
     env = dict(os.environ, CHROME_PATH=chromium.CHROMIUM)
@@ -221,6 +226,10 @@ def main(argv=None) -> int:
     ap.add_argument("--query", default="", help="appended to the page's URL, e.g. '?lang=ja'")
     ap.add_argument("--json-dir", type=Path, default=None,
                     help="keep Lighthouse's JSON reports there")
+    ap.add_argument("--block", metavar="PATTERN", action="append", default=[],
+                    help="refuse the requests whose URL matches PATTERN (Lighthouse's "
+                         "--blocked-url-patterns, * a wildcard; repeatable): what the "
+                         "rest of the page costs without, e.g., '*plotly*'")
     args = ap.parse_args(argv)
     if args.runs < 1:
         ap.error("--runs must be at least 1")
@@ -241,19 +250,25 @@ def main(argv=None) -> int:
             out_dir = args.json_dir or Path(stack.enter_context(
                 tempfile.TemporaryDirectory(prefix="suspdash-lighthouse-")))
             out_dir.mkdir(parents=True, exist_ok=True)
-            return run(cmd, servers, factors, args.runs, args.query, out_dir)
+            return run(cmd, servers, factors, args.runs, args.query, out_dir,
+                       tuple(args.block))
     except HarnessError as err:
         return revision.failed(err, servers)
 
 
-def run(cmd: str, servers: list, factors: tuple, runs: int, query: str, out_dir: Path) -> int:
+def run(cmd: str, servers: list, factors: tuple, runs: int, query: str, out_dir: Path,
+        blocked: tuple = ()) -> int:
     print(f"suspdash Lighthouse benchmark (bench/lighthouse.py): lighthouse {LIGHTHOUSE_VERSION}"
           f", {chromium.version()}")
     print(f"  {machine()}")
     print(f"  server: {' '.join(['python', *servers[0][1].cmd[1:]])}, 2 workers × 4 threads"
           + "".join(f"; {name}: served from {s.root} the same way" for name, s in servers[1:]))
     print(f"  lighthouse URL --only-categories=performance,accessibility "
-          f"--chrome-flags=\"{CHROME_FLAGS}\" [--preset=desktop], CHROME_PATH={chromium.CHROMIUM}")
+          f"--chrome-flags=\"{CHROME_FLAGS}\" [--preset=desktop], CHROME_PATH={chromium.CHROMIUM}"
+          + "".join(f" --blocked-url-patterns={p}" for p in blocked))
+    if blocked:
+        print("  requests refused (--block): the page measured without them, not as users "
+              "get it")
     results: dict = {}
     for factor in factors:
         print(f"\n{factor}" + (" (--preset=desktop)" if factor == "desktop" else
@@ -262,7 +277,9 @@ def run(cmd: str, servers: list, factors: tuple, runs: int, query: str, out_dir:
             order = servers if i % 2 == 0 else servers[::-1]
             for name, server in order:
                 url = server.base + server.prefix + query
-                r = lighthouse(cmd, url, factor, out_dir / f"{factor}-{name.split()[0]}-{i}.json")
+                r = lighthouse(cmd, url, factor,
+                               out_dir / f"{factor}-{name.split()[0]}-{i}.json",
+                               blocked=blocked)
                 results.setdefault((factor, name), []).append(r)
                 print(row(f"{name.split()[0]} #{i + 1}", r), flush=True)
         for name, server in servers:
