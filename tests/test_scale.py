@@ -136,8 +136,10 @@ def test_the_killed_replica_was_down_and_nginx_passed_its_requests_on(killed_run
 @pytest.mark.server
 def test_every_replica_answers_its_share(killed_run):
     run = killed_run
-    before = run.shares(0.0, run.events["kill"])     # round-robin: a third each
-    assert min(before) >= 0.25, before
+    # round-robin: a third each; at least a fifth leaves room for a replica nginx took out
+    # of rotation a moment (max_fails=1: one failed attempt takes it out for fail_timeout)
+    before = run.shares(0.0, run.events["kill"])
+    assert min(before) >= 0.2, before
     shares = run.shares()         # the killed one first (run.addresses[0]), down a while
     assert shares[0] > 0 and min(shares[1:]) >= MIN_SHARE, shares
 
