@@ -626,8 +626,7 @@ def main(argv=None) -> int:
     warm_req = 10 if args.quick else 30
     warm_steps = 2 if args.quick else 5
 
-    if chromium.missing():
-        print(chromium.missing(), file=sys.stderr)
+    if not chromium.ready():
         return 1
     exit_on_signals()
 

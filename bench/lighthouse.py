@@ -234,8 +234,7 @@ def main(argv=None) -> int:
     if args.runs < 1:
         ap.error("--runs must be at least 1")
     revision.baseline_argument(ap, args.baseline)
-    if chromium.missing():
-        print(chromium.missing(), file=sys.stderr)
+    if not chromium.ready():
         return 1
     exit_on_signals()
     factors = FORM_FACTORS if args.form_factor == "both" else (args.form_factor,)

@@ -125,8 +125,7 @@ def main(argv=None) -> int:
     names = args.without or sorted(p.name for p in SHIMS.glob("*.js"))
     if not names:
         ap.error(f"no shim in {SHIMS} and no --without")
-    if chromium.missing():
-        print(chromium.missing(), file=sys.stderr)
+    if not chromium.ready():
         return 1
     exit_on_signals()
     started: list[Served] = []

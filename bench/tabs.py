@@ -101,8 +101,7 @@ def main(argv=None) -> int:
     if args.repeats < 1:
         ap.error("--repeats must be at least 1")
     revision.baseline_argument(ap, args.baseline)
-    if chromium.missing():
-        print(chromium.missing(), file=sys.stderr)
+    if not chromium.ready():
         return 1
     exit_on_signals()
     servers: list = []

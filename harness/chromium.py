@@ -9,6 +9,7 @@ from __future__ import annotations
 import contextlib
 import os
 import subprocess
+import sys
 import time
 from dataclasses import dataclass, field
 
@@ -45,6 +46,14 @@ def missing() -> str | None:
         return None
     return (f"Debian's Chromium is missing at {CHROMIUM} (`make test` installs it as root "
             "on Debian: scripts/system-packages.sh); never `playwright install` here")
+
+
+def ready() -> bool:
+    """Whether a benchmark can drive Chromium here; if not, it says why on stderr."""
+    why = missing()
+    if why:
+        print(why, file=sys.stderr)
+    return why is None
 
 
 def version() -> str:
